@@ -1,6 +1,6 @@
 // Primitive actions that handle the ball: Stop, Move2Pose, Move2Ball,
 // CatchBall, InterceptBall, Kick, Kick2Foul, MoveAwayFromBall,
-// TurnAroundBallOppGoal, TurnAroundBallToPartner.
+// TurnAroundBallToOppGoal, TurnAroundBallToPartner.
 #include <algorithm>
 #include <cmath>
 
@@ -299,9 +299,9 @@ class MoveAwayFromBall final : public Action {
   Vec2 target_;
 };
 
-class TurnAroundBallOppGoal final : public Action {
+class TurnAroundBallToOppGoal final : public Action {
  public:
-  explicit TurnAroundBallOppGoal(const ArgValues&) {}
+  explicit TurnAroundBallToOppGoal(const ArgValues&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Turns around the ball (or, holding it, on the spot) until ball and opponent goal are "
@@ -337,7 +337,7 @@ void RegisterBallActions(ActionLibrary* l) {
   l->Register<Kick>("Kick");
   l->Register<Kick2Foul>("Kick2Foul");
   l->Register<MoveAwayFromBall>("MoveAwayFromBall");
-  l->Register<TurnAroundBallOppGoal>("TurnAroundBallOppGoal");
+  l->Register<TurnAroundBallToOppGoal>("TurnAroundBallToOppGoal");
   l->Register<TurnAroundBallToPartner>("TurnAroundBallToPartner");
 }
 
