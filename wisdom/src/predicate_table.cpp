@@ -88,6 +88,8 @@ const std::vector<PredicateInfo>& AllPredicates() {
       {"KickerOn", "the kicker is operational", "3.3", &p::KickerOn},
       {"ShootingOpportunity", "has the ball, in range, aimed inside the posts, lane clear", "3.3",
        &p::ShootingOpportunity},
+      {"IsNearOppGoal", "within shooting range of the opponent goal (hysteresis)", "3.3",
+       &p::IsNearOppGoal},
       {"BallInOppGoalArea", "the ball is in the opponent goal area (hysteresis)", "3.2.2",
        &p::BallInOppGoalArea},
       {"BallCloseToOwnGoal", "the ball is near our goal: the supporter engages it", "3.3",
@@ -122,6 +124,8 @@ const std::vector<PredicateInfo>& AllPredicates() {
        &p::IsAtOwnLeftCorner},
       {"IsAtOwnRightCorner", "at the search posture of our right corner", "3.3",
        &p::IsAtOwnRightCorner},
+      {"IsTurnedToOppGoal", "facing the opponent goal with the ball ahead (hysteresis)", "3.3",
+       &p::IsTurnedToOppGoal},
       {"IsAtDynamicPassReceivePosition", "at the dynamic-pass receive posture", "3.4.2",
        &p::IsAtDynamicPassReceivePosition},
 

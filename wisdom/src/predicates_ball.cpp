@@ -63,6 +63,12 @@ bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory) {
   return has_ball && in_range && aimed && internal::SegmentClear(world, me.position(), aim);
 }
 
+bool IsNearOppGoal(const WorldModel& world, PredicateMemory* memory) {
+  const PredicateThresholds& t = world.thresholds();
+  return BelowWithHysteresis(Distance(world.own().pose.position(), world.field().opponent_goal()),
+                             t.shoot_range_on, t.shoot_range_off, &memory->near_opp_goal);
+}
+
 bool BallInOppGoalArea(const WorldModel& world, PredicateMemory* memory) {
   const auto ball = world.BallOfTeam();
   bool& s = memory->ball_in_opp_goal_area;

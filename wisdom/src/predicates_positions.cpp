@@ -1,5 +1,8 @@
 #include "petrel/wisdom/predicates_positions.h"
 
+#include <algorithm>
+
+#include "petrel/wisdom/hysteresis.h"
 #include "petrel/wisdom/positions.h"
 #include "petrel/wisdom/roles.h"
 #include "predicate_helpers.h"
@@ -73,6 +76,22 @@ bool IsAtOwnRightCorner(const WorldModel& w, PredicateMemory* m) {
 bool IsAtDynamicPassReceivePosition(const WorldModel& world, PredicateMemory* memory) {
   return AtPosture(world, DynamicPassReceivePosition(world), true,
                    &memory->dynamic_pass_receive_position);
+}
+
+bool IsTurnedToOppGoal(const WorldModel& world, PredicateMemory* memory) {
+  const auto ball = world.BallOfTeam();
+  if (!ball) {
+    memory->turned_to_opp_goal = false;
+    return false;
+  }
+  const Pose2D& me = world.own().pose;
+  double error = AngleBetween(me.theta, Heading(world.field().opponent_goal() - me.position()));
+  if (!world.own().has_ball) {
+    error = std::max(error, AngleBetween(me.theta, Heading(ball->position - me.position())));
+  }
+  const PredicateThresholds& t = world.thresholds();
+  return BelowWithHysteresis(error, t.heading_tolerance_on, t.heading_tolerance_off,
+                             &memory->turned_to_opp_goal);
 }
 
 }  // namespace petrel::wisdom::predicates

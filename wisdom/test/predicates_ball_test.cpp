@@ -216,6 +216,19 @@ TEST_F(BallTest, PossessionAndLongPassWish) {
   EXPECT_FALSE(dut_.Eval("AttackerHasBall"));  // stale
 }
 
+TEST_F(BallTest, IsNearOppGoalWithinTheShootingRangeBand) {
+  dut_.Place({4.1, 0.0, Degrees(180.0)});  // 4.9 m, facing away: near is about position only
+  EXPECT_TRUE(dut_.Eval("IsNearOppGoal"));
+  dut_.Place({3.7, 0.0, 0.0});  // 5.3 m: within the band, stays near
+  EXPECT_TRUE(dut_.Eval("IsNearOppGoal"));
+  dut_.Place({3.4, 0.0, 0.0});  // 5.6 m: out
+  EXPECT_FALSE(dut_.Eval("IsNearOppGoal"));
+  dut_.Place({3.7, 0.0, 0.0});  // must come back within 5 m
+  EXPECT_FALSE(dut_.Eval("IsNearOppGoal"));
+  dut_.Place({6.0, 3.9, 0.0});  // 4.9 m diagonally
+  EXPECT_TRUE(dut_.Eval("IsNearOppGoal"));
+}
+
 TEST(BallConfigTest, WeWantLongPassFromConfig) {
   WorldModelConfig config = TestConfig(2);
   config.we_want_long_pass = true;

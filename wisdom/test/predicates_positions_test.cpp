@@ -185,5 +185,23 @@ TEST(DynamicPassPositionTest, ShortPassInFrontOfTheAttackerLongPassInPlace) {
   EXPECT_TRUE(receiver.Eval("IsAtDynamicPassReceivePosition"));
 }
 
+TEST_F(PositionsTest, IsTurnedToOppGoalNeedsGoalAndBallAhead) {
+  EXPECT_FALSE(dut_.Eval("IsTurnedToOppGoal"));  // nobody knows the ball
+  dut_.Place({2.0, 1.0, Heading(Vec2{9.0, 0.0} - Vec2{2.0, 1.0})});
+  dut_.See({2.5, 1.0});  // the ball is 8 degrees off the heading: both within 10
+  EXPECT_TRUE(dut_.Eval("IsTurnedToOppGoal"));
+  dut_.See({2.5, 1.3});  // ball 30 degrees off: not turned
+  EXPECT_FALSE(dut_.Eval("IsTurnedToOppGoal"));
+  dut_.world.mutable_own()->has_ball = true;  // held: only the goal counts
+  EXPECT_TRUE(dut_.Eval("IsTurnedToOppGoal"));
+  const double goal = Heading(Vec2{9.0, 0.0} - Vec2{2.0, 1.0});
+  dut_.Place({2.0, 1.0, goal + Degrees(15.0)});  // within the 20 degree band: kept
+  EXPECT_TRUE(dut_.Eval("IsTurnedToOppGoal"));
+  dut_.Place({2.0, 1.0, goal + Degrees(25.0)});
+  EXPECT_FALSE(dut_.Eval("IsTurnedToOppGoal"));
+  dut_.Place({2.0, 1.0, goal + Degrees(15.0)});  // must come back within 10 degrees
+  EXPECT_FALSE(dut_.Eval("IsTurnedToOppGoal"));
+}
+
 }  // namespace
 }  // namespace petrel::wisdom

@@ -58,6 +58,7 @@ struct PredicateMemory {
   bool ball_close_to_own_goal = false;
   bool shoot_in_range = false;
   bool shoot_aimed = false;
+  bool near_opp_goal = false;
   BallMovedLatch opp_foul_taken;
 
   //---- postures ----------------------------------------------------------------
@@ -70,6 +71,7 @@ struct PredicateMemory {
   PostureHysteresis dynamic_pass_receive_position;
   std::array<PostureHysteresis, 4> corners;  ///< indexed by Corner (positions.h)
   bool turned_to_partner = false;
+  bool turned_to_opp_goal = false;
   bool at_opp_penalty_area = false;
   bool at_own_penalty_area = false;
 };

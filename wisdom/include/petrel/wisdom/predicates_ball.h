@@ -24,6 +24,11 @@ bool KickerOn(const WorldModel& world, PredicateMemory* memory);
 /// goal line inside the posts by goal_post_margin, and no opponent obstacle
 /// on the way (thesis 3.3, BehaviorBaseAttack).
 bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory);
+/// Within shoot_range (the band of ShootingOpportunity's range test) of the
+/// opponent goal's centre: "near the opponent goal", where an attacker with an
+/// operational kicker leaves Dribble2Goal for Dribble2Score or Aim2Score
+/// (thesis 3.3, BehaviorBaseAttack).
+bool IsNearOppGoal(const WorldModel& world, PredicateMemory* memory);
 /// The team's ball is in the opponent goal area, which no robot may enter
 /// (thesis 3.2.2): inside the area shrunk by goal_area_margin to become
 /// true, outside it grown by the margin to become false.

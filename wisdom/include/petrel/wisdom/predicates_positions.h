@@ -30,6 +30,11 @@ bool IsAtOppLeftCorner(const WorldModel& world, PredicateMemory* memory);
 bool IsAtOppRightCorner(const WorldModel& world, PredicateMemory* memory);
 bool IsAtOwnLeftCorner(const WorldModel& world, PredicateMemory* memory);
 bool IsAtOwnRightCorner(const WorldModel& world, PredicateMemory* memory);
+/// Facing the opponent goal's centre with the ball ahead (or held), heading
+/// band heading_tolerance_on / _off for both bearings: the end of
+/// TurnAroundBallToOppGoal (BehaviorFoulTakerAlone, BehaviorPenaltyTaker).
+/// False while nobody knows the ball.
+bool IsTurnedToOppGoal(const WorldModel& world, PredicateMemory* memory);
 /// At DynamicPassReceivePosition() (BehaviorDynamicPassReceiver).
 bool IsAtDynamicPassReceivePosition(const WorldModel& world, PredicateMemory* memory);
 
