@@ -1,0 +1,506 @@
+"""The TeamOrganizer and BehaviorCoordinator nets: the tactics, the roles
+(thesis 3.2, tables 1-4, Figures 15-16), and the macros (tables 5, 13, 14;
+the commitment protocol of 2.5.1-2.5.3 and 3.4.2)."""
+
+from petri import Net, action, macro
+
+A, M = action, macro
+
+# ---------------------------------------------------------------- TeamOrganizer
+
+
+def tactic_base():
+    net = Net("TacticBase", "team_organizer", "tactic", "3.2.1, table 1, A.1",
+              "The field players' tactic: selects the role (Attacker, Defender, Supporter) "
+              "from ShouldIGo / ShouldIDefend / ShouldISupport, starting as Defender, and "
+              "RoleStop while the robot does not run.",
+              ["The initial token is on `RoleDefender` (\"starts, for safety reasons, as a "
+               "Defender\"); with `NOT_IsRunning` the first tick moves it to `RoleStop` before "
+               "any role starts.",
+               "A role is left for another only when the other's predicate holds and its own "
+               "does not (`ShouldIGo` and `NOT_ShouldIDefend`, ...): wisdom makes exactly one "
+               "true, and the extra literal keeps any valuation from cycling between roles "
+               "within a tick.",
+               "Priorities (Attacker 3, Defender 2, Supporter 1) order the moves out of a role "
+               "for the same reason; `IsRunning` / `NOT_IsRunning` keep them apart from the "
+               "moves to `RoleStop`."])
+    roles = [("RoleAttacker", "ShouldIGo", 3), ("RoleDefender", "ShouldIDefend", 2),
+             ("RoleSupporter", "ShouldISupport", 1)]
+    net.place(A("RoleDefender"), 1)
+    for role, _, _ in roles:
+        net.t([A(role)], [A("RoleStop")], ["!IsRunning"])
+    net.t([A("RoleStop")], [A("RoleDefender")], ["IsRunning"])
+    for src, src_pred, _ in roles:
+        for dst, dst_pred, prio in roles:
+            if src != dst:
+                net.t([A(src)], [A(dst)], ["IsRunning", dst_pred, "!" + src_pred], priority=prio)
+    return net
+
+
+def tactic_keeper():
+    net = Net("TacticKeeper", "team_organizer", "tactic", "(new: the goalkeeper)",
+              "The goalkeeper's tactic: RoleKeeper while the robot runs, RoleStop otherwise.",
+              ["The thesis keeps the keeper out of its tactic (ShouldIGo and the rankings "
+               "exclude it); this two-role tactic gives it the same formalism."])
+    net.place(A("RoleKeeper"), 1)
+    net.t([A("RoleKeeper")], [A("RoleStop")], ["!IsRunning"])
+    net.t([A("RoleStop")], [A("RoleKeeper")], ["IsRunning"])
+    return net
+
+# ---------------------------------------------------------------- roles
+
+RUNNING = ["GameIsStarted", "!FoulSituation", "!DroppedBall"]
+
+
+def _set_pieces(net, stop, finder_from_dropped=False):
+    """The game situations every role shares: a set piece (BehaviorFoulDefend)
+    and a dropped ball (BehaviorDroppedBall), each left when it ends."""
+    fd, db = A("BehaviorFoulDefend"), A("BehaviorDroppedBall")
+    net.t([stop], [fd], ["FoulSituation"])
+    net.t([stop], [db], ["DroppedBall", "!FoulSituation"])
+    net.t([fd], [stop], ["!FoulSituation"])
+    net.t([db], [stop], ["!DroppedBall"])
+    if finder_from_dropped:
+        ffp = M("FindFoulPosition")
+        net.t([db], [ffp], ["DroppedBall", "ShouldIFindFoulPosition"])
+        net.goal(True, ffp, [db])
+        net.goal(False, ffp, [stop])
+    return fd, db
+
+
+def _dynamic_pass(net, behaviours, relational, establish):
+    """Figures 15-16: the dynamic pass beside the individual behaviour.
+
+    DynamicPassControl starts the establishment macro while the game runs (a
+    request to accept, or the conditions to ask); a success swaps the individual
+    behaviour for the relational one; its end (DynamicPassEnded, StopDynamicPass
+    or the partner's StoppedCommitment event) breaks the commitment and the
+    individual behaviour resumes. A commitment made while the individual
+    behaviour no longer runs (the game stopped meanwhile) is broken at once."""
+    ctl, est = net.place("DynamicPassControl", 1), M(establish)
+    brk, brk_alone = M("CommitmentBreakingBC"), M("CommitmentBreakingBC#2")
+    rel = A(relational)
+    net.t([ctl], [est], ["GameIsStarted", "!FoulSituation", "DynamicPassConditionsOK"],
+          priority=2)
+    net.t([ctl], [est], ["GameIsStarted", "!FoulSituation", "DynamicPassRequest",
+                         "DynamicPassAcceptConditionsOK"], priority=1)
+    for i, b in enumerate(behaviours):
+        net.goal(True, est, [rel], inputs=[b], priority=len(behaviours) - i)
+    net.goal(True, est, [brk_alone], inhibitors=behaviours)
+    net.goal(False, est, [ctl])
+    net.event("PartnerStoppedCommitment", [rel], [brk], priority=3)
+    net.t([rel], [brk], ["DynamicPassEnded"], priority=2)
+    net.t([rel], [brk], ["!DynamicPassEnded", "StopDynamicPass"], priority=1)
+    for reached in (True, False):
+        net.goal(reached, brk, [behaviours[0], ctl])
+    for reached in (True, False):
+        net.goal(reached, brk_alone, [ctl])
+    return ctl
+
+
+def role_attacker():
+    net = Net("RoleAttacker", "behavior_coordinator", "role", "3.2.2, 3.4.2, table 2, "
+              "Figure 15, A.2",
+              "The attacker's behaviours per game situation: BehaviorBaseAttack while the game "
+              "runs (BehaviorMove2OppPenaltyArea while the ball is in the opponent goal area), "
+              "BehaviorDroppedBall, BehaviorFoulDefend at a set piece and TakeFoul when the "
+              "set piece is ours; the dynamic pass beside BehaviorBaseAttack (Figure 15).",
+              ["\"Until the game is stopped\" is `NOT_GameIsStarted`: it covers STOP, PARK and "
+               "a set piece announced without a STOP, and is the complement of what started "
+               "the behaviour, so no valuation cycles within a tick.",
+               "TakeFoul is entered from BehaviorFoulDefend (\"the behaviour to defend against "
+               "a foul will be selected. From this point ... ShouldITakeFoul\") and only while "
+               "`DynamicPassControl` holds its token (read, not consumed): no dynamic-pass "
+               "attempt is being established or broken while the static one starts, since "
+               "wisdom keeps one attempt per robot.",
+               "TakeFoul is never cut off from here: it ends by itself in every situation "
+               "(its commitment must be broken by CommitmentBreakingBC, not dropped).",
+               "The dynamic pass starts while the game runs outside set pieces (`GameIsStarted`,"
+               " `NOT_FoulSituation`). Besides `DynamicPassRequest` (the thesis' trigger) the "
+               "request branch reads `DynamicPassAcceptConditionsOK`, so a request this robot "
+               "cannot accept does not restart the macro every other tick.",
+               "A commitment reached while BehaviorBaseAttack (or BehaviorMove2OppPenaltyArea) "
+               "runs swaps it for BehaviorDynamicPassTaker; one reached when neither runs "
+               "(inhibitor arcs) goes to `CommitmentBreakingBC#2`, which breaks it and gives "
+               "`DynamicPassControl` back.",
+               "Besides `DynamicPassEnded` and `StopDynamicPass`, the event "
+               "`PartnerStoppedCommitment` (2.5.3's <Partner>StoppedCommitment) ends the "
+               "relational behaviour at once."])
+    stop = net.place(A("BehaviorStop"), 1)
+    attack, edge = A("BehaviorBaseAttack"), A("BehaviorMove2OppPenaltyArea")
+    fd, _ = _set_pieces(net, stop)
+    net.t([stop], [attack], RUNNING + ["!BallInOppGoalArea"])
+    net.t([stop], [edge], RUNNING + ["BallInOppGoalArea"])
+    net.t([attack], [stop], ["!GameIsStarted"], priority=3)
+    net.t([attack], [edge], ["GameIsStarted", "BallInOppGoalArea"], priority=3)
+    net.t([edge], [attack], ["GameIsStarted", "!BallInOppGoalArea"], priority=3)
+    net.t([edge], [stop], ["!GameIsStarted"], priority=3)
+    ctl = _dynamic_pass(net, [attack, edge], "BehaviorDynamicPassTaker",
+                        "CommitmentEstablishmentDynamicPassAttacker")
+    take = M("TakeFoul")
+    net.t([fd, ctl], [take, ctl], ["FoulSituation", "ShouldITakeFoul"])
+    net.goal(True, take, [stop])
+    net.goal(False, take, [stop])
+    return net
+
+
+def role_defender():
+    net = Net("RoleDefender", "behavior_coordinator", "role", "3.2.2, table 3, A.3",
+              "The defender's behaviours per game situation: BehaviorBaseDefend while the game "
+              "runs, BehaviorDroppedBall and BehaviorFoulDefend otherwise, and FindFoulPosition "
+              "when the robot is chosen to look for the ball.",
+              ["A found ball (`GOAL_REACHED`) returns to the behaviour the search started "
+               "from; `GOAL_NOT_REACHED` (not found before START or STOP) to BehaviorStop.",
+               "There are two FindFoulPosition places (`macro.FindFoulPosition` from the "
+               "dropped ball, `#2` from a set piece) so each knows where to return."])
+    stop = net.place(A("BehaviorStop"), 1)
+    fd, _ = _set_pieces(net, stop, finder_from_dropped=True)
+    net.t([stop], [A("BehaviorBaseDefend")], RUNNING)
+    net.t([A("BehaviorBaseDefend")], [stop], ["!GameIsStarted"])
+    ffp = M("FindFoulPosition#2")
+    net.t([fd], [ffp], ["FoulSituation", "ShouldIFindFoulPosition"])
+    net.goal(True, ffp, [fd])
+    net.goal(False, ffp, [stop])
+    return net
+
+
+def role_supporter():
+    net = Net("RoleSupporter", "behavior_coordinator", "role", "3.2.2, 3.4.2, table 4, "
+              "Figure 16, A.4",
+              "The supporter's behaviours: RoleDefender's, with BehaviorBaseSupport while the "
+              "game runs, ReceiveFoul when it is to receive our set piece, and the dynamic "
+              "pass beside BehaviorBaseSupport (Figure 16).",
+              ["ReceiveFoul is entered only before START (`NOT_GameIsStarted`): after it the "
+               "taker has stopped waiting for an answer (RequestTimeExpired at GameIsStarted), "
+               "and an attempt could only fail; it also needs `DynamicPassControl` (see "
+               "RoleAttacker).",
+               "`ShouldIReceiveFoul` takes priority over `ShouldIFindFoulPosition`; wisdom "
+               "never makes both true (the receiver is ranked second to a known ball).",
+               "The dynamic-pass structure is RoleAttacker's with BehaviorBaseSupport, "
+               "BehaviorDynamicPassReceiver and CommitmentEstablishmentDynamicPassSupporter."])
+    stop = net.place(A("BehaviorStop"), 1)
+    support = A("BehaviorBaseSupport")
+    fd, _ = _set_pieces(net, stop, finder_from_dropped=True)
+    net.t([stop], [support], RUNNING)
+    net.t([support], [stop], ["!GameIsStarted"], priority=2)
+    ctl = _dynamic_pass(net, [support], "BehaviorDynamicPassReceiver",
+                        "CommitmentEstablishmentDynamicPassSupporter")
+    receive, ffp = M("ReceiveFoul"), M("FindFoulPosition#2")
+    net.t([fd, ctl], [receive, ctl], ["FoulSituation", "ShouldIReceiveFoul", "!GameIsStarted"],
+          priority=2)
+    net.t([fd], [ffp], ["FoulSituation", "ShouldIFindFoulPosition"], priority=1)
+    net.goal(True, ffp, [fd])
+    net.goal(False, ffp, [stop])
+    net.goal(True, receive, [stop])
+    net.goal(False, receive, [stop])
+    return net
+
+
+def role_stop():
+    net = Net("RoleStop", "behavior_coordinator", "role", "3.2.1",
+              "The role of a robot that does not run: it leaves any commitment (STOPPED to a "
+              "partner, no-op when there is none) and stands still.",
+              ["The thesis' RoleStop \"should only be a primitive action\"; ending a commitment "
+               "first keeps a robot switched off from holding its partner (and its own fixed "
+               "role) in an attempt."])
+    send = net.place(A("BehaviorSendStopped"), 1)
+    net.event("StoppedSent", [send], [A("BehaviorStop")])
+    return net
+
+
+def role_keeper():
+    net = Net("RoleKeeper", "behavior_coordinator", "role", "(new: the goalkeeper)",
+              "The goalkeeper's behaviours: BehaviorKeepGoal while the game runs, its start "
+              "position (on the goal line) while a set piece or dropped ball is announced, "
+              "BehaviorStop when the game is stopped.",
+              ["An announced set piece is the play state between STOP and START: neither "
+               "`GameIsStarted` nor `GameIsStopped`."])
+    stop, keep, start = A("BehaviorStop"), A("BehaviorKeepGoal"), A("BehaviorMove2StartPosition")
+    net.place(stop, 1)
+    net.t([stop], [keep], ["GameIsStarted"])
+    net.t([keep], [stop], ["!GameIsStarted"])
+    net.t([stop], [start], ["!GameIsStarted", "!GameIsStopped"])
+    net.t([start], [stop], ["GameIsStarted"], priority=2)
+    net.t([start], [stop], ["GameIsStopped"], priority=1)
+    return net
+
+# ---------------------------------------------------------------- macros
+
+
+def _macro(name, thesis, purpose, choices=()):
+    net = Net(name, "behavior_coordinator", "macro", thesis, purpose, choices)
+    net.place("GOAL_REACHED")
+    net.place("GOAL_NOT_REACHED")
+    return net
+
+
+def find_foul_position():
+    net = _macro("FindFoulPosition", "3.2.2, table 5, A.7",
+                 "Searches the ball in a set piece nobody sees it in, by set-piece type: our "
+                 "kickoff at midfield, a corner in the corners, a dropped ball at the dropped-ball "
+                 "points, our goal kick in our penalty area. Reached when the ball is found, not "
+                 "reached at START or STOP.",
+                 ["The goal is reached at `BallPositionKnown` (the robot or a teammate found "
+                  "it): wisdom's ShouldIFindFoulPosition turns false as soon as anyone knows the "
+                  "ball, and the role must then place the robot relative to it.",
+                  "Free kicks and throw-ins are not searched (3.2.2); the roles do not select "
+                  "the macro then, and from `BehaviorStop` it ends at START or STOP anyway.",
+                  "One priority per type orders the choice (they exclude each other); the "
+                  "exits (found 10, START 9, STOP 8) come before it, so a ball known at once "
+                  "ends the macro without a search."])
+    stop = net.place(A("BehaviorStop"), 1)
+    searches = [("OurKickOff", A("BehaviorMove2Midfield")),
+                ("OurCornerKick", A("BehaviorFindBallInCorner")),
+                ("OppCornerKick", A("BehaviorFindBallInCorner")),
+                ("DroppedBall", A("BehaviorSearchDroppedBallPoints")),
+                ("OurGoalKick", A("BehaviorMove2OwnPenaltyArea"))]
+    for i, (kind, b) in enumerate(searches):
+        net.t([stop], [b], [kind], priority=len(searches) - i)
+    places = [stop]
+    for _, b in searches:
+        if b not in places:
+            places.append(b)
+    for p in places:
+        net.t([p], ["GOAL_REACHED"], ["BallPositionKnown"], priority=10)
+        net.t([p], ["GOAL_NOT_REACHED"], ["!BallPositionKnown", "GameIsStarted"], priority=9)
+        net.t([p], ["GOAL_NOT_REACHED"], ["!BallPositionKnown", "GameIsStopped"], priority=8)
+    return net
+
+
+def take_foul():
+    net = _macro("TakeFoul", "3.4.1, table 13, A.9",
+                 "The taker's side of our set piece: BehaviorPenaltyTaker at a penalty; "
+                 "otherwise a static-pass commitment, then the relational BehaviorFoulTaker or, "
+                 "if the commitment fails, BehaviorFoulTakerAlone; the commitment is broken by "
+                 "CommitmentBreakingBC, and BehaviorSendFoulFinished announces the end.",
+                 ["Two CommitmentBreakingBC places remember why the commitment is broken: "
+                  "`macro.CommitmentBreakingBC` after success (OurFoulTaken: then "
+                  "BehaviorSendFoulFinished), `#2` after failure (StopFoulCommitment or the "
+                  "partner's StoppedCommitment event: then BehaviorFoulTakerAlone, \"the "
+                  "individual behavior is performed instead\"). Both of its outcomes lead on.",
+                  "BehaviorSendFoulFinished runs SendFoulTaken again and ends the macro once "
+                  "`OurFoulTaken` holds; the flag is idempotent within the episode.",
+                  "Outcome: reached when the foul (or penalty) was taken, not reached when it "
+                  "ended otherwise (time, STOP)."])
+    stop = net.place(A("BehaviorStop"), 1)
+    penalty, request = A("BehaviorPenaltyTaker"), M("CommitmentEstablishmentStaticPass_Request")
+    taker, alone = A("BehaviorFoulTaker"), A("BehaviorFoulTakerAlone")
+    brk, brk_fail = M("CommitmentBreakingBC"), M("CommitmentBreakingBC#2")
+    finished = A("BehaviorSendFoulFinished")
+    net.t([stop], [penalty], ["OurPenalty"])
+    net.t([stop], [request], ["!OurPenalty"])
+    net.t([penalty], ["GOAL_REACHED"], ["PenaltyTaken"])
+    net.t([penalty], ["GOAL_NOT_REACHED"], ["!PenaltyTaken", "GameIsStopped"])
+    net.goal(True, request, [taker])
+    net.goal(False, request, [alone])
+    net.event("PartnerStoppedCommitment", [taker], [brk_fail], priority=3)
+    net.t([taker], [brk], ["OurFoulTaken"], priority=2)
+    net.t([taker], [brk_fail], ["!OurFoulTaken", "StopFoulCommitment"], priority=1)
+    for reached in (True, False):
+        net.goal(reached, brk, [finished])
+    for reached in (True, False):
+        net.goal(reached, brk_fail, [alone])
+    net.t([finished], ["GOAL_REACHED"], ["OurFoulTaken"])
+    net.t([finished], ["GOAL_NOT_REACHED"], ["!OurFoulTaken"])
+    net.t([alone], ["GOAL_REACHED"], ["OurFoulTaken"], priority=3)
+    net.t([alone], ["GOAL_NOT_REACHED"], ["!OurFoulTaken", "FoulTimeExpiring"], priority=2)
+    net.t([alone], ["GOAL_NOT_REACHED"], ["!OurFoulTaken", "GameIsStopped"], priority=1)
+    return net
+
+
+def receive_foul():
+    net = _macro("ReceiveFoul", "3.4.1, table 14, A.8",
+                 "The receiver's side of our set piece: BehaviorStop at a penalty; otherwise a "
+                 "static-pass commitment, then the relational BehaviorFoulReceiver or, if the "
+                 "commitment fails, BehaviorFoulDefend (until START or STOP); broken by "
+                 "CommitmentBreakingBC, ended by BehaviorSendFoulFinished.",
+                 ["At a penalty the robot stands on a second BehaviorStop place until "
+                  "`OurPenalty` ends (reached).",
+                  "As in TakeFoul, two CommitmentBreakingBC places remember success and "
+                  "failure; failure leads to BehaviorFoulDefend, which ends at GameIsStarted "
+                  "or GameIsStopped as 3.4.1 says."])
+    stop = net.place(A("BehaviorStop"), 1)
+    wait, accept = A("BehaviorStop#2"), M("CommitmentEstablishmentStaticPass_Accept")
+    receiver, defend = A("BehaviorFoulReceiver"), A("BehaviorFoulDefend")
+    brk, brk_fail = M("CommitmentBreakingBC"), M("CommitmentBreakingBC#2")
+    finished = A("BehaviorSendFoulFinished")
+    net.t([stop], [wait], ["OurPenalty"])
+    net.t([stop], [accept], ["!OurPenalty"])
+    net.t([wait], ["GOAL_REACHED"], ["!OurPenalty"])
+    net.goal(True, accept, [receiver])
+    net.goal(False, accept, [defend])
+    net.event("PartnerStoppedCommitment", [receiver], [brk_fail], priority=3)
+    net.t([receiver], [brk], ["OurFoulTaken"], priority=2)
+    net.t([receiver], [brk_fail], ["!OurFoulTaken", "StopFoulCommitment"], priority=1)
+    for reached in (True, False):
+        net.goal(reached, brk, [finished])
+    for reached in (True, False):
+        net.goal(reached, brk_fail, [defend])
+    net.t([finished], ["GOAL_REACHED"], ["OurFoulTaken"])
+    net.t([finished], ["GOAL_NOT_REACHED"], ["!OurFoulTaken"])
+    net.t([defend], ["GOAL_NOT_REACHED"], ["GameIsStarted"], priority=2)
+    net.t([defend], ["GOAL_NOT_REACHED"], ["GameIsStopped"], priority=1)
+    return net
+
+
+def static_request():
+    net = _macro("CommitmentEstablishmentStaticPass_Request", "2.5.1 steps 1, 3, 4, 6; 3.4.1",
+                 "R1's side of the static-pass commitment: REQUEST, wait for ACCEPTs until the "
+                 "request timer expires (3 s, or at once when OnlyRobotRunning or the game "
+                 "starts), CONFIRM the chosen partner (REJECT the others), wait for its "
+                 "COMMITTED (1 s), answer COMMITTED. Reached when both are committed.",
+                 ["The waiting states are BehaviorStop places: the taker stands while the "
+                  "receiver answers (3.4.1).",
+                  "As step 3 says, R1 decides when the timer expires, collecting every "
+                  "acceptor; `RequestTimeExpired` already includes the early ends of 3.4.1.",
+                  "R1 withdraws an unanswered request with STOPPED (broadcast) rather than "
+                  "silently, so a robot whose ACCEPT was lost stops waiting at once.",
+                  "While waiting for COMMITTED: the partner's STOPPED first (priority 3), then "
+                  "its COMMITTED (2), then the timer (1)."])
+    send = net.place(A("BehaviorSendStaticPassRequest"), 1)
+    wait_accept, confirm = A("BehaviorStop"), A("BehaviorSendConfirm")
+    wait_committed, committed = A("BehaviorStop#2"), A("BehaviorSendCommitted")
+    stopped, abandon = A("BehaviorSendStopped"), A("BehaviorAbandonCommitment")
+    net.event("StaticPassRequestSent", [send], [wait_accept])
+    net.t([wait_accept], [confirm], ["RequestTimeExpired", "AcceptReceived"])
+    net.t([wait_accept], [stopped], ["RequestTimeExpired", "!AcceptReceived"])
+    net.event("ConfirmSent", [confirm], [wait_committed])
+    net.t([wait_committed], [abandon], ["PartnerStoppedCommitment"], priority=3)
+    net.t([wait_committed], [committed], ["CommittedReceived"], priority=2)
+    net.t([wait_committed], [stopped], ["CommittedTimeExpired"], priority=1)
+    net.event("CommittedSent", [committed], ["GOAL_REACHED"])
+    net.event("StoppedSent", [stopped], ["GOAL_NOT_REACHED"])
+    net.event("CommitmentAbandoned", [abandon], ["GOAL_NOT_REACHED"])
+    return net
+
+
+def static_accept():
+    net = _macro("CommitmentEstablishmentStaticPass_Accept", "2.5.1 steps 2, 5, 7; 3.4.1",
+                 "R2's side of the static-pass commitment: wait for the request, ACCEPT, wait "
+                 "for CONFIRM or REJECT (1 s), send COMMITTED, wait for R1's COMMITTED (1 s). "
+                 "Reached when both are committed (\"R2 advances to the state R1Committed\").",
+                 ["Step 2 has no timer in the thesis; R2 stops waiting for a request when the "
+                  "game starts or stops (R1 stops waiting at START too) or when it is the only "
+                  "robot running.",
+                  "A REJECT ends the attempt silently; a timer that expires ends it with "
+                  "STOPPED to R1 (step 7: \"sends the messages to R1 that the commitment "
+                  "wasn't successful\", and at step 5 too, so R1 need not time out)."])
+    wait_request = net.place(A("BehaviorStop"), 1)
+    accept, wait_confirm = A("BehaviorSendStaticPassAccept"), A("BehaviorStop#2")
+    committed, wait_committed = A("BehaviorSendCommitted"), A("BehaviorStop#3")
+    stopped, abandon = A("BehaviorSendStopped"), A("BehaviorAbandonCommitment")
+    net.t([wait_request], [accept], ["StaticPassRequest"], priority=4)
+    net.t([wait_request], ["GOAL_NOT_REACHED"], ["!StaticPassRequest", "GameIsStarted"],
+          priority=3)
+    net.t([wait_request], ["GOAL_NOT_REACHED"], ["!StaticPassRequest", "GameIsStopped"],
+          priority=2)
+    net.t([wait_request], ["GOAL_NOT_REACHED"], ["!StaticPassRequest", "OnlyRobotRunning"],
+          priority=1)
+    net.event("StaticPassAcceptSent", [accept], [wait_confirm])
+    net.t([wait_confirm], [abandon], ["RejectReceived"], priority=3)
+    net.t([wait_confirm], [committed], ["ConfirmReceived"], priority=2)
+    net.t([wait_confirm], [stopped], ["ConfirmTimeExpired"], priority=1)
+    net.event("CommittedSent", [committed], [wait_committed])
+    net.t([wait_committed], [abandon], ["PartnerStoppedCommitment"], priority=3)
+    net.t([wait_committed], ["GOAL_REACHED"], ["CommittedReceived"], priority=2)
+    net.t([wait_committed], [stopped], ["CommittedTimeExpired"], priority=1)
+    net.event("StoppedSent", [stopped], ["GOAL_NOT_REACHED"])
+    net.event("CommitmentAbandoned", [abandon], ["GOAL_NOT_REACHED"])
+    return net
+
+
+def dynamic_establishment(name, request, thesis, role, requested, accepted):
+    net = _macro(name, thesis,
+                 "The %s's dynamic-pass commitment (3.4.2): it asks for a %s pass when its "
+                 "conditions hold, or accepts a pending %s-pass request. No timer while R1 "
+                 "waits for ACCEPTs (it waits while its conditions hold), no CONFIRM: R1 "
+                 "sends COMMITTED to the chosen partner and REJECT to the others in one step; "
+                 "R2 answers COMMITTED; the last action announces the pass (DoingShortPass / "
+                 "DoingLongPass). Runs beside the individual behaviour." %
+                 (role, requested, accepted),
+                 ["The wait states are memory places, not behaviours: the individual "
+                  "behaviour keeps running beside the macro (Figures 15-16), and only the "
+                  "single-action Send behaviours run next to it, for a tick or two.",
+                  "R1 withdraws (STOPPED, broadcast) when its conditions go before an ACCEPT "
+                  "came; an unanswered request also expires at the receivers after "
+                  "`request_lifetime` (wisdom).",
+                  "Waiting for COMMITTED (R1, step 6) or for COMMITTED/REJECT (R2, step 5): "
+                  "the partner's STOPPED or a REJECT first, then `StopDynamicPass` (game "
+                  "stopped, set piece, partner gone), then the partner's COMMITTED, then the "
+                  "1 s timer.",
+                  "The Attacker's and the Supporter's macros are the same net but for the "
+                  "request action (3.4.2: \"the macros are the same\")."])
+    start = net.place("Start", 1)
+    send_req, wait_accept = A("Behavior" + request), "WaitAccept"
+    commit1, wait_commit1 = A("BehaviorSendCommitted"), "WaitCommitted"
+    accept, wait_commit2 = A("BehaviorSendDynamicPassAccept"), "WaitCommittedR2"
+    commit2, doing = A("BehaviorSendCommitted#2"), A("BehaviorSendDoingPass")
+    stopped, abandon = A("BehaviorSendStopped"), A("BehaviorAbandonCommitment")
+    net.t([start], [send_req], ["DynamicPassConditionsOK"], priority=2)
+    net.t([start], [accept], ["DynamicPassRequest", "DynamicPassAcceptConditionsOK"], priority=1)
+    net.t([start], ["GOAL_NOT_REACHED"], ["!DynamicPassConditionsOK",
+                                          "!DynamicPassAcceptConditionsOK"])
+    net.event(request.replace("Send", "") + "Sent", [send_req], [wait_accept])
+    net.t([wait_accept], [commit1], ["AcceptReceived"])
+    net.t([wait_accept], [stopped], ["!AcceptReceived", "!DynamicPassConditionsOK"])
+    net.event("CommittedSent", [commit1], [wait_commit1])
+    net.t([wait_commit1], [abandon], ["PartnerStoppedCommitment"], priority=4)
+    net.t([wait_commit1], [stopped], ["!PartnerStoppedCommitment", "StopDynamicPass"], priority=3)
+    net.t([wait_commit1], [doing], ["CommittedReceived", "!StopDynamicPass"], priority=2)
+    net.t([wait_commit1], [stopped], ["CommittedTimeExpired"], priority=1)
+    net.event("DynamicPassAcceptSent", [accept], [wait_commit2])
+    net.t([wait_commit2], [abandon], ["RejectReceived"], priority=4)
+    net.t([wait_commit2], [stopped], ["!RejectReceived", "StopDynamicPass"], priority=3)
+    net.t([wait_commit2], [commit2], ["CommittedReceived", "!StopDynamicPass"], priority=2)
+    net.t([wait_commit2], [stopped], ["ConfirmTimeExpired"], priority=1)
+    net.event("CommittedSent", [commit2], [doing])
+    net.event("DoingPassSent", [doing], ["GOAL_REACHED"])
+    net.event("StoppedSent", [stopped], ["GOAL_NOT_REACHED"])
+    net.event("CommitmentAbandoned", [abandon], ["GOAL_NOT_REACHED"])
+    return net
+
+
+def commitment_breaking():
+    net = _macro("CommitmentBreakingBC", "2.5.2-2.5.3, Figures 5-6",
+                 "The commitment managers of one robot (Figure 6): from `Committed`, "
+                 "EndCommitment<Me> sends STOPPED to the partner (its "
+                 "<Me>StoppedCommitment); <Partner>StoppedCommitment or NotCommitted<Partner> "
+                 "end it without waiting. Reached when this robot ended the commitment and "
+                 "told the partner; not reached when the partner had left first.",
+                 ["`PartnerStoppedCommitment` (priority 4): the partner's STOPPED came, it "
+                  "knows: AbandonCommitment (silent).",
+                  "`EndCommitmentMe` (3): SendStopped, reached.",
+                  "`NotCommittedPartner` without a STOPPED (1; the partner is silent, not "
+                  "running or lowered its Committed flag): SendStopped anyway (a lost STOPPED "
+                  "or a partner coming back must not keep it waiting), not reached.",
+                  "None of these (2; a parent broke off an establishment before both were "
+                  "committed): SendStopped withdraws it, reached.",
+                  "The macro never waits: the guards cover every valuation, so the robot is "
+                  "out of the attempt (and its role no longer fixed) one tick after the "
+                  "parent asked."])
+    committed = net.place("Committed", 1)
+    stopped, stopped_alone = A("BehaviorSendStopped"), A("BehaviorSendStopped#2")
+    abandon = A("BehaviorAbandonCommitment")
+    net.t([committed], [abandon], ["PartnerStoppedCommitment"], priority=4)
+    net.t([committed], [stopped], ["!PartnerStoppedCommitment", "EndCommitmentMe"], priority=3)
+    net.t([committed], [stopped], ["!PartnerStoppedCommitment", "!EndCommitmentMe",
+                                   "!NotCommittedPartner"], priority=2)
+    net.t([committed], [stopped_alone], ["!PartnerStoppedCommitment", "!EndCommitmentMe",
+                                         "NotCommittedPartner"], priority=1)
+    net.event("StoppedSent", [stopped], ["GOAL_REACHED"])
+    net.event("StoppedSent", [stopped_alone], ["GOAL_NOT_REACHED"])
+    net.event("CommitmentAbandoned", [abandon], ["GOAL_NOT_REACHED"])
+    return net
+
+
+def all_nets():
+    return [tactic_base(), tactic_keeper(), role_attacker(), role_defender(), role_supporter(),
+            role_stop(), role_keeper(), find_foul_position(), take_foul(), receive_foul(),
+            static_request(), static_accept(),
+            dynamic_establishment("CommitmentEstablishmentDynamicPassAttacker",
+                                  "SendShortPassRequest", "3.4.2, table 16, A.5", "attacker",
+                                  "short", "long"),
+            dynamic_establishment("CommitmentEstablishmentDynamicPassSupporter",
+                                  "SendLongPassRequest", "3.4.2, table 17, A.6", "supporter",
+                                  "long", "short"),
+            commitment_breaking()]
