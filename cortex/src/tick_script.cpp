@@ -28,8 +28,14 @@ TickScript ParseTickScript(std::string_view text, const std::string& file) {
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
+    // A comment starts with '#' at the start of a token, so `?action.Stop#2`
+    // can name a place with an instance suffix.
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(line[i - 1])))) {
+        line.resize(i);
+        break;
+      }
+    }
     std::istringstream tokens(line);
     std::string token;
     ScriptTick tick;

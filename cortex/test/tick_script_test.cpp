@@ -34,6 +34,14 @@ IsRunning=1 GameStarted=true   # the referee starts the game
   EXPECT_THAT(dut.ticks[2].expect_unmarked, ElementsAre("action.Stop"));
 }
 
+TEST(TickScriptTest, ChecksPlacesWithAnInstanceSuffix) {
+  // '#' starts a comment only at the start of a token.
+  const TickScript dut = ParseTickScript("- ?action.Stop#2 ?!macro.TakeFoul#3 # not #4\n", "s.txt");
+  ASSERT_EQ(dut.ticks.size(), 1u);
+  EXPECT_THAT(dut.ticks[0].expect_marked, ElementsAre("action.Stop#2"));
+  EXPECT_THAT(dut.ticks[0].expect_unmarked, ElementsAre("macro.TakeFoul#3"));
+}
+
 TEST(TickScriptTest, ReportsEveryBadToken) {
   try {
     ParseTickScript("SeeBall=maybe\nok=1 *0\n!\nwhat\n", "s.txt");

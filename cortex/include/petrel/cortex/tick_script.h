@@ -4,7 +4,8 @@
 /// events, and check what is marked: how `pnet run` tests a net in isolation,
 /// as the thesis tested its nets without the higher levels.
 ///
-/// One line is one tick; `#` starts a comment; blank lines are skipped.
+/// One line is one tick; `#` at the start of a token starts a comment (so
+/// `?action.Stop#2` names a place with an instance suffix); blank lines are skipped.
 /// Tokens, separated by spaces:
 ///
 ///     SeeBall=1  HasBall=false   predicate values from this tick on
