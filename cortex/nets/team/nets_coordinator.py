@@ -278,8 +278,9 @@ def take_foul():
                   "BehaviorSendFoulFinished), `#2` after failure (StopFoulCommitment or the "
                   "partner's StoppedCommitment event: then BehaviorFoulTakerAlone, \"the "
                   "individual behavior is performed instead\"). Both of its outcomes lead on.",
-                  "BehaviorSendFoulFinished runs SendFoulTaken again and ends the macro once "
-                  "`OurFoulTaken` holds; the flag is idempotent within the episode.",
+                  "BehaviorSendFoulFinished runs SendFoulTaken again (the flag is idempotent "
+                  "within the episode) and its event `FoulTakenSent` ends the macro; if "
+                  "`OurFoulTaken` is gone first (a STOP), the macro ends not reached.",
                   "Outcome: reached when the foul (or penalty) was taken, not reached when it "
                   "ended otherwise (time, STOP)."])
     stop = net.place(A("BehaviorStop"), 1)
@@ -300,8 +301,8 @@ def take_foul():
         net.goal(reached, brk, [finished])
     for reached in (True, False):
         net.goal(reached, brk_fail, [alone])
-    net.t([finished], ["GOAL_REACHED"], ["OurFoulTaken"])
-    net.t([finished], ["GOAL_NOT_REACHED"], ["!OurFoulTaken"])
+    net.event("FoulTakenSent", [finished], ["GOAL_REACHED"], priority=2)
+    net.t([finished], ["GOAL_NOT_REACHED"], ["!OurFoulTaken"], priority=1)
     net.t([alone], ["GOAL_REACHED"], ["OurFoulTaken"], priority=3)
     net.t([alone], ["GOAL_NOT_REACHED"], ["!OurFoulTaken", "FoulTimeExpiring"], priority=2)
     net.t([alone], ["GOAL_NOT_REACHED"], ["!OurFoulTaken", "GameIsStopped"], priority=1)
@@ -336,8 +337,8 @@ def receive_foul():
         net.goal(reached, brk, [finished])
     for reached in (True, False):
         net.goal(reached, brk_fail, [defend])
-    net.t([finished], ["GOAL_REACHED"], ["OurFoulTaken"])
-    net.t([finished], ["GOAL_NOT_REACHED"], ["!OurFoulTaken"])
+    net.event("FoulTakenSent", [finished], ["GOAL_REACHED"], priority=2)
+    net.t([finished], ["GOAL_NOT_REACHED"], ["!OurFoulTaken"], priority=1)
     net.t([defend], ["GOAL_NOT_REACHED"], ["GameIsStarted"], priority=2)
     net.t([defend], ["GOAL_NOT_REACHED"], ["GameIsStopped"], priority=1)
     return net

@@ -80,6 +80,8 @@ def base_attack():
                "goal area); `Kick` goes back to `Dribble2Goal` if the robot still holds the ball "
                "and neither reason holds any more, and to `Move2DribblePosition` once the ball "
                "has left.",
+               "A robot that holds the ball (`HasBall`, e.g. it rolled into the drum) "
+               "dribbles from wherever it is.",
                "`Move2OppPenaltyArea` (table 6) waits at the edge of the penalty area while the "
                "ball lies in the opponent goal area, as RoleAttacker does one level up, so the "
                "behaviour also runs correctly alone."])
@@ -88,10 +90,12 @@ def base_attack():
     net.place(s, 1)
     net.place("Dribble2ScoreNext", 1)
     net.place("Aim2ScoreNext")
-    net.t([s], [m], ["SeeBall"])
-    net.t([m], [s], ["!SeeBall"])
-    net.t([m], [c], ["SeeBall", "IsAtDribblePosition", "!BallInOppGoalArea"])
-    net.t([m], [w], ["SeeBall", "BallInOppGoalArea"])
+    net.t([s], [m], ["SeeBall", "!HasBall"])
+    net.t([s], [d], ["HasBall"])
+    net.t([m], [d], ["HasBall"])
+    net.t([m], [s], ["!HasBall", "!SeeBall"])
+    net.t([m], [c], ["!HasBall", "SeeBall", "IsAtDribblePosition", "!BallInOppGoalArea"])
+    net.t([m], [w], ["!HasBall", "SeeBall", "BallInOppGoalArea"])
     net.t([w], [m], ["!BallInOppGoalArea"])
     net.t([w], [s], ["BallInOppGoalArea", "!SeeBall"])
     net.t([c], [d], ["HasBall"])

@@ -1,0 +1,59 @@
+# tests/nets: the team's Petri nets (cortex/nets/team, docs/nets.md).
+#
+# - team_nets_generated: regenerating the nets and docs/nets.md gives the committed files;
+# - team_nets_test: reachability with open predicates, no tick that can cycle, and the
+#   vocabulary of both manifests against the real registries (wisdom, atlas, the team);
+# - team_nets_check: `pnet check` of both manifests;
+# - team_net_run_<net>: `pnet run` of every net alone with its tick script in scripts/.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(team_nets ${PROJECT_SOURCE_DIR}/cortex/nets/team)
+
+add_test(NAME team_nets_generated
+         COMMAND ${Python3_EXECUTABLE} ${team_nets}/generate.py --check --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(team_nets_generated PROPERTIES LABELS unit)
+
+petrel_add_test(team_nets_test SOURCES team_nets_test.cpp
+                DEPS petrel::robot_core petrel::atlas LABELS unit TIMEOUT 300)
+
+add_test(NAME team_nets_check
+         COMMAND $<TARGET_FILE:pnet> check ${team_nets}/robot.yaml ${team_nets}/keeper.yaml)
+set_tests_properties(team_nets_check PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "warning")
+
+# Every script runs its net alone: scripts/<Net>.script, at the level below.
+set(run_levels
+  TacticBase:team_organizer TacticKeeper:team_organizer
+  RoleAttacker:behavior_coordinator RoleDefender:behavior_coordinator
+  RoleSupporter:behavior_coordinator RoleStop:behavior_coordinator
+  RoleKeeper:behavior_coordinator FindFoulPosition:behavior_coordinator
+  TakeFoul:behavior_coordinator ReceiveFoul:behavior_coordinator
+  CommitmentEstablishmentStaticPass_Request:behavior_coordinator
+  CommitmentEstablishmentStaticPass_Accept:behavior_coordinator
+  CommitmentEstablishmentDynamicPassAttacker:behavior_coordinator
+  CommitmentEstablishmentDynamicPassSupporter:behavior_coordinator
+  CommitmentBreakingBC:behavior_coordinator)
+file(GLOB run_scripts RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/scripts
+     ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.script)
+foreach(script IN LISTS run_scripts)
+  string(REPLACE ".script" "" net ${script})
+  string(REGEX REPLACE "_[0-9]+$" "" net_file ${net})  # Net_2.script: a second script of Net
+  set(level behavior_executor)
+  foreach(entry IN LISTS run_levels)
+    string(REPLACE ":" ";" pair ${entry})
+    list(GET pair 0 name)
+    if(name STREQUAL net_file)
+      list(GET pair 1 level)
+    endif()
+  endforeach()
+  add_test(NAME team_net_run_${net}
+           COMMAND $<TARGET_FILE:pnet> run ${team_nets}/${net_file}.pnml --level ${level}
+                   --script ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script})
+  set_tests_properties(team_net_run_${net} PROPERTIES LABELS unit)
+endforeach()
+foreach(manifest robot keeper)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/manifests/${manifest}.script)
+    add_test(NAME team_net_run_manifest_${manifest}
+             COMMAND $<TARGET_FILE:pnet> run ${team_nets}/${manifest}.yaml
+                     --script ${CMAKE_CURRENT_SOURCE_DIR}/scripts/manifests/${manifest}.script)
+    set_tests_properties(team_net_run_manifest_${manifest} PROPERTIES LABELS unit)
+  endif()
+endforeach()
