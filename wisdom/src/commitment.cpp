@@ -189,9 +189,18 @@ void Commitment::SendAccept(Time now, const std::vector<RelationalBehavior>& beh
   if (!request) throw std::logic_error("Commitment::SendAccept: no pending request to accept");
   const CommitmentMessage& m = request->message;
   Enter(CommitmentRole::kAccepter, m.behavior, m.custom_behavior, m.requester, m.attempt, now);
+  request_received_ = request->received;
   pending_.erase(m.requester);
   Send(CommitmentKind::kAccept, m.requester, now);
   last_step_ = now;
+}
+
+Time Commitment::ConfirmDeadline() const {
+  if (behavior_ == RelationalBehavior::kStaticPass) {
+    return std::max(last_step_ + timers_.confirm_wait,
+                    request_received_ + timers_.static_pass_request_wait + timers_.confirm_wait);
+  }
+  return last_step_ + timers_.confirm_wait;
 }
 
 void Commitment::SendCommitted(Time now, int partner) {

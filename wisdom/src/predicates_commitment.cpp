@@ -59,7 +59,7 @@ bool RequestTimeExpired(const WorldModel& world, PredicateMemory* memory) {
 
 bool ConfirmTimeExpired(const WorldModel& world, PredicateMemory* /*memory*/) {
   const Commitment& c = world.commitment();
-  return c.phase() == CommitmentPhase::kAccepted && SinceLastStep(world) >= c.timers().confirm_wait;
+  return c.phase() == CommitmentPhase::kAccepted && world.now() >= c.ConfirmDeadline();
 }
 
 bool CommittedTimeExpired(const WorldModel& world, PredicateMemory* /*memory*/) {

@@ -144,11 +144,24 @@ TEST_F(CommitmentPredicatesTest, ConfirmAndCommittedTimers) {
   team_.DeliverCommitments();
   c(r2_)->SendAccept(now());
   team_.DeliverCommitments([](const CommitmentMessage&) { return true; });  // lost
-  team_.Advance(0.9);
+  // R1 collects ACCEPTs for 3 s before it answers (step 3); R2 waits that
+  // window and then its own 1 s.
+  team_.Advance(3.9);
   EXPECT_FALSE(r2_.Eval("ConfirmTimeExpired"));
   team_.Advance(0.1);
   EXPECT_TRUE(r2_.Eval("ConfirmTimeExpired"));  // step 5: R2 gives up
   c(r2_)->Abandon(now());
+
+  // A dynamic pass has no collection window: R2 waits 1 s after its ACCEPT.
+  c(r1_)->SendRequest(RelationalBehavior::kShortPass, now());
+  team_.DeliverCommitments();
+  c(r2_)->SendAccept(now());
+  team_.Advance(0.9);
+  EXPECT_FALSE(r2_.Eval("ConfirmTimeExpired"));
+  team_.Advance(0.1);
+  EXPECT_TRUE(r2_.Eval("ConfirmTimeExpired"));
+  c(r2_)->Abandon(now());
+  c(r1_)->Abandon(now());
   EXPECT_FALSE(r2_.Eval("ConfirmTimeExpired"));
 
   // Step 6: R1 waits for COMMITTED after its CONFIRM.

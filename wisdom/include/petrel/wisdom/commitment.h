@@ -33,7 +33,10 @@ struct CommitmentTimers {
   /// searching the ball; RequestTimeExpired ends it early when OnlyRobotRunning
   /// or GameIsStarted.
   Duration static_pass_request_wait = Seconds(3.0);
-  /// Step 5: R2 waits this long for CONFIRM or REJECT (dynamic: COMMITTED or REJECT).
+  /// Step 5: R2 waits this long for CONFIRM or REJECT (dynamic: COMMITTED or
+  /// REJECT). For a static pass R1 answers only when its collection window
+  /// closes, so R2 waits static_pass_request_wait + confirm_wait from the
+  /// REQUEST's arrival (Commitment::ConfirmDeadline).
   Duration confirm_wait = Seconds(1.0);
   /// Steps 6 and 7: waiting for the partner's COMMITTED.
   Duration committed_wait = Seconds(1.0);
@@ -134,6 +137,14 @@ class Commitment {
   Time committed_since() const { return committed_since_; }
   /// Time of this robot's last step (the protocol timers run from it).
   Time last_step_time() const { return last_step_; }
+  /// R2: when the REQUEST it accepted arrived.
+  Time request_received() const { return request_received_; }
+  /// R2 (phase kAccepted): until when it waits for CONFIRM / REJECT (static
+  /// pass) or COMMITTED / REJECT (dynamic pass). A static-pass R1 collects
+  /// ACCEPTs for up to static_pass_request_wait before it answers anyone
+  /// (step 3), so R2's wait covers that window too: an ACCEPT sent early must
+  /// not give up before R1 even decides.
+  Time ConfirmDeadline() const;
   /// Incremented whenever an attempt starts or ends; sync flags raised during
   /// one attempt are scoped to it.
   std::uint64_t epoch() const { return epoch_; }
@@ -182,6 +193,7 @@ class Commitment {
   int partner_ = -1;
   Time attempt_start_{0};
   Time last_step_{0};
+  Time request_received_{0};
   Time committed_since_{0};
   bool committed_since_set_ = false;
   std::uint64_t epoch_ = 0;
