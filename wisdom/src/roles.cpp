@@ -1,5 +1,6 @@
 #include "petrel/wisdom/roles.h"
 
+#include <algorithm>
 #include <set>
 #include <vector>
 
@@ -29,19 +30,34 @@ struct Candidate {
   double goal_distance = 0.0;
 };
 
+// Where a ball at @p position rolling at @p velocity will be after the
+// ranking's lead time, slowing down by the floor's deceleration.
+Vec2 BallAhead(const WorldModel& world, const Vec2& position, const Vec2& velocity) {
+  const PredicateThresholds& t = world.thresholds();
+  const double speed = velocity.norm();
+  const double lead = ToSeconds(t.ball_rank_lead);
+  if (speed <= 1e-6 || lead <= 0.0) return position;
+  const double a = std::max(t.ball_deceleration, 1e-6);
+  const double rolling = std::min(lead, speed / a);
+  const double travel = speed * rolling - 0.5 * a * rolling * rolling;
+  return position + (travel / speed) * velocity;
+}
+
 // A field robot's place for the rankings, from the data every robot has: its
 // published pose and ball estimate (our own state for ourselves).
 Candidate MakeCandidate(const WorldModel& world, int robot, const Pose2D& pose, bool knows_ball,
-                        const Vec2& own_ball, const std::optional<TeamBall>& team_ball) {
+                        const BallEstimate& own_ball, const std::optional<TeamBall>& team_ball) {
   Candidate c;
   c.robot = robot;
   c.goal_distance = Distance(pose.position(), world.field().own_goal());
   if (knows_ball) {
     c.tier = BallTier::kOwn;
-    c.ball_distance = Distance(pose.position(), own_ball);
+    c.ball_distance =
+        Distance(pose.position(), BallAhead(world, own_ball.position, own_ball.velocity));
   } else if (team_ball) {
     c.tier = BallTier::kTeam;
-    c.ball_distance = Distance(pose.position(), team_ball->position);
+    c.ball_distance =
+        Distance(pose.position(), BallAhead(world, team_ball->position, team_ball->velocity));
   }
   return c;
 }
@@ -52,14 +68,14 @@ std::vector<Candidate> Others(const WorldModel& world, const std::optional<TeamB
   for (const TeammateRecord* r : world.ActiveTeammates()) {
     if (world.IsGoalkeeper(r->info.robot)) continue;
     out.push_back(MakeCandidate(world, r->info.robot, r->info.pose, world.TeammateKnowsBall(*r),
-                                r->info.ball.position, team_ball));
+                                r->info.ball, team_ball));
   }
   return out;
 }
 
 Candidate Me(const WorldModel& world, const std::optional<TeamBall>& team_ball) {
   return MakeCandidate(world, world.robot(), world.own().pose, world.OwnKnowsBall(),
-                       world.own().ball.position, team_ball);
+                       world.own().ball, team_ball);
 }
 
 // Forgets the pairwise order of robots that are no longer candidates, so a

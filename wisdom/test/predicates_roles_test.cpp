@@ -52,6 +52,34 @@ TEST_F(RolesTest, ClosestToBallNeedsOwnSightAndExcludesTheGoalkeeper) {
   EXPECT_FALSE(dut_.Eval("ShouldIGo"));
 }
 
+TEST_F(RolesTest, ARollingBallRanksTheRobotItRollsTo) {
+  // The ball is 0.4 m from us and rolls at 2 m/s towards robot 3, 2.4 m away:
+  // in ball_rank_lead (1 s) it will be 1.8 m on, 0.6 m from 3 and 1.4 m from us.
+  const Vec2 ball{0.4, 0.0};
+  dut_.Place({0.0, 0.0, 0.0});
+  dut_.See(ball);
+  dut_.world.mutable_own()->ball.velocity = {2.0, 0.0};
+  WorldInfo w = MateInfo(3, {2.8, 0.0, 3.14}, ++sequence_);
+  w.ball = BallAt(ball);
+  w.ball.velocity = {2.0, 0.0};
+  dut_.world.OnWorldInfo(w);
+  EXPECT_FALSE(dut_.Eval("ClosestToBall"));  // the passer does not chase its pass
+  EXPECT_TRUE(dut_.Eval("SecondClosestToBall"));
+
+  // The thesis' literal rule (lead 0) ranks by where the ball is now.
+  TestTeam literal(std::vector<WorldModelConfig>{[] {
+    WorldModelConfig c = TestConfig(2);
+    c.thresholds.ball_rank_lead = Duration{0};
+    return c;
+  }()});
+  Robot& r = literal.robot(2);
+  r.Place({0.0, 0.0, 0.0});
+  r.See(ball);
+  r.world.mutable_own()->ball.velocity = {2.0, 0.0};
+  r.world.OnWorldInfo(w);
+  EXPECT_TRUE(r.Eval("ClosestToBall"));
+}
+
 TEST_F(RolesTest, NobodyIsClosestWhenNobodyKnowsTheBall) {
   dut_.Place({0.0, 0.0, 0.0});
   Mate(3, {3.0, 0.0, 0.0});

@@ -34,6 +34,13 @@ struct PredicateThresholds {
   /// A robot overtakes another in the ball ranking only when it is this much
   /// closer to the ball; symmetric, so every robot sees the same order.
   double ball_rank_margin = 0.3;
+  /// The ball ranking measures to where a rolling ball will be this much later
+  /// (not to where it is), so the robot a pass rolls to goes for it and the
+  /// passer does not chase its own pass; 0 ranks by the distance now (the
+  /// thesis' literal rule).
+  Duration ball_rank_lead = Seconds(1.0);
+  /// [m/s^2] how fast a rolling ball slows down, for that prediction.
+  double ball_deceleration = 0.37;
   /// The same for the distance to our own goal (AmIDefender).
   double goal_rank_margin = 0.3;
   /// The number of robots closest to our goal that are defender candidates.
