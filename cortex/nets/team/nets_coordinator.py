@@ -383,6 +383,9 @@ def static_accept():
                  ["Step 2 has no timer in the thesis; R2 stops waiting for a request when the "
                   "game starts or stops (R1 stops waiting at START too) or when it is the only "
                   "robot running.",
+                  "While waiting for CONFIRM or REJECT, R1's STOPPED (it withdrew its "
+                  "request: no acceptor reached it in time) ends the attempt silently first "
+                  "(priority 4): the confirm timer runs only while an answer may still come.",
                   "A REJECT ends the attempt silently; a timer that expires ends it with "
                   "STOPPED to R1 (step 7: \"sends the messages to R1 that the commitment "
                   "wasn't successful\", and at step 5 too, so R1 need not time out)."])
@@ -398,6 +401,7 @@ def static_accept():
     net.t([wait_request], ["GOAL_NOT_REACHED"], ["!StaticPassRequest", "OnlyRobotRunning"],
           priority=1)
     net.event("StaticPassAcceptSent", [accept], [wait_confirm])
+    net.t([wait_confirm], [abandon], ["PartnerStoppedCommitment"], priority=4)
     net.t([wait_confirm], [abandon], ["RejectReceived"], priority=3)
     net.t([wait_confirm], [committed], ["ConfirmReceived"], priority=2)
     net.t([wait_confirm], [stopped], ["ConfirmTimeExpired"], priority=1)

@@ -367,6 +367,10 @@ def dynamic_pass_receiver():
               ["The receive position depends on the pass (DoingShortPass / DoingLongPass); the "
                "action and `IsAtDynamicPassReceivePosition` read the pass kind themselves, so "
                "the net needs no branch on it.",
+               "Once the partner announced `PassDone` the receiver goes for the ball from "
+               "wherever it is: a receiver pushed off its position after Ready2Receive (the "
+               "passer moves away from the ball towards it) must not wait for the position "
+               "again while the ball lies free.",
                "`CatchBall` goes back to `Move2Ball` when the ball is out of reach again "
                "(`NOT_CloseToBall` and not held).",
                "`Stop#2` returns to the initial place when `DynamicPassEnded` turns false (a "
@@ -374,7 +378,8 @@ def dynamic_pass_receiver():
     m, send, st = A("Move2DynamicPassReceivePosition"), A("SendReady2Receive"), A("Stop")
     ball, c, ended, done = A("Move2Ball"), A("CatchBall"), A("SendDynamicPassEnded"), A("Stop#2")
     net.place(m, 1)
-    net.t([m], [send], ["IsAtDynamicPassReceivePosition"])
+    net.t([m], [ball], ["PassDone"], priority=2)
+    net.t([m], [send], ["IsAtDynamicPassReceivePosition", "!PassDone"], priority=1)
     net.event("Ready2ReceiveSent", [send], [st])
     net.t([st], [ball], ["PassDone"])
     net.t([st], [m], ["!IsAtDynamicPassReceivePosition", "!PassDone"])
