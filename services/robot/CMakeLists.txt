@@ -13,6 +13,12 @@ petrel_add_library(robot_core
     src/team_actions.cpp
   PUBLIC_DEPS petrel::cortex petrel::wisdom)
 
+# petrel_robot_body (petrel::robot_body): the seam to atlas, what the body's
+# primitive actions read of the decisions (TeamInputsOf).
+petrel_add_library(robot_body
+  SOURCES src/team_inputs.cpp
+  PUBLIC_DEPS petrel::robot_core petrel::atlas)
+
 # petrel-robot: the bus-level robot of today (WorldInfo and the referee on the bus).
 petrel_add_executable(petrel-robot SOURCES main.cpp DEPS petrel_services_common)
 

@@ -11,7 +11,10 @@
 #include "petrel/robot/external_action.h"
 #include "petrel/robot/robot_predicates.h"
 #include "petrel/robot/team_actions.h"
+#include "petrel/wisdom/positions.h"
 #include "petrel/wisdom/predicate_memory.h"
+#include "petrel/wisdom/predicates_pass.h"
+#include "petrel/wisdom/roles.h"
 
 namespace petrel::robot {
 namespace {
@@ -67,7 +70,23 @@ class RobotCore::Impl {
     world_.mutable_own()->behavior = out.behavior;
     out.world_info = world_.NextWorldInfo();
     out.messages = world_.TakeOutgoingCommitmentMessages();
+    out.directives = Directives();
     return out;
+  }
+
+  BodyDirectives Directives() {
+    BodyDirectives d;
+    d.dribble = wisdom::DribblePosition(world_);
+    d.take_foul = wisdom::TakeFoulPosition(world_);
+    d.receive_foul = wisdom::ReceiveFoulPosition(world_);
+    const int rank = wisdom::FixedRoles(world_, &memory_).goal_rank;
+    d.defender = wisdom::DefenderPosition(world_, rank < 0 ? 0 : rank);
+    d.dynamic_pass_receive = wisdom::DynamicPassReceivePosition(world_);
+    const wisdom::Commitment& c = world_.commitment();
+    d.partner = c.active() ? c.partner() : -1;
+    d.short_pass = wisdom::predicates::DoingShortPass(world_, &memory_);
+    d.long_pass = wisdom::predicates::DoingLongPass(world_, &memory_);
+    return d;
   }
 
   void FindRoleAndBehavior(std::string* role, std::string* behavior) const {

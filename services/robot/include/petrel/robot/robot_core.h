@@ -27,6 +27,7 @@
 /// ball, has_ball, kicker, obstacles, motors) into mutable_own() before Tick().
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@
 #include "petrel/cortex/net_executor.h"
 #include "petrel/wisdom/clock.h"
 #include "petrel/wisdom/commitment_message.h"
+#include "petrel/wisdom/geometry.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 #include "petrel/wisdom/world_model.h"
@@ -57,6 +59,21 @@ struct MarkedAction {
   std::string name;      ///< e.g. "Move2DribblePosition"
 };
 
+/// What the body's actions need from the decisions, so that an action and the
+/// predicate that ends it agree: the postures of wisdom/positions.h the IsAt...
+/// predicates test (unset when unknown, e.g. no ball), the partner and the
+/// dynamic pass under way.
+struct BodyDirectives {
+  std::optional<wisdom::Pose2D> dribble;               ///< DribblePosition
+  std::optional<wisdom::Pose2D> take_foul;             ///< TakeFoulPosition
+  std::optional<wisdom::Pose2D> receive_foul;          ///< ReceiveFoulPosition
+  std::optional<wisdom::Pose2D> defender;              ///< DefenderPosition of the fixed goal rank
+  std::optional<wisdom::Pose2D> dynamic_pass_receive;  ///< DynamicPassReceivePosition
+  int partner = -1;         ///< the robot of the commitment attempt; -1 for none
+  bool short_pass = false;  ///< DoingShortPass
+  bool long_pass = false;   ///< DoingLongPass
+};
+
 /// What one tick decided.
 struct RobotTick {
   std::vector<MarkedAction> actions;  ///< every running primitive action, in tree order
@@ -65,6 +82,7 @@ struct RobotTick {
   std::string behavior;               ///< the role's main behaviour net, e.g. "BehaviorBaseAttack"
   wisdom::WorldInfo world_info;       ///< to publish (NextWorldInfo())
   std::vector<wisdom::CommitmentMessage> messages;  ///< to send, oldest first
+  BodyDirectives directives;                        ///< for the external actions
 };
 
 class RobotCore {
