@@ -1,0 +1,138 @@
+#pragma once
+/// @file
+/// ScenarioMatch: whole robots in one process, deterministically. Each robot is
+/// a RobotCore (wisdom, the team's nets, the team actions) whose external
+/// actions run on a ScenarioWorld body; the robots talk through a TeamChannel;
+/// a referee sends commands. One Step() is one control tick of every robot at
+/// the same instant of a ManualClock, in robot-number order:
+///
+///     deliver what the channel has for the robot -> sense -> RobotCore::Tick
+///     -> publish WorldInfo and commitment messages -> run the external action
+///
+/// then the world moves by dt. Every tick of every robot is recorded (role,
+/// behaviour, actions, commitment) for the tests to query.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "petrel/robot/robot_core.h"
+#include "petrel/wisdom/clock.h"
+#include "petrel/wisdom/commitment.h"
+#include "petrel/wisdom/referee_command.h"
+#include "scenario_world.h"
+#include "team_channel.h"
+
+namespace petrel::scenarios {
+
+/// The field player's and the keeper's manifests in the source tree.
+std::string FieldPlayerManifest();
+std::string KeeperManifest();
+
+struct RobotSpec {
+  int robot = 0;
+  wisdom::Pose2D pose;   ///< where it stands at the start
+  wisdom::Pose2D start;  ///< its start position (the WorldInfo configuration)
+  bool keeper = false;   ///< runs keeper.yaml and is the team's goalkeeper
+};
+
+struct MatchConfig {
+  std::string team = "cyan";
+  std::vector<RobotSpec> robots;
+  ChannelParams channel;
+  WorldParams world;
+  wisdom::CommitmentTimers timers;
+  double dt = 0.025;  ///< [s] control tick (40 Hz)
+};
+
+/// One robot's tick, as recorded.
+struct Sample {
+  wisdom::Time t{0};
+  std::string role;
+  std::string behavior;
+  std::vector<std::string> actions;  ///< every running primitive action
+  std::string body_action;           ///< the external action the body ran
+  wisdom::CommitmentRole commitment_role = wisdom::CommitmentRole::kNone;
+  wisdom::CommitmentPhase phase = wisdom::CommitmentPhase::kIdle;
+  int partner = -1;
+  int requester = 0;
+  std::uint32_t attempt = 0;
+  bool has_ball = false;
+};
+
+/// A commitment message as it was published.
+struct SentMessage {
+  wisdom::Time t{0};
+  wisdom::CommitmentMessage message;
+};
+
+class ScenarioMatch {
+ public:
+  explicit ScenarioMatch(MatchConfig config);
+  ~ScenarioMatch();
+
+  ScenarioWorld& world() { return world_; }
+  TeamChannel& channel() { return channel_; }
+  robot::RobotCore& core(int robot);
+  wisdom::Time now() const { return clock_.Now(); }
+  double seconds() const { return wisdom::ToSeconds(clock_.Now()); }
+
+  /// The referee box: @p kind for our team (ours = true), theirs, or both
+  /// (target ""), delivered reliably to every robot now.
+  enum class For { kUs, kThem, kBoth };
+  void Referee(wisdom::RefereeCommandKind kind, For target = For::kBoth);
+
+  /// One tick of every robot, then the world.
+  void Step();
+  /// Steps for @p seconds, or until @p done returns true (checked after each
+  /// tick). Returns whether @p done became true.
+  bool RunFor(double seconds, const std::function<bool()>& done = {});
+
+  //---- the record ------------------------------------------------------------------------
+  const std::vector<Sample>& samples(int robot) const { return samples_.at(robot); }
+  const std::vector<SentMessage>& sent() const { return sent_; }
+  /// Where the ball was after each Step.
+  const std::vector<std::pair<wisdom::Time, wisdom::Vec2>>& ball_track() const { return ball_; }
+  /// The closest the ball came to robot @p robot's body centre in [from, to].
+  double ClosestBallApproach(int robot, wisdom::Time from, wisdom::Time to) const;
+  /// The robot ran primitive action @p action (in any net) at some tick.
+  bool Ran(int robot, const std::string& action) const;
+  /// The behaviour @p behavior was the robot's main behaviour at some tick.
+  bool RanBehavior(int robot, const std::string& behavior) const;
+  /// The first tick at which @p pred held for the robot's sample; -1 if none.
+  double FirstTime(int robot, const std::function<bool(const Sample&)>& pred) const;
+  /// How many commitment messages of @p kind @p sender published.
+  int CountSent(int sender, wisdom::CommitmentKind kind) const;
+  /// The longest stretch during which one robot was committed while its
+  /// partner was not committed with it in the same attempt.
+  wisdom::Duration LongestOneSidedCommitment() const;
+  /// The failures of the team actions (RobotCore::action_failures) of every robot.
+  std::vector<std::string> ActionFailures() const;
+  /// Ticks at which a robot had more than one external action marked; the
+  /// body ran the first (should stay empty: behaviours mark one motion).
+  const std::vector<std::string>& conflicts() const { return conflicts_; }
+  /// A readable trace of the robot's role, behaviour and actions as they changed.
+  std::string Trace(int robot) const;
+
+ private:
+  struct Robot;
+  void TickRobot(Robot* r);
+
+  MatchConfig config_;
+  wisdom::ManualClock clock_;
+  ScenarioWorld world_;
+  TeamChannel channel_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  std::map<int, std::vector<Sample>> samples_;
+  std::vector<SentMessage> sent_;
+  std::vector<std::pair<wisdom::Time, wisdom::Vec2>> ball_;
+  std::map<int, std::vector<wisdom::Vec2>> positions_;  // per robot, per Step
+  std::vector<std::string> conflicts_;
+  std::uint64_t referee_sequence_ = 0;
+};
+
+}  // namespace petrel::scenarios

@@ -1,0 +1,445 @@
+// Whole-hierarchy scenarios: robots' cortexes (RobotCore: wisdom, the team's
+// nets, the team actions) exchanging commitment messages and WorldInfo through
+// an in-memory channel with seeded loss, on kinematic bodies run by atlas's
+// actions, under a scripted referee (tests/scenarios/scenario_match.h).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+
+#include "scenario_match.h"
+
+namespace petrel::scenarios {
+namespace {
+
+using wisdom::CommitmentKind;
+using wisdom::CommitmentPhase;
+using wisdom::CommitmentRole;
+using wisdom::Pose2D;
+using wisdom::RefereeCommandKind;
+using wisdom::RelationalBehavior;
+using wisdom::Seconds;
+using For = ScenarioMatch::For;
+
+constexpr int kKeeper = 1;
+constexpr int kTaker = 2;     // nearest the ball: the attacker, R1
+constexpr int kReceiver = 3;  // second nearest: the supporter, R2
+constexpr int kDefenders[] = {4, 5};
+
+// A five-robot team (keeper 1) and where its robots stand.
+MatchConfig Team() {
+  MatchConfig c;
+  c.robots = {{kKeeper, {-8.6, 0.0, 0.0}, {-8.6, 0.0, 0.0}, true},
+              {kTaker, {1.0, -2.5, 0.0}, {-1.0, -2.0, 0.0}},
+              {kReceiver, {-0.5, 1.5, 0.0}, {-1.0, 2.0, 0.0}},
+              {4, {-5.0, 1.0, 0.0}, {-5.5, 1.5, 0.0}},
+              {5, {-5.0, -1.0, 0.0}, {-5.5, -1.5, 0.0}}};
+  return c;
+}
+
+// The longest a robot may stay committed while its partner is not: the
+// partner's COMMITTED wait (its timer ends the attempt with STOPPED) plus the
+// teammate timeout (its silence ends it without one), and a few ticks.
+wisdom::Duration OneSidedBound(const MatchConfig& c) {
+  return c.timers.committed_wait + wisdom::Seconds(1.0) + wisdom::Seconds(0.1);
+}
+
+// Our free kick at (2, -3): STOP, FREEKICK, positioning, START.
+void PlayOurFreeKick(ScenarioMatch* m, double after_start = 8.0) {
+  m->world().PlaceBall({2.0, -3.0});
+  m->Referee(RefereeCommandKind::kStop);
+  m->RunFor(1.0);
+  m->Referee(RefereeCommandKind::kFreeKick, For::kUs);
+  m->RunFor(5.0);
+  m->Referee(RefereeCommandKind::kStart);
+  m->RunFor(after_start);
+}
+
+// A dropped ball at (0.5, 0) with the taker nearest.
+MatchConfig DroppedBallTeam() {
+  MatchConfig c = Team();
+  c.robots[1].pose = {0.0, -1.5, 1.57};
+  c.robots[2].pose = {-1.5, 2.0, 0.0};
+  return c;
+}
+void PlayDroppedBall(ScenarioMatch* m, double after_start = 10.0) {
+  m->world().PlaceBall({0.5, 0.0});
+  m->Referee(RefereeCommandKind::kStop);
+  m->RunFor(1.0);
+  m->Referee(RefereeCommandKind::kDropBall);
+  m->RunFor(3.0);
+  m->Referee(RefereeCommandKind::kStart);
+  m->RunFor(after_start);
+}
+
+int Sent(const ScenarioMatch& m, int from, CommitmentKind kind, int to = -2) {
+  int n = 0;
+  for (const SentMessage& s : m.sent()) {
+    n += s.message.sender == from && s.message.kind == kind &&
+         (to == -2 || s.message.addressee == to);
+  }
+  return n;
+}
+
+double FirstAction(const ScenarioMatch& m, int robot, const std::string& action) {
+  return m.FirstTime(robot, [&](const Sample& s) {
+    return std::find(s.actions.begin(), s.actions.end(), action) != s.actions.end();
+  });
+}
+
+bool Committed(const Sample& s) {
+  return s.phase == CommitmentPhase::kCommitted;
+}
+
+// Thesis 3.2.1: a robot's role does not change while it is in a commitment
+// attempt. Returns the roles seen per attempt.
+std::map<std::tuple<int, std::uint32_t>, std::set<std::string>> RolesPerAttempt(
+    const ScenarioMatch& m, int robot) {
+  std::map<std::tuple<int, std::uint32_t>, std::set<std::string>> roles;
+  for (const Sample& s : m.samples(robot)) {
+    if (s.commitment_role != CommitmentRole::kNone) roles[{s.requester, s.attempt}].insert(s.role);
+  }
+  return roles;
+}
+
+void ExpectRolesFixedDuringAttempts(const ScenarioMatch& m, int robot) {
+  for (const auto& [attempt, roles] : RolesPerAttempt(m, robot)) {
+    EXPECT_EQ(roles.size(), 1u) << "robot " << robot << " changed role during attempt "
+                                << std::get<1>(attempt) << " of robot " << std::get<0>(attempt)
+                                << "\n"
+                                << m.Trace(robot);
+  }
+}
+
+// Every run: the team actions could do their work, no behaviour marked two
+// motions, and the keeper stayed out of the passes.
+void ExpectCleanRun(const ScenarioMatch& m) {
+  EXPECT_TRUE(m.ActionFailures().empty()) << m.ActionFailures().front();
+  EXPECT_TRUE(m.conflicts().empty()) << m.conflicts().front();
+  for (const Sample& s : m.samples(kKeeper)) {
+    ASSERT_EQ(s.commitment_role, CommitmentRole::kNone) << "the keeper took part in a pass";
+  }
+}
+
+//---------------------------------------------------------------------------------------------
+// The static pass (thesis 2.5.1, 3.4.1)
+//---------------------------------------------------------------------------------------------
+
+TEST(StaticPass, TheCommitmentSucceedsAndTheTakerPassesToTheReceiver) {
+  ScenarioMatch m(Team());
+  PlayOurFreeKick(&m);
+
+  // Steps 1-7: REQUEST (broadcast), ACCEPT, CONFIRM, COMMITTED both ways.
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kRequest, wisdom::kBroadcast), 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kAccept, kTaker), 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kCommitted, kTaker), 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kCommitted, kReceiver), 1);
+  for (int d : kDefenders) {
+    EXPECT_EQ(Sent(m, d, CommitmentKind::kAccept), 0) << "defender " << d << " answered";
+  }
+  const double taker_committed = m.FirstTime(kTaker, Committed);
+  const double receiver_committed = m.FirstTime(kReceiver, Committed);
+  ASSERT_GT(taker_committed, 0) << m.Trace(kTaker);
+  ASSERT_GT(receiver_committed, 0) << m.Trace(kReceiver);
+
+  // The relational behaviours with their synchronism points: the receiver
+  // announces Ready2Receive at its position, the taker passes after START.
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorFoulTaker"));
+  EXPECT_FALSE(m.RanBehavior(kTaker, "BehaviorFoulTakerAlone"));
+  EXPECT_TRUE(m.RanBehavior(kReceiver, "BehaviorFoulReceiver"));
+  const double ready = FirstAction(m, kReceiver, "SendReady2Receive");
+  const double kick = FirstAction(m, kTaker, "Kick2Foul");
+  ASSERT_GT(ready, 0);
+  ASSERT_GT(kick, 0) << m.Trace(kTaker);
+  EXPECT_LT(ready, kick);
+  EXPECT_GE(kick, 6.0) << "kicked before START";
+  EXPECT_GT(FirstAction(m, kTaker, "SendFoulTaken"), kick);
+  // The ball reached the receiver.
+  EXPECT_LT(m.ClosestBallApproach(kReceiver, Seconds(kick), Seconds(kick + 4.0)), 0.5);
+
+  // Both ended the commitment (EndCommitment: STOPPED) and went back to play.
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kStopped, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kStopped, kTaker), 1);
+  EXPECT_EQ(m.samples(kTaker).back().commitment_role, CommitmentRole::kNone);
+  EXPECT_EQ(m.samples(kReceiver).back().commitment_role, CommitmentRole::kNone);
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorBaseAttack") ||
+              m.RanBehavior(kTaker, "BehaviorBaseSupport"));
+
+  ExpectRolesFixedDuringAttempts(m, kTaker);
+  ExpectRolesFixedDuringAttempts(m, kReceiver);
+  EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
+  ExpectCleanRun(m);
+}
+
+TEST(StaticPass, FailsCleanlyWhenThePartnerNeverAnswersAndTheTakerGoesAlone) {
+  ScenarioMatch m(Team());
+  // Nothing a teammate says about commitments reaches the taker.
+  m.channel().set_filter(
+      [](const Envelope& e) { return !e.is_world_info && e.receiver == kTaker; });
+  PlayOurFreeKick(&m);
+
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kRequest), 1);
+  EXPECT_GE(Sent(m, kReceiver, CommitmentKind::kAccept), 1);  // it answered; the answer was lost
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm), 0);
+  // The taker gives up at START (RequestTimeExpired) and withdraws its request.
+  const double gave_up = FirstAction(m, kTaker, "SendStopped");
+  ASSERT_GT(gave_up, 0) << m.Trace(kTaker);
+  EXPECT_LE(gave_up, 6.0 + 0.1);
+  EXPECT_EQ(m.FirstTime(kTaker, Committed), -1.0);
+  EXPECT_EQ(m.FirstTime(kReceiver, Committed), -1.0);
+  // The individual behaviour instead (thesis 3.4.1): BehaviorFoulTakerAlone.
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorFoulTakerAlone")) << m.Trace(kTaker);
+  EXPECT_FALSE(m.RanBehavior(kTaker, "BehaviorFoulTaker"));
+  const double kick = FirstAction(m, kTaker, "Kick");
+  ASSERT_GT(kick, gave_up);
+  EXPECT_GT(FirstAction(m, kTaker, "SendFoulTaken"), kick);
+  EXPECT_GT(m.world().body(kTaker).kicks, 0);
+  // The receiver's wait ended too (the withdrawal reached it), so its role is free again.
+  EXPECT_EQ(m.samples(kReceiver).back().commitment_role, CommitmentRole::kNone)
+      << m.Trace(kReceiver);
+  EXPECT_FALSE(m.RanBehavior(kReceiver, "BehaviorFoulReceiver"));
+  ExpectRolesFixedDuringAttempts(m, kTaker);
+  ExpectRolesFixedDuringAttempts(m, kReceiver);
+  ExpectCleanRun(m);
+}
+
+TEST(StaticPass, ALostConfirmEndsTheAttemptOnBothSides) {
+  MatchConfig c = Team();
+  ScenarioMatch m(c);
+  m.channel().set_filter([](const Envelope& e) {
+    return !e.is_world_info && e.commitment.kind == CommitmentKind::kConfirm;
+  });
+  PlayOurFreeKick(&m);
+
+  ASSERT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm, kReceiver), 1);
+  // R1 waits committed_wait for the COMMITTED that cannot come (step 6), then
+  // tells R2, whose wait for the CONFIRM ends with it (or with its own timer).
+  const double confirmed = FirstAction(m, kTaker, "SendConfirm");
+  const double taker_stopped = FirstAction(m, kTaker, "SendStopped");
+  ASSERT_GT(taker_stopped, confirmed) << m.Trace(kTaker);
+  EXPECT_NEAR(taker_stopped - confirmed, wisdom::ToSeconds(c.timers.committed_wait), 0.1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kStopped, kReceiver), 1);
+  const double receiver_left = m.FirstTime(kReceiver, [&](const Sample& s) {
+    return wisdom::ToSeconds(s.t) > confirmed && s.commitment_role == CommitmentRole::kNone;
+  });
+  ASSERT_GT(receiver_left, 0) << m.Trace(kReceiver);
+  EXPECT_LE(receiver_left - taker_stopped, 0.1);
+  EXPECT_EQ(m.FirstTime(kTaker, Committed), -1.0);
+  EXPECT_EQ(m.FirstTime(kReceiver, Committed), -1.0);
+  // The set piece is taken alone.
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorFoulTakerAlone")) << m.Trace(kTaker);
+  EXPECT_GT(m.world().body(kTaker).kicks, 0);
+  EXPECT_EQ(m.samples(kTaker).back().commitment_role, CommitmentRole::kNone);
+  EXPECT_EQ(m.samples(kReceiver).back().commitment_role, CommitmentRole::kNone);
+  ExpectCleanRun(m);
+}
+
+TEST(StaticPass, APartnerSwitchedOffAfterCommittingIsLeftWithinTheBound) {
+  for (const bool stopped_lost : {false, true}) {
+    SCOPED_TRACE(stopped_lost ? "its STOPPED lost" : "its STOPPED delivered");
+    MatchConfig c = Team();
+    ScenarioMatch m(c);
+    bool off = false;
+    m.channel().set_filter([&](const Envelope& e) {
+      return stopped_lost && off && !e.is_world_info && e.sender == kReceiver;
+    });
+    m.world().PlaceBall({2.0, -3.0});
+    m.Referee(RefereeCommandKind::kStop);
+    m.RunFor(1.0);
+    m.Referee(RefereeCommandKind::kFreeKick, For::kUs);
+    ASSERT_TRUE(m.RunFor(5.0, [&] { return Committed(m.samples(kReceiver).back()); }));
+    m.RunFor(0.5);
+    // A human switches the receiver off: RoleStop leaves the commitment.
+    m.world().body(kReceiver).running = false;
+    off = true;
+    const double switched = m.seconds();
+    m.RunFor(0.5);
+    m.Referee(RefereeCommandKind::kStart);
+    m.RunFor(8.0);
+
+    EXPECT_TRUE(m.RanBehavior(kReceiver, "BehaviorSendStopped")) << m.Trace(kReceiver);
+    const double taker_left = m.FirstTime(kTaker, [&](const Sample& s) {
+      return wisdom::ToSeconds(s.t) > switched && s.commitment_role == CommitmentRole::kNone;
+    });
+    ASSERT_GT(taker_left, 0) << m.Trace(kTaker);
+    EXPECT_LE(taker_left - switched, wisdom::ToSeconds(OneSidedBound(c))) << m.Trace(kTaker);
+    EXPECT_LE(m.LongestOneSidedCommitment(), OneSidedBound(c));
+    // The set piece is still taken: alone.
+    EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorFoulTakerAlone")) << m.Trace(kTaker);
+    EXPECT_GT(m.world().body(kTaker).kicks, 0);
+    ExpectCleanRun(m);
+  }
+}
+
+//---------------------------------------------------------------------------------------------
+// The dynamic pass (thesis 3.4.2)
+//---------------------------------------------------------------------------------------------
+
+TEST(DynamicPass, ADroppedBallLeadsToAShortPass) {
+  ScenarioMatch m(DroppedBallTeam());
+  PlayDroppedBall(&m);
+
+  // The attacker catches the ball after START and asks for a short pass
+  // (DynamicPassConditionsOK: last was a dropped ball and it has the ball).
+  int requests = 0;
+  for (const SentMessage& s : m.sent()) {
+    if (s.message.kind != CommitmentKind::kRequest) continue;
+    ++requests;
+    EXPECT_EQ(s.message.sender, kTaker);
+    EXPECT_EQ(s.message.behavior, RelationalBehavior::kShortPass);
+    EXPECT_GE(wisdom::ToSeconds(s.t), 4.0) << "asked before START";
+  }
+  EXPECT_EQ(requests, 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kAccept, kTaker), 1);
+  // No CONFIRM in a dynamic pass: R1 commits the chosen partner at once.
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm), 0);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kCommitted, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kCommitted, kTaker), 1);
+  ASSERT_GT(m.FirstTime(kTaker, Committed), 0) << m.Trace(kTaker);
+
+  // Announced (DoingShortPass), then the relational behaviours: the taker
+  // turns to the partner, waits for Ready2Receive, leaves the ball; the
+  // receiver comes in front of it, catches the ball, announces the end.
+  EXPECT_TRUE(m.Ran(kTaker, "SendDoingPass"));
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorDynamicPassTaker")) << m.Trace(kTaker);
+  EXPECT_TRUE(m.RanBehavior(kReceiver, "BehaviorDynamicPassReceiver")) << m.Trace(kReceiver);
+  const double ready = FirstAction(m, kReceiver, "SendReady2Receive");
+  const double leave = FirstAction(m, kTaker, "MoveAwayFromBall");
+  const double done = FirstAction(m, kTaker, "SendPassDone");
+  const double caught = FirstAction(m, kReceiver, "SendDynamicPassEnded");
+  ASSERT_GT(ready, 0);
+  ASSERT_GT(leave, ready) << m.Trace(kTaker);
+  ASSERT_GT(done, leave);
+  ASSERT_GT(caught, done) << m.Trace(kReceiver);
+  EXPECT_FALSE(m.Ran(kTaker, "Kick") && FirstAction(m, kTaker, "Kick") < caught)
+      << "a short pass leaves the ball; it does not kick it";
+  // The receiver holds the ball at the end of the pass, and plays on with it.
+  const auto& rs = m.samples(kReceiver);
+  const auto at_end = std::find_if(
+      rs.begin(), rs.end(), [&](const Sample& s) { return wisdom::ToSeconds(s.t) >= caught; });
+  ASSERT_NE(at_end, rs.end());
+  EXPECT_TRUE(at_end->has_ball);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kStopped, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kStopped, kTaker), 1);
+  // Only one short pass per dropped ball.
+  EXPECT_EQ(
+      Sent(m, kTaker, CommitmentKind::kRequest) + Sent(m, kReceiver, CommitmentKind::kRequest), 1);
+
+  EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
+  ExpectCleanRun(m);
+}
+
+TEST(DynamicPass, RolesStayFixedWhileTheBallChangesHands) {
+  ScenarioMatch m(DroppedBallTeam());
+  PlayDroppedBall(&m);
+
+  // The receiver got nearer the ball than the attacker during the pass (it
+  // caught it): left to the ranking the two would have swapped roles then.
+  bool receiver_had_it_while_committed = false;
+  for (const Sample& s : m.samples(kReceiver)) {
+    receiver_had_it_while_committed |= Committed(s) && s.has_ball;
+  }
+  ASSERT_TRUE(receiver_had_it_while_committed) << m.Trace(kReceiver);
+  ExpectRolesFixedDuringAttempts(m, kTaker);
+  ExpectRolesFixedDuringAttempts(m, kReceiver);
+  for (const auto& [attempt, roles] : RolesPerAttempt(m, kReceiver)) {
+    EXPECT_EQ(*roles.begin(), "RoleSupporter");
+  }
+  for (const auto& [attempt, roles] : RolesPerAttempt(m, kTaker)) {
+    EXPECT_EQ(*roles.begin(), "RoleAttacker");
+  }
+  // Once the commitment ended the roles were evaluated again: the robot with
+  // the ball became the attacker.
+  const double caught = FirstAction(m, kReceiver, "SendDynamicPassEnded");
+  const auto& rs = m.samples(kReceiver);
+  const auto after = std::find_if(rs.begin(), rs.end(), [&](const Sample& s) {
+    return wisdom::ToSeconds(s.t) > caught && s.commitment_role == CommitmentRole::kNone &&
+           !s.behavior.empty() && s.behavior != "BehaviorSendStopped";
+  });
+  ASSERT_NE(after, rs.end());
+  EXPECT_EQ(after->role, "RoleAttacker") << m.Trace(kReceiver);
+}
+
+//---------------------------------------------------------------------------------------------
+// Message loss
+//---------------------------------------------------------------------------------------------
+
+struct LossOutcome {
+  int passes = 0;  // the relational behaviour ran
+  int alone = 0;   // the individual behaviour instead
+};
+
+// One protocol run under loss; returns whether the relational behaviour ran.
+bool RunUnderLoss(bool free_kick, std::uint64_t seed, double loss) {
+  MatchConfig c = free_kick ? Team() : DroppedBallTeam();
+  c.channel.seed = seed;
+  c.channel.commitment_loss = loss;
+  c.channel.world_info_loss = loss;
+  ScenarioMatch m(c);
+  if (free_kick) {
+    PlayOurFreeKick(&m, 10.0);
+  } else {
+    PlayDroppedBall(&m, 12.0);
+  }
+  EXPECT_LE(m.LongestOneSidedCommitment(), OneSidedBound(c)) << m.Trace(kTaker) << "---\n"
+                                                             << m.Trace(kReceiver);
+  ExpectRolesFixedDuringAttempts(m, kTaker);
+  ExpectRolesFixedDuringAttempts(m, kReceiver);
+  ExpectCleanRun(m);
+  // Nobody is left in an attempt at the end.
+  for (int r : {kTaker, kReceiver}) {
+    EXPECT_EQ(m.samples(r).back().commitment_role, CommitmentRole::kNone)
+        << m.Trace(kTaker) << "---\n"
+        << m.Trace(kReceiver);
+  }
+  EXPECT_GT(m.channel().world_info_counts().dropped, 0);
+  if (!free_kick) return m.RanBehavior(kTaker, "BehaviorDynamicPassTaker");
+  // Whatever was lost, the set piece was taken: passed or alone.
+  const bool pass = m.RanBehavior(kTaker, "BehaviorFoulTaker") && m.Ran(kTaker, "Kick2Foul");
+  const bool alone = m.RanBehavior(kTaker, "BehaviorFoulTakerAlone");
+  EXPECT_TRUE(pass || alone) << m.Trace(kTaker);
+  EXPECT_GT(m.world().body(kTaker).kicks, 0) << m.Trace(kTaker);
+  return pass;
+}
+
+TEST(MessageLoss, NoRunLeavesOneRobotCommittedWithoutItsPartnerLongerThanTheTimers) {
+  constexpr int kSeeds = 16;
+  for (const double loss : {0.1, 0.3}) {
+    int static_passes = 0, short_passes = 0;
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+      SCOPED_TRACE("loss " + std::to_string(loss) + ", seed " + std::to_string(seed));
+      static_passes += RunUnderLoss(true, seed, loss);
+      short_passes += RunUnderLoss(false, seed, loss);
+    }
+    std::cout << "loss " << loss << ": " << static_passes << "/" << kSeeds
+              << " static passes (the others taken alone), " << short_passes << "/" << kSeeds
+              << " short passes\n";
+    // Every message of the protocol must arrive (no retries: a lost one ends
+    // the attempt cleanly), so at 10 % loss most attempts succeed (five
+    // messages: 0.9^5 = 59 %; four: 66 %) and at 30 % some still do.
+    EXPECT_GE(static_passes, loss < 0.2 ? 6 : 1);
+    EXPECT_GE(short_passes, loss < 0.2 ? 6 : 1);
+  }
+}
+
+TEST(MessageLoss, ASeedGivesTheSameMatchEveryTime) {
+  auto run = [] {
+    MatchConfig c = Team();
+    c.channel.seed = 7;
+    c.channel.commitment_loss = 0.3;
+    c.channel.world_info_loss = 0.2;
+    ScenarioMatch m(c);
+    PlayOurFreeKick(&m);
+    std::string all;
+    for (int r : {kKeeper, kTaker, kReceiver, 4, 5}) all += m.Trace(r);
+    return all;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+}  // namespace
+}  // namespace petrel::scenarios
