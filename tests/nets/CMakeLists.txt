@@ -57,3 +57,11 @@ foreach(manifest robot keeper)
     set_tests_properties(team_net_run_manifest_${manifest} PROPERTIES LABELS unit)
   endif()
 endforeach()
+
+# Every net has its figure in docs/figures/nets (scripts/render-nets.sh renders them).
+find_program(DOT_EXECUTABLE dot)
+if(DOT_EXECUTABLE)
+  add_test(NAME team_nets_figures
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/render-nets.sh ${PROJECT_BINARY_DIR} --check)
+  set_tests_properties(team_nets_figures PROPERTIES LABELS unit)
+endif()
