@@ -67,6 +67,13 @@ real registries: every wisdom predicate (`wisdom::AllPredicates`) and every
 action of atlas (`atlas::RegisterPrimitiveActions`) and of the team
 (`petrel::robot::RegisterTeamActions`); loading fails on any name the nets use
 that is not registered.
+
+**Played.** Whole robots run the nets together in `tests/scenarios/`
+(docs/scenarios.md): five RobotCores on kinematic bodies driven by atlas's
+actions, an in-memory team channel with seeded loss and a scripted referee.
+The static pass succeeds, fails cleanly into BehaviorFoulTakerAlone, a dropped
+ball leads to a short pass, roles stay fixed during the passes, and under 10 %
+and 30 % loss no robot stays committed without its partner beyond the timers.
 """
 
 EVENTS = """## Events: how a Send action lets the nets move on
