@@ -5,6 +5,9 @@
 #   vocabulary of both manifests against the real registries (wisdom, atlas, the team);
 # - team_nets_check: `pnet check` of both manifests;
 # - team_net_run_<net>: `pnet run` of every net alone with its tick script in scripts/.
+# - team_net_reach_<net>: `pnet reach --open-predicates` of every net, its verdict checked
+#   by check_reach.py;
+# - team_nets_figures: every net has its SVG in docs/figures/nets.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(team_nets ${PROJECT_SOURCE_DIR}/cortex/nets/team)
 
@@ -65,3 +68,14 @@ if(DOT_EXECUTABLE)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/render-nets.sh ${PROJECT_BINARY_DIR} --check)
   set_tests_properties(team_nets_figures PROPERTIES LABELS unit)
 endif()
+
+# `pnet reach --open-predicates` on every net: safe, complete, no dead
+# transition, every place marked, deadlocks only where docs/nets.md says.
+file(GLOB team_net_files ${team_nets}/*.pnml)
+foreach(net_path IN LISTS team_net_files)
+  get_filename_component(net ${net_path} NAME_WE)
+  add_test(NAME team_net_reach_${net}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reach.py
+                   $<TARGET_FILE:pnet> ${net_path})
+  set_tests_properties(team_net_reach_${net} PROPERTIES LABELS unit)
+endforeach()

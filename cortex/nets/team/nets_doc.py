@@ -147,6 +147,9 @@ EXCEPTIONS = [
      "one-shot: the action sends once, its event moves the token to `Sent` and the behaviour "
      "rests there; sending again would start a new protocol step. The selecting net moves on "
      "with the same event"),
+    ("RoleStop", "deadlock at `BehaviorStop`",
+     "after its STOPPED the stopped robot stands; TacticBase leaves RoleStop when the robot "
+     "runs again"),
 ]
 
 TYPOS = [
