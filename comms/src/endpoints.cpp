@@ -64,6 +64,8 @@ struct Writer<T>::Impl : public dds::DataWriterListener {
   MatchCounter matched;
   std::mutex write_mutex;  // guards wire
   Wire wire;
+  bool best_effort = false;           // set from the writer's final QoS
+  std::atomic<std::uint64_t> refused{0};
 
   void on_publication_matched(dds::DataWriter*,
                               const dds::PublicationMatchedStatus& status) override {
@@ -93,12 +95,22 @@ template <typename T>
 Writer<T>::~Writer() = default;
 
 template <typename T>
-void Writer<T>::Write(const T& sample) {
+std::uint64_t Writer<T>::refused() const {
+  return impl_->refused.load(std::memory_order_relaxed);
+}
+
+template <typename T>
+bool Writer<T>::Write(const T& sample) {
   std::lock_guard<std::mutex> lock(impl_->write_mutex);
   internal::ToIdl(sample, &impl_->wire);
   if (impl_->writer->write(&impl_->wire) != true) {
+    if (impl_->best_effort) {
+      impl_->refused.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
     throw CommsError("Fast DDS refused a sample on " + impl_->topic_name);
   }
+  return true;
 }
 
 template <typename T>
@@ -316,6 +328,7 @@ std::unique_ptr<Writer<T>> Participant::CreateWriter(const EndpointOptions& opti
                      " (inconsistent QoS in profile " + internal::WriterProfileName(info.id) +
                      "?)");
   }
+  impl->best_effort = qos.reliability().kind == dds::BEST_EFFORT_RELIABILITY_QOS;
   return std::make_unique<Writer<T>>(std::move(impl));
 }
 
