@@ -1,7 +1,7 @@
 # simworld: the MuJoCo world as a service on the bus (sim + comms). The world
 # server is a library too, for the multi-robot tests and benchmarks; the
 # benchmark mode links atlas only to run vision on the rendered frames.
-add_library(petrel_simworld_server STATIC world_server.cpp)
+add_library(petrel_simworld_server STATIC world_server.cpp match_watch.cpp)
 target_include_directories(petrel_simworld_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(petrel_simworld_server PUBLIC cxx_std_17)
 target_link_libraries(petrel_simworld_server PUBLIC petrel::sim petrel::comms)
@@ -13,7 +13,7 @@ target_link_libraries(petrel_simworld_harness PUBLIC petrel_simworld_server petr
 petrel_set_warnings(petrel_simworld_harness)
 
 petrel_add_executable(simworld SOURCES main.cpp
-  DEPS petrel_simworld_server petrel::atlas CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+  DEPS petrel_simworld_server petrel::atlas petrel_services_common CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # Localization and ball-tracking error of a robot driving for a minute.
 petrel_add_executable(sim_drive_bench SOURCES drive_bench.cpp NO_INSTALL

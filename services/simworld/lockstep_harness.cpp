@@ -42,11 +42,6 @@ atlas::RobotConfig RobotConfigOf(const sim::WorldSpec& spec, const sim::RobotHan
   return c;
 }
 
-wisdom::Pose2D ToTeamFrame(const wisdom::Pose2D& p, int team_index) {
-  if (team_index == 0) return p;
-  return {-p.x, -p.y, wisdom::WrapAngle(p.theta + kPi)};
-}
-
 struct LockstepHarness::Robot {
   int team_index = 0;
   std::unique_ptr<comms::Participant> participant;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "match_watch.h"
 #include "petrel/atlas/action_library.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/dds_devices.h"
@@ -24,9 +25,6 @@ atlas::PanoramicCameraParams CameraParamsOf(const sim::CameraRigSpec& rig);
 /// A robot configuration matching the simulated robot of @p spec: base
 /// geometry, encoder resolution, hold distance, kicker speed, radius.
 atlas::RobotConfig RobotConfigOf(const sim::WorldSpec& spec, const sim::RobotHandle& robot);
-/// @p world_pose (world frame = the first team's field frame) in the field
-/// frame of team @p team_index (the second team attacks -x: rotated by pi).
-wisdom::Pose2D ToTeamFrame(const wisdom::Pose2D& world_pose, int team_index);
 
 class LockstepHarness {
  public:

@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "match_watch.h"
+#include "petrel/services/shutdown_signal.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/vision.h"
 #include "world_server.h"
@@ -23,6 +25,10 @@ using petrel::simworld::WorldServer;
 using petrel::simworld::WorldServerConfig;
 namespace sim = petrel::sim;
 namespace atlas = petrel::atlas;
+namespace wisdom = petrel::wisdom;
+using petrel::simworld::Scoreboard;
+using petrel::simworld::ScoredBy;
+using petrel::simworld::ToTeamFrame;
 
 // Teams for n robots: up to five cyan, the rest magenta, in kick-off formation.
 sim::WorldSpec SpecFor(int robots) {
@@ -125,6 +131,7 @@ int Bench(WorldServerConfig config, double seconds, int robots) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  petrel::services::ShutdownSignal shutdown;  // first: blocks SIGINT/SIGTERM for every thread
   CLI::App app{"simworld: the simulated MSL world (MuJoCo) serving robots' device topics"};
   bool bench = false;
   int robots = 10;
@@ -154,6 +161,13 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
   app.add_option("--transport", transport, "loopback, shm, udp, network or profile");
   app.add_option("--seed", seed, "seed of every noise source");
+  bool print_start_poses = false;
+  app.add_flag("--print-start-poses", print_start_poses,
+               "print where every robot starts (JSON lines, its team's field frame) and exit");
+  bool goals = false;
+  app.add_flag("--goals", goals,
+               "watch for goals: print each (JSON line), keep the score, put the ball back on "
+               "the centre spot; a summary line at the end");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -171,16 +185,66 @@ int main(int argc, char** argv) {
     config.participant.transport = ParseTransport(transport);
     config.participant.name = "petrel/simworld";
     if (bench) return Bench(config, seconds > 0 ? seconds : 20.0, robots);
+    if (print_start_poses) {
+      for (std::size_t t = 0; t < config.spec.teams.size(); ++t) {
+        const sim::TeamSpec& team = config.spec.teams[t];
+        for (std::size_t n = 0; n < team.start_poses.size(); ++n) {
+          const wisdom::Pose2D p = ToTeamFrame(team.start_poses[n], static_cast<int>(t));
+          std::cout << nlohmann::json{{"team", team.name},
+                                      {"robot", n},
+                                      {"pose", nlohmann::json::array({p.x, p.y, p.theta})}}
+                           .dump()
+                    << std::endl;
+        }
+      }
+      return 0;
+    }
 
     WorldServer world(config);
     spdlog::info("simworld: {} robots, dt {} s, camera {}, domain {}, rtf {}",
                  world.model().num_robots(), dt, camera, domain, rtf);
-    const double chunk = 5.0;
-    for (double done = 0.0; seconds <= 0.0 || done < seconds; done += chunk) {
-      world.Run(seconds > 0.0 ? std::min(chunk, seconds - done) : chunk, rtf);
-      const auto& st = world.stats();
-      spdlog::info("t = {:.1f} s, step {:.1f} us, {} frames", world.time(),
-                   1e6 * st.physics_s / static_cast<double>(st.steps), st.frames);
+    std::vector<std::string> teams;
+    for (const sim::TeamSpec& t : config.spec.teams) teams.push_back(t.name);
+    Scoreboard score(teams);
+    auto score_json = [&] {
+      nlohmann::json j = nlohmann::json::object();
+      for (const std::string& t : teams) j[t] = score.goals(t);
+      return j;
+    };
+    // Goals are looked for every slice; the log line every 5 s.
+    const double slice = goals ? 0.05 : 5.0;
+    double next_log = 5.0;
+    for (double done = 0.0; seconds <= 0.0 || done < seconds - 1e-9; done += slice) {
+      world.Run(seconds > 0.0 ? std::min(slice, seconds - done) : slice, rtf);
+      if (shutdown.Requested()) break;  // SIGINT / SIGTERM: end cleanly, with the summary
+      if (goals) {
+        const sim::BallTruth ball = sim::GetBallTruth(world.model(), world.state());
+        if (const auto scorer = ScoredBy(config.spec.field, ball, teams)) {
+          score.Goal(*scorer, world.time());
+          std::cout << nlohmann::json{{"event", "goal"},
+                                      {"team", *scorer},
+                                      {"t_s", world.time()},
+                                      {"score", score_json()}}
+                           .dump()
+                    << std::endl;
+          sim::PlaceBall(world.model(), {0.0, 0.0}, {0.0, 0.0}, &world.state());
+        }
+      }
+      if (world.time() + 1e-9 >= next_log) {
+        const auto& st = world.stats();
+        spdlog::info("t = {:.1f} s, step {:.1f} us, {} frames", world.time(),
+                     1e6 * st.physics_s / static_cast<double>(st.steps), st.frames);
+        next_log += 5.0;
+      }
+    }
+    if (goals) {
+      const sim::BallTruth ball = sim::GetBallTruth(world.model(), world.state());
+      std::cout << nlohmann::json{{"event", "summary"},
+                                  {"t_s", world.time()},
+                                  {"score", score_json()},
+                                  {"ball", nlohmann::json::array({ball.position[0], ball.position[1]})}}
+                       .dump()
+                << std::endl;
     }
     return 0;
   } catch (const std::exception& e) {
