@@ -20,7 +20,11 @@ petrel_add_library(robot_body
   PUBLIC_DEPS petrel::robot_core petrel::atlas)
 
 # petrel-robot: the bus-level robot of today (WorldInfo and the referee on the bus).
-petrel_add_executable(petrel-robot SOURCES main.cpp DEPS petrel_services_common)
+# --sim: the whole robot (atlas body, the team's nets) in the simulated world.
+petrel_add_executable(petrel-robot SOURCES main.cpp sim_robot.cpp
+  DEPS petrel_services_common petrel::robot_body)
+target_compile_definitions(petrel-robot PRIVATE
+  PETREL_TEAM_NETS_DIR="${PROJECT_SOURCE_DIR}/cortex/nets/team")
 
 if(PETREL_BUILD_TESTS)
   foreach(unit IN ITEMS team_actions robot_core)

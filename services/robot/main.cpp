@@ -1,8 +1,10 @@
-// petrel-robot: one robot of a team, as one process. At this stage of the
-// project it is the robot's presence on the team bus: it publishes its
-// WorldInfo at the control rate, keeps its teammates' latest (ignoring any
-// older than 1 s, as the thesis does) and follows the referee; it reports what
-// it knows as JSON lines and ends with the game (END_GAME / GAMEOVER).
+// petrel-robot: one robot of a team, as one process.
+//   --sim: the whole robot in the simulated world (sim_robot.h): atlas on the
+//          devices simworld serves, the team's nets deciding, the team bus.
+//   otherwise: the robot's presence on the team bus alone: it publishes its
+//          WorldInfo at the control rate, keeps its teammates' latest (ignoring
+//          any older than 1 s, as the thesis does) and follows the referee.
+// Both report as JSON lines and end with the game (END_GAME / GAMEOVER).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
@@ -14,6 +16,7 @@
 #include "petrel/services/bus_options.h"
 #include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
+#include "sim_robot.h"
 
 namespace petrel::services {
 namespace {
@@ -131,8 +134,27 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate_hz, "control and WorldInfo rate [Hz]")
       ->check(CLI::Range(1.0, 200.0));
   app.add_option("--for", run_s, "stop after this many seconds (default: at the end of the game)");
+  bool sim = false;
+  services::SimRobotOptions sim_options;
+  sim_options.nets = PETREL_TEAM_NETS_DIR;
+  app.add_flag("--sim", sim,
+               "the whole robot in the simulated world: atlas on simworld's devices, the "
+               "team's nets, sim time (--rate is the control rate, --for counts sim seconds)");
+  app.add_option("--goalkeeper", sim_options.goalkeeper, "--sim: the team's keeper (-1: none)");
+  app.add_option("--team-size", sim_options.team_size, "--sim: robots in the team")
+      ->check(CLI::Range(1, 16));
+  app.add_option("--nets", sim_options.nets, "--sim: the folder of robot.yaml and keeper.yaml")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--report", sim_options.report_s, "--sim: a status line every this many s");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (sim) {
+      sim_options.bus = bus;
+      sim_options.start = services::ParsePose(start);
+      sim_options.control_hz = app.count("--rate") ? rate_hz : 50.0;
+      sim_options.run_s = run_s;
+      return services::RunSimRobot(sim_options, &shutdown);
+    }
     return services::Run(bus, services::ParsePose(start), rate_hz, run_s, &shutdown);
   } catch (const std::exception& e) {
     std::cerr << "petrel-robot: error: " << e.what() << "\n";

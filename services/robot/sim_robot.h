@@ -1,0 +1,36 @@
+#pragma once
+// petrel-robot --sim: a whole robot in the simulated world. Its body is atlas
+// (self-localization, ball tracking, navigation, the primitive actions) on the
+// simulated devices that simworld serves over DDS; its decisions are the
+// team's nets (RobotCore); its team talks over the team bus. Time is the
+// simulator's clock, so a match runs the same at any real-time factor.
+
+#include <string>
+
+#include "petrel/services/bus_options.h"
+#include "petrel/services/shutdown_signal.h"
+#include "petrel/wisdom/geometry.h"
+
+namespace petrel::services {
+
+struct SimRobotOptions {
+  BusOptions bus;
+  /// Where the robot stands at the start, in its team's field frame (own goal
+  /// at -x): the operator's placement, where self-localization starts.
+  wisdom::Pose2D start;
+  int goalkeeper = 0;       ///< the team's keeper (runs keeper.yaml); -1 for none
+  int team_size = 5;        ///< robots in the team, keeper included
+  double control_hz = 50;   ///< control ticks per sim second
+  double run_s = 0;         ///< stop after this many sim seconds (0: at the end of the game)
+  double report_s = 1.0;    ///< a status line every this many sim seconds (0: none)
+  std::string nets;         ///< the folder with robot.yaml and keeper.yaml
+  double discovery_s = 30;  ///< wait this long (real time) for the world's endpoints
+};
+
+/// Runs the robot until the game ends (END_GAME / GAMEOVER), @p run_s sim
+/// seconds pass, the world's clock stops for 5 s or @p shutdown. Prints JSON
+/// lines: status reports and a summary. Returns the process exit code.
+/// @throws on bad configuration (nets that do not load, DDS errors).
+int RunSimRobot(const SimRobotOptions& options, ShutdownSignal* shutdown);
+
+}  // namespace petrel::services
