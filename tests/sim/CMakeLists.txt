@@ -8,3 +8,11 @@ endforeach()
 petrel_add_test(sim_simworld_process_test SOURCES simworld_process_test.cpp
                 DEPS petrel::atlas LABELS multiprocess TIMEOUT 120)
 add_dependencies(sim_simworld_process_test simworld)
+
+# The main demo, short: simworld, three petrel-robot --sim processes per team
+# and the referee box, each its own process, on domain 135 over loopback.
+add_test(NAME sim_match_processes
+         COMMAND ${PROJECT_SOURCE_DIR}/deploy/launch/sim-match.sh ${PROJECT_BINARY_DIR} 135 3
+                 ${CMAKE_CURRENT_SOURCE_DIR}/games/short-match.txt)
+set_tests_properties(sim_match_processes PROPERTIES LABELS multiprocess TIMEOUT 300
+                     RUN_SERIAL TRUE)  # eight processes: alone, so the world keeps real time

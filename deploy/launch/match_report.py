@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""The report of a simulated match (deploy/launch/sim-match.sh): the score and
+what every robot did, from the JSON lines simworld and the robots wrote.
+Exit status 1 if the match did not run as a match: a robot that did not follow
+the game to its end, did not hear its whole team, never left RoleStop, or whose
+team actions failed; or nobody ever had the ball.
+Usage: match_report.py LOG_DIR PER_TEAM"""
+import json
+import pathlib
+import sys
+
+logs = pathlib.Path(sys.argv[1])
+per_team = int(sys.argv[2])
+
+
+def lines(path):
+    out = []
+    for raw in path.read_text().splitlines():
+        raw = raw.strip()
+        if raw.startswith("{"):
+            out.append(json.loads(raw))
+    return out
+
+
+world = lines(logs / "simworld.jsonl")
+summary = [e for e in world if e.get("event") == "summary"]
+goals = [e for e in world if e.get("event") == "goal"]
+score = summary[-1]["score"] if summary else {}
+print("match: score " + ", ".join(f"{t} {n}" for t, n in score.items()) +
+      "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" for g in goals))
+
+ok = bool(summary)
+anyone_had_ball = False
+if not summary:
+    print("  WRONG: simworld wrote no summary")
+for team in ("cyan", "magenta"):
+    had_ball = False
+    passes = 0
+    for robot in range(per_team):
+        path = logs / f"{team}-{robot}.jsonl"
+        s = [e for e in lines(path) if e.get("event") == "summary"]
+        if not s:
+            print(f"  {team:7s} {robot}: WRONG: no summary")
+            ok = False
+            continue
+        s = s[-1]
+        roles = {k: v for k, v in s["role_s"].items() if v > 0.5}
+        top = sorted(s["behavior_s"].items(), key=lambda kv: -kv[1])[:3]
+        heard = sorted(s["teammates_heard"])
+        problems = []
+        if not s["game_over"]:
+            problems.append("did not see the end of the game")
+        if heard != [r for r in range(per_team) if r != robot]:
+            problems.append(f"heard {heard}")
+        if set(roles) <= {"RoleStop"}:
+            problems.append("never played")
+        if s["action_failures"]:
+            problems.append(f"team actions failed: {s['action_failures'][:2]}")
+        ok &= not problems
+        had_ball |= s["has_ball_s"] > 0
+        passes += s["commitments"]
+        print(f"  {team:7s} {robot}: " +
+              ", ".join(f"{k[4:]} {v:.0f} s" for k, v in roles.items()) +
+              f"; mostly {', '.join(k for k, _ in top)}; ball {s['has_ball_s']:.1f} s, "
+              f"kicks {s['kicks']}, commitments {s['commitments']}" +
+              (f"  WRONG: {'; '.join(problems)}" if problems else ""))
+    print(f"  {team}: {passes // 2} commitments made" +
+          ("" if had_ball else ", never had the ball"))
+    anyone_had_ball |= had_ball
+if not anyone_had_ball:
+    print("  WRONG: nobody ever had the ball")
+ok &= anyone_had_ball
+print("match: " + ("every robot played the game to its end" if ok else "FAILED"))
+sys.exit(0 if ok else 1)

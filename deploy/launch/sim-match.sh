@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The main demo: a simulated match. simworld (MuJoCo) serves every robot's
+# devices over DDS; each robot is its own petrel-robot --sim process (atlas on
+# the simulated devices, the team's Petri nets deciding, the team bus between
+# teammates); the referee box plays deploy/games/sim-match.txt. All on one DDS
+# domain over loopback. At the end: the score and what every robot did.
+#   deploy/launch/sim-match.sh [BUILD_DIR] [DOMAIN] [PER_TEAM] [GAME]
+set -euo pipefail
+build=${1:-build/release}
+domain=${2:-${PETREL_DOMAIN:-0}}
+per_team=${3:-5}
+here=$(cd "$(dirname "$0")/../.." && pwd)
+game=${4:-$here/deploy/games/sim-match.txt}
+bin="$build/bin"
+logs=$(mktemp -d -t petrel-match.XXXXXX)
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
+trap cleanup EXIT
+
+game_s=$(awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$game")
+echo "match: cyan vs magenta, $per_team robots each, ${game_s} s, domain $domain (logs in $logs)"
+"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 --goals \
+  --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
+world=$!
+pids+=($world)
+
+robots=()
+while read -r line; do
+  read -r team robot pose < <(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["team"], d["robot"], ",".join("%.4f" % v for v in d["pose"]))' "$line")
+  "$bin/petrel-robot" --sim --domain "$domain" --team "$team" --robot "$robot" \
+    --start-pose "$pose" --team-size "$per_team" --goalkeeper 0 --report 5 \
+    > "$logs/$team-$robot.jsonl" 2> "$logs/$team-$robot.log" &
+  pids+=($!)
+  robots+=($!)
+done < <("$bin/simworld" --per-team "$per_team" --print-start-poses)
+
+# The referee starts when every robot follows the world's clock.
+for _ in $(seq 1 120); do
+  ready=0
+  for f in "$logs"/cyan-*.jsonl "$logs"/magenta-*.jsonl; do
+    grep -q '"event":"status"' "$f" 2>/dev/null && ready=$((ready + 1))
+  done
+  [ "$ready" -ge $((2 * per_team)) ] && break
+  sleep 0.5
+done
+echo "match: $ready robots ready; kick-off"
+"$bin/petrel-refbox" --domain "$domain" --script "$game" --exit-when-done \
+  > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+pids+=($!)
+
+status=0
+for p in "${robots[@]}"; do wait "$p" || status=1; done
+kill -TERM "$world" 2>/dev/null || true
+wait "$world" || true
+[ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }
+
+python3 "$here/deploy/launch/match_report.py" "$logs" "$per_team"
