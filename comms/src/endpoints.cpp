@@ -64,7 +64,7 @@ struct Writer<T>::Impl : public dds::DataWriterListener {
   MatchCounter matched;
   std::mutex write_mutex;  // guards wire
   Wire wire;
-  bool best_effort = false;           // set from the writer's final QoS
+  bool best_effort = false;  // set from the writer's final QoS
   std::atomic<std::uint64_t> refused{0};
 
   void on_publication_matched(dds::DataWriter*,

@@ -13,9 +13,9 @@
 #include <random>
 
 #include "match_watch.h"
-#include "petrel/services/shutdown_signal.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/vision.h"
+#include "petrel/services/shutdown_signal.h"
 #include "world_server.h"
 
 namespace {
@@ -242,7 +242,8 @@ int main(int argc, char** argv) {
       std::cout << nlohmann::json{{"event", "summary"},
                                   {"t_s", world.time()},
                                   {"score", score_json()},
-                                  {"ball", nlohmann::json::array({ball.position[0], ball.position[1]})}}
+                                  {"ball",
+                                   nlohmann::json::array({ball.position[0], ball.position[1]})}}
                        .dump()
                 << std::endl;
     }
