@@ -173,6 +173,41 @@ TEST(KickActionTest, KicksOnlyWithTheBallInFront) {
   EXPECT_FALSE(p.kick.has_value());
 }
 
+// A long pass (BehaviorDynamicPassTaker's Kick) is kicked so that the ball
+// reaches the partner slowly enough to be caught, not at full strength.
+TEST(KickActionTest, InALongPassKicksWithThePassStrengthToThePartner) {
+  ActionLibrary lib;
+  RegisterPrimitiveActions(&lib);
+  ActionContext c = Context();
+  c.has_ball = true;
+  c.pose = {0.0, 0.0, 0.0};
+  c.partner = 3;
+  Teammate t;
+  t.robot = 3;
+  t.pose = {5.0, 0.0, 3.14};
+  c.teammates = {t};
+  c.pass = PassKind::kLong;
+  auto dut = lib.Create("Kick");
+  dut->Start(c);
+  ActionOutput out;
+  ASSERT_EQ(dut->Step(c, &out), ActionStatus::kSucceeded);
+  ASSERT_TRUE(out.kick);
+  const double d = t.pose.x - c.hold_distance - 0.3;
+  EXPECT_NEAR(out.kick->strength * c.kick_max_speed, std::sqrt(0.64 + 2 * c.ball_deceleration * d),
+              1e-9);
+  EXPECT_LT(out.kick->strength, 0.5);
+  // Outside a long pass (a shot; a short pass never kicks) the strength stands.
+  for (const PassKind pass : {PassKind::kNone, PassKind::kShort}) {
+    c.pass = pass;
+    auto shot = lib.Create("Kick");
+    shot->Start(c);
+    ActionOutput o;
+    ASSERT_EQ(shot->Step(c, &o), ActionStatus::kSucceeded);
+    ASSERT_TRUE(o.kick);
+    EXPECT_DOUBLE_EQ(o.kick->strength, 1.0);
+  }
+}
+
 TEST(Kick2FoulTest, PassStrengthGrowsWithDistance) {
   ActionLibrary lib;
   RegisterPrimitiveActions(&lib);

@@ -198,8 +198,10 @@ class Kick final : public Action {
             InputArg<double>("lob_angle", 0.0, "elevation [rad]; 0 for a flat kick")};
   }
   static const char* Doc() {
-    return "Kicks the ball in the robot's heading; without a working kicker (KickerOn false) "
-           "pushes it forward instead.";
+    return "Kicks the ball in the robot's heading; in a long pass (the partner known) with the "
+           "strength that makes the ball arrive at the partner at 0.8 m/s, as Kick2Foul does, "
+           "else with strength; without a working kicker (KickerOn false) pushes it "
+           "forward instead.";
   }
   void Start(const ActionContext& c) override { started_ = c.now; }
   ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
@@ -220,7 +222,16 @@ class Kick final : public Action {
     const bool in_front = c.has_ball || (c.ball_known() && rel.x < c.hold_distance + 0.1 &&
                                          rel.x > 0.0 && std::abs(rel.y) < 0.1);
     if (in_front) {
-      out->kick = KickRequest{strength_, lob_};
+      // A long pass (BehaviorDynamicPassTaker) is a pass, not a shot: a ball
+      // arriving at full speed could not be caught by the partner's drum.
+      double strength = strength_;
+      const std::optional<Pose2D> partner = c.PartnerPose();
+      if (c.pass == PassKind::kLong && partner) {
+        const double d =
+            wisdom::Distance(partner->position(), c.pose.position()) - c.hold_distance - 0.3;
+        strength = PassStrength(c, std::max(0.5, d));
+      }
+      out->kick = KickRequest{strength, lob_};
       ReleaseBall(out);
       done_ = true;
       return ActionStatus::kSucceeded;
