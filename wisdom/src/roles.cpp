@@ -30,10 +30,22 @@ struct Candidate {
   double goal_distance = 0.0;
 };
 
+// Somebody holds the ball: this robot or an active teammate says so.
+bool BallHeld(const WorldModel& world) {
+  if (world.own().has_ball) return true;
+  for (const TeammateRecord* r : world.ActiveTeammates()) {
+    if (r->info.has_ball) return true;
+  }
+  return false;
+}
+
 // Where a ball at @p position rolling at @p velocity will be after the
-// ranking's lead time, slowing down by the floor's deceleration.
+// ranking's lead time, slowing down by the floor's deceleration. A held ball
+// is not rolling: it moves with its holder and is ranked where it is (led,
+// the ball of a robot dribbling at a teammate ahead would be that teammate's).
 Vec2 BallAhead(const WorldModel& world, const Vec2& position, const Vec2& velocity) {
   const PredicateThresholds& t = world.thresholds();
+  if (BallHeld(world)) return position;
   const double speed = velocity.norm();
   const double lead = ToSeconds(t.ball_rank_lead);
   if (speed <= 1e-6 || lead <= 0.0) return position;

@@ -80,6 +80,38 @@ TEST_F(RolesTest, ARollingBallRanksTheRobotItRollsTo) {
   EXPECT_TRUE(r.Eval("ClosestToBall"));
 }
 
+TEST_F(RolesTest, AHeldBallIsRankedWhereItIsNotWhereItsHolderDrivesIt) {
+  // We dribble the ball at 1.2 m/s towards robot 3, standing 1.6 m ahead: a
+  // rolling ball would be 1.2 m on in 1 s, 0.4 m from 3; a held one stays ours.
+  dut_.Place({0.0, 0.0, 0.0});
+  const Vec2 ball{0.355, 0.0};
+  dut_.See(ball);
+  dut_.world.mutable_own()->ball.velocity = {1.2, 0.0};
+  dut_.world.mutable_own()->has_ball = true;
+  WorldInfo w = MateInfo(3, {1.95, 0.0, 3.14}, ++sequence_);
+  w.ball = BallAt(ball);
+  w.ball.velocity = {1.2, 0.0};
+  dut_.world.OnWorldInfo(w);
+  EXPECT_TRUE(dut_.Eval("ClosestToBall"));
+  EXPECT_TRUE(dut_.Eval("ShouldIGo"));
+  // The same from robot 3's side: it learns we hold the ball from our WorldInfo.
+  TestTeam other(std::vector<WorldModelConfig>{TestConfig(3)});
+  Robot& r = other.robot(3);
+  r.Place({1.95, 0.0, 3.14});
+  r.See(ball);
+  r.world.mutable_own()->ball.velocity = {1.2, 0.0};
+  WorldInfo holder = MateInfo(2, {0.0, 0.0, 0.0}, 1);
+  holder.ball = BallAt(ball);
+  holder.ball.velocity = {1.2, 0.0};
+  holder.has_ball = true;
+  r.world.OnWorldInfo(holder);
+  EXPECT_FALSE(r.Eval("ClosestToBall"));
+  EXPECT_TRUE(r.Eval("SecondClosestToBall"));
+  // Released, the same ball rolls: 3 is where it goes.
+  dut_.world.mutable_own()->has_ball = false;
+  EXPECT_FALSE(dut_.Eval("ClosestToBall"));
+}
+
 TEST_F(RolesTest, NobodyIsClosestWhenNobodyKnowsTheBall) {
   dut_.Place({0.0, 0.0, 0.0});
   Mate(3, {3.0, 0.0, 0.0});

@@ -36,8 +36,9 @@ struct PredicateThresholds {
   double ball_rank_margin = 0.3;
   /// The ball ranking measures to where a rolling ball will be this much later
   /// (not to where it is), so the robot a pass rolls to goes for it and the
-  /// passer does not chase its own pass; 0 ranks by the distance now (the
-  /// thesis' literal rule).
+  /// passer does not chase its own pass; a held ball is not led (it goes
+  /// where its holder goes); 0 ranks by the distance now (the thesis' literal
+  /// rule).
   Duration ball_rank_lead = Seconds(1.0);
   /// [m/s^2] how fast a rolling ball slows down, for that prediction.
   double ball_deceleration = 0.37;
