@@ -49,6 +49,7 @@ ScenarioMatch::ScenarioMatch(MatchConfig config)
     c.world.field = config_.world.field;
     c.world.rules = config_.world.rules;
     c.world.commitment = config_.timers;
+    c.world.we_want_long_pass = config_.we_want_long_pass;
     for (const RobotSpec& o : config_.robots) c.world.start_positions[o.robot] = o.start;
     c.manifest = s.keeper ? KeeperManifest() : FieldPlayerManifest();
     c.external_actions = robot::RobotCore::ExternalActionsOf(c.manifest);

@@ -46,6 +46,9 @@ struct MatchConfig {
   ChannelParams channel;
   WorldParams world;
   wisdom::CommitmentTimers timers;
+  /// The team strategy switch WeWantLongPass (thesis 3.3), in every robot's
+  /// configuration (WorldModelConfig::we_want_long_pass).
+  bool we_want_long_pass = false;
   double dt = 0.025;  ///< [s] control tick (40 Hz)
 };
 

@@ -49,6 +49,10 @@ const Body& ScenarioWorld::body(int robot) const {
   return const_cast<ScenarioWorld*>(this)->body(robot);
 }
 
+void ScenarioWorld::AddOpponent(const Vec2& position) {
+  opponents_.push_back(position);
+}
+
 void ScenarioWorld::PlaceBall(const Vec2& position, const Vec2& velocity) {
   ball_ = position;
   ball_velocity_ = velocity;
@@ -85,6 +89,13 @@ void ScenarioWorld::Sense(int robot, wisdom::Time /*now*/, wisdom::WorldInfo* ow
     wisdom::Obstacle o;
     o.position = other->pose.position();
     o.velocity = Rotate({other->twist.vx, other->twist.vy}, other->pose.theta);
+    o.radius = params_.robot_radius;
+    o.confidence = 1.0;
+    own->obstacles.push_back(o);
+  }
+  for (const Vec2& p : opponents_) {
+    wisdom::Obstacle o;
+    o.position = p;
     o.radius = params_.robot_radius;
     o.confidence = 1.0;
     own->obstacles.push_back(o);
@@ -131,6 +142,13 @@ atlas::ActionContext ScenarioWorld::ContextOf(const Body& b, wisdom::Time now,
     if (other->robot == b.robot) continue;
     wisdom::Obstacle o;
     o.position = other->pose.position();
+    o.radius = params_.robot_radius;
+    o.confidence = 1.0;
+    x.obstacles.push_back(o);
+  }
+  for (const Vec2& p : opponents_) {
+    wisdom::Obstacle o;
+    o.position = p;
     o.radius = params_.robot_radius;
     o.confidence = 1.0;
     x.obstacles.push_back(o);
@@ -275,6 +293,17 @@ void ScenarioWorld::MoveBall(double dt) {
       const double approach = wisdom::Dot(body_velocity - ball_velocity_, n);
       if (approach > 0.0) ball_velocity_ = ball_velocity_ + (1.3 * approach) * n;
     }
+  }
+  // A ball rolling into a standing opponent bounces off it.
+  for (const Vec2& p : opponents_) {
+    const Vec2 away = ball_ - p;
+    const double reach = params_.robot_radius + params_.field.ball_radius;
+    const double d = away.norm();
+    if (d >= reach || d < 1e-9) continue;
+    const Vec2 n = (1.0 / d) * away;
+    ball_ = p + reach * n;
+    const double into = wisdom::Dot(ball_velocity_, n);
+    if (into < 0.0) ball_velocity_ = ball_velocity_ - ((1.0 + params_.wall_restitution) * into) * n;
   }
 }
 

@@ -72,6 +72,12 @@ class ScenarioWorld {
   const Body& body(int robot) const;
   const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
 
+  /// Adds an opponent robot standing still at @p position: every robot senses
+  /// it as an obstacle (robot_radius) and the ball bounces off it. Opponents
+  /// make no decisions; they are there to block lanes and ways to the goal.
+  void AddOpponent(const wisdom::Vec2& position);
+  const std::vector<wisdom::Vec2>& opponents() const { return opponents_; }
+
   void PlaceBall(const wisdom::Vec2& position, const wisdom::Vec2& velocity = {});
   const wisdom::Vec2& ball() const { return ball_; }
   const wisdom::Vec2& ball_velocity() const { return ball_velocity_; }
@@ -106,6 +112,7 @@ class ScenarioWorld {
   atlas::ActionLibrary library_;
   atlas::OmniKinematics kinematics_;
   std::vector<std::unique_ptr<Body>> bodies_;
+  std::vector<wisdom::Vec2> opponents_;
   wisdom::Vec2 ball_;
   wisdom::Vec2 ball_velocity_;
   int holder_ = -1;
