@@ -1,6 +1,7 @@
 #include "petrel/wisdom/roles.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -55,39 +56,59 @@ Vec2 BallAhead(const WorldModel& world, const Vec2& position, const Vec2& veloci
   return position + (travel / speed) * velocity;
 }
 
-// A field robot's place for the rankings, from the data every robot has: its
-// published pose and ball estimate (our own state for ourselves).
+// The ball every candidate is measured to: this robot's own estimate when it
+// knows the ball, else the team ball. One ball for all, so the ranking does not
+// compare our fresh estimate with the ones teammates published a tick or more
+// ago: when a ball starts rolling every robot would lead its own (moving) ball
+// and their (still) ones, find itself nearest and keep that order within the
+// margin.
+struct RankBall {
+  Vec2 position;
+  Vec2 velocity;
+};
+std::optional<RankBall> ReferenceBall(const WorldModel& world,
+                                      const std::optional<TeamBall>& team_ball) {
+  if (world.OwnKnowsBall()) return RankBall{world.own().ball.position, world.own().ball.velocity};
+  if (team_ball) return RankBall{team_ball->position, team_ball->velocity};
+  return std::nullopt;
+}
+
+// A field robot's place for the rankings: its tier from what it knows of the
+// ball (its published estimate; our own state for ourselves), its distance
+// from its published pose to where the reference ball will be.
 Candidate MakeCandidate(const WorldModel& world, int robot, const Pose2D& pose, bool knows_ball,
-                        const BallEstimate& own_ball, const std::optional<TeamBall>& team_ball) {
+                        bool team_knows_ball, const std::optional<RankBall>& ball) {
   Candidate c;
   c.robot = robot;
   c.goal_distance = Distance(pose.position(), world.field().own_goal());
+  if (!ball) return c;
   if (knows_ball) {
     c.tier = BallTier::kOwn;
-    c.ball_distance =
-        Distance(pose.position(), BallAhead(world, own_ball.position, own_ball.velocity));
-  } else if (team_ball) {
+  } else if (team_knows_ball) {
     c.tier = BallTier::kTeam;
-    c.ball_distance =
-        Distance(pose.position(), BallAhead(world, team_ball->position, team_ball->velocity));
+  } else {
+    return c;
   }
+  c.ball_distance = Distance(pose.position(), BallAhead(world, ball->position, ball->velocity));
   return c;
 }
 
 // This robot and the active field teammates (no goalkeepers).
-std::vector<Candidate> Others(const WorldModel& world, const std::optional<TeamBall>& team_ball) {
+std::vector<Candidate> Others(const WorldModel& world, const std::optional<TeamBall>& team_ball,
+                              const std::optional<RankBall>& ball) {
   std::vector<Candidate> out;
   for (const TeammateRecord* r : world.ActiveTeammates()) {
     if (world.IsGoalkeeper(r->info.robot)) continue;
     out.push_back(MakeCandidate(world, r->info.robot, r->info.pose, world.TeammateKnowsBall(*r),
-                                r->info.ball, team_ball));
+                                team_ball.has_value(), ball));
   }
   return out;
 }
 
-Candidate Me(const WorldModel& world, const std::optional<TeamBall>& team_ball) {
+Candidate Me(const WorldModel& world, const std::optional<TeamBall>& team_ball,
+             const std::optional<RankBall>& ball) {
   return MakeCandidate(world, world.robot(), world.own().pose, world.OwnKnowsBall(),
-                       world.own().ball, team_ball);
+                       team_ball.has_value(), ball);
 }
 
 // Forgets the pairwise order of robots that are no longer candidates, so a
@@ -106,8 +127,9 @@ BallRank RankByBall(const WorldModel& world, PredicateMemory* memory) {
   BallRank out;
   if (world.IsGoalkeeper(world.robot())) return out;
   const auto team_ball = world.BallOfTeam();
-  const Candidate me = Me(world, team_ball);
-  const auto others = Others(world, team_ball);
+  const auto ball = ReferenceBall(world, team_ball);
+  const Candidate me = Me(world, team_ball, ball);
+  const auto others = Others(world, team_ball, ball);
   Prune(others, &memory->ball_ahead);
   out.tier = me.tier;
   if (me.tier != BallTier::kUnknown) out.distance = me.ball_distance;
@@ -130,8 +152,8 @@ BallRank RankByBall(const WorldModel& world, PredicateMemory* memory) {
 
 int RankByGoalDistance(const WorldModel& world, PredicateMemory* memory) {
   if (world.IsGoalkeeper(world.robot())) return -1;
-  const Candidate me = Me(world, std::nullopt);
-  const auto others = Others(world, std::nullopt);
+  const Candidate me = Me(world, std::nullopt, std::nullopt);
+  const auto others = Others(world, std::nullopt, std::nullopt);
   Prune(others, &memory->goal_ahead);
   int rank = 0;
   for (const Candidate& o : others) {

@@ -112,6 +112,34 @@ TEST_F(RolesTest, AHeldBallIsRankedWhereItIsNotWhereItsHolderDrivesIt) {
   EXPECT_FALSE(dut_.Eval("ClosestToBall"));
 }
 
+TEST_F(RolesTest, EveryCandidateIsMeasuredToOurBallNotToItsOwnOlderOne) {
+  // Robots 2 (us) and 3 stand either side of the ball's way, 3 a little
+  // nearer. The ball, at rest, is kicked towards the point between them: our
+  // estimate already rolls, 3's published one (a tick old) is still at rest.
+  // Measured to its own old ball 3 would seem 0.7 m farther than we are and we
+  // would overtake it (and 3, measuring us the same way, would keep its lead:
+  // two attackers); measured to our ball it stays ahead.
+  const Vec2 ball{0.0, 2.0};
+  dut_.Place({-1.0, 0.0, 1.57});
+  dut_.See(ball);
+  Mate(3, {0.9, 0.0, 1.57}, ball);
+  EXPECT_FALSE(dut_.Eval("ClosestToBall"));
+  dut_.world.mutable_own()->ball.velocity = {0.0, -1.2};
+  EXPECT_FALSE(dut_.Eval("ClosestToBall"));
+  EXPECT_TRUE(dut_.Eval("SecondClosestToBall"));
+  // Robot 3's side, from the mirror data: it stays the attacker. They agree.
+  TestTeam other(std::vector<WorldModelConfig>{TestConfig(3)});
+  Robot& r = other.robot(3);
+  r.Place({0.9, 0.0, 1.57});
+  r.See(ball);
+  WorldInfo us = MateInfo(2, {-1.0, 0.0, 1.57}, 1);
+  us.ball = BallAt(ball);
+  r.world.OnWorldInfo(us);
+  EXPECT_TRUE(r.Eval("ClosestToBall"));
+  r.world.mutable_own()->ball.velocity = {0.0, -1.2};
+  EXPECT_TRUE(r.Eval("ClosestToBall"));
+}
+
 TEST_F(RolesTest, NobodyIsClosestWhenNobodyKnowsTheBall) {
   dut_.Place({0.0, 0.0, 0.0});
   Mate(3, {3.0, 0.0, 0.0});

@@ -44,15 +44,18 @@ enum class BallTier : std::uint8_t { kOwn = 0, kTeam = 1, kUnknown = 2 };
 /// This robot's place in the ball ranking.
 struct BallRank {
   BallTier tier = BallTier::kUnknown;
-  double distance = std::numeric_limits<double>::infinity();  ///< [m] to the ball it knows
+  double distance = std::numeric_limits<double>::infinity();  ///< [m] to the ranking's ball
   int rank = 0;  ///< field robots ahead of this one (0 = closest)
 };
 
 /// The ball ranking among the field robots (this one and the active teammates,
 /// goalkeepers excluded), with the pairwise margin of
-/// PredicateThresholds::ball_rank_margin. Each robot's distance is to its own
-/// estimate if it has one (published, so every robot computes the same), else
-/// to the team's ball. @param[in,out] memory the pairwise order.
+/// PredicateThresholds::ball_rank_margin. Every robot's distance is to where
+/// the same ball will be ball_rank_lead later (not led when held): this robot's
+/// own estimate if it has one, else the team's ball; the teammates' published
+/// estimates only place them in their tier (they are older than ours, and a
+/// ball that just started rolling would rank us first in every robot's view).
+/// @param[in,out] memory the pairwise order.
 BallRank RankByBall(const WorldModel& world, PredicateMemory* memory);
 /// The rank of this robot's distance to our goal among the field robots, with
 /// the margin PredicateThresholds::goal_rank_margin. -1 for the goalkeeper.
