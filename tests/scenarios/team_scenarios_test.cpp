@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <map>
 #include <set>
 #include <string>
@@ -122,6 +123,24 @@ void ExpectCleanRun(const ScenarioMatch& m) {
   for (const Sample& s : m.samples(kKeeper)) {
     ASSERT_EQ(s.commitment_role, CommitmentRole::kNone) << "the keeper took part in a pass";
   }
+}
+
+// The longest stretch during which more than one field player was the attacker.
+double LongestSeveralAttackers(const ScenarioMatch& m, double from) {
+  double longest = 0.0, since = -1.0;
+  const std::size_t n = m.samples(kTaker).size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = wisdom::ToSeconds(m.samples(kTaker)[i].t);
+    int attackers = 0;
+    for (int r : {kTaker, kReceiver, 4, 5}) attackers += m.samples(r)[i].role == "RoleAttacker";
+    if (t < from || attackers < 2) {
+      since = -1.0;
+      continue;
+    }
+    if (since < 0) since = t;
+    longest = std::max(longest, t - since);
+  }
+  return longest;
 }
 
 //---------------------------------------------------------------------------------------------
@@ -362,6 +381,210 @@ TEST(DynamicPass, RolesStayFixedWhileTheBallChangesHands) {
   });
   ASSERT_NE(after, rs.end());
   EXPECT_EQ(after->role, "RoleAttacker") << m.Trace(kReceiver);
+}
+
+// The long pass (thesis 3.4.2, table 17): the team wants long passes
+// (WeWantLongPass in every robot's configuration); the game runs (STOP, START)
+// with the ball at (1, 0) just before the attacker, an opponent standing on
+// the attacker's way to the goal at (3.5, 0), and the supporter starting at
+// (3, 3.5).
+MatchConfig LongPassTeam() {
+  MatchConfig c = Team();
+  c.we_want_long_pass = true;
+  c.robots[1].pose = {0.0, -0.3, 0.0};
+  c.robots[2].pose = {3.0, 3.5, -1.57};
+  return c;
+}
+void PlayLongPass(ScenarioMatch* m, double after_start = 12.0) {
+  m->world().AddOpponent({3.5, 0.0});
+  m->world().PlaceBall({1.0, 0.0});
+  m->Referee(RefereeCommandKind::kStop);
+  m->RunFor(1.0);
+  m->Referee(RefereeCommandKind::kStart);
+  m->RunFor(after_start);
+}
+
+// The fastest the ball rolled in [from, to], from its track.
+double FastestBall(const ScenarioMatch& m, double from, double to) {
+  double fastest = 0.0;
+  const auto& track = m.ball_track();
+  for (std::size_t i = 1; i < track.size(); ++i) {
+    const double t = wisdom::ToSeconds(track[i].first);
+    if (t <= from || t > to) continue;
+    const double dt = wisdom::ToSeconds(track[i].first - track[i - 1].first);
+    fastest = std::max(fastest, wisdom::Distance(track[i].second, track[i - 1].second) / dt);
+  }
+  return fastest;
+}
+
+TEST(DynamicPass, TheSupporterAsksForALongPassAndTheAttackerKicksItToIt) {
+  ScenarioMatch m(LongPassTeam());
+  PlayLongPass(&m);
+
+  // The receiver catches the ball at the end of the pass (SendDynamicPassEnded).
+  const double caught = FirstAction(m, kReceiver, "SendDynamicPassEnded");
+  ASSERT_GT(caught, 0) << m.Trace(kTaker) << "---\n" << m.Trace(kReceiver);
+
+  // Table 17: the supporter, free 2-8 m from the attacker that holds the ball,
+  // asks for a long pass once the game runs; the attacker, blocked on its way
+  // to the goal, accepts. One request until the pass ended.
+  int requests = 0;
+  for (const SentMessage& s : m.sent()) {
+    if (s.message.kind != CommitmentKind::kRequest || wisdom::ToSeconds(s.t) > caught) continue;
+    ++requests;
+    EXPECT_EQ(s.message.sender, kReceiver);
+    EXPECT_EQ(s.message.behavior, RelationalBehavior::kLongPass);
+    EXPECT_GE(wisdom::ToSeconds(s.t), 1.0) << "asked before START";
+  }
+  EXPECT_EQ(requests, 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kAccept, kReceiver), 1);
+  for (int d : kDefenders) {
+    EXPECT_EQ(Sent(m, d, CommitmentKind::kAccept), 0) << "defender " << d << " answered";
+  }
+  // No CONFIRM in a dynamic pass: R1 (here the supporter) commits at once.
+  for (int r : {kTaker, kReceiver}) EXPECT_EQ(Sent(m, r, CommitmentKind::kConfirm), 0);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kCommitted, kTaker), 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kCommitted, kReceiver), 1);
+  ASSERT_GT(m.FirstTime(kTaker, Committed), 0) << m.Trace(kTaker);
+  ASSERT_GT(m.FirstTime(kReceiver, Committed), 0) << m.Trace(kReceiver);
+
+  // The relational behaviours: the receiver holds its place and announces
+  // Ready2Receive; the attacker turns to it and only then kicks (a long pass
+  // kicks, it does not leave the ball), then PassDone; the receiver catches it.
+  EXPECT_TRUE(m.Ran(kTaker, "SendDoingPass"));
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorDynamicPassTaker")) << m.Trace(kTaker);
+  EXPECT_TRUE(m.RanBehavior(kReceiver, "BehaviorDynamicPassReceiver")) << m.Trace(kReceiver);
+  const double ready = FirstAction(m, kReceiver, "SendReady2Receive");
+  const double turn = FirstAction(m, kTaker, "TurnAroundBallToPartner");
+  const double kick = FirstAction(m, kTaker, "Kick");
+  const double done = FirstAction(m, kTaker, "SendPassDone");
+  ASSERT_GT(ready, 0) << m.Trace(kReceiver);
+  ASSERT_GT(turn, 0) << m.Trace(kTaker);
+  ASSERT_GT(kick, ready) << m.Trace(kTaker);
+  EXPECT_GT(kick, turn);
+  ASSERT_GT(done, kick);
+  ASSERT_GT(caught, done);
+  EXPECT_GT(m.world().body(kTaker).kicks, 0);
+  EXPECT_FALSE(m.Ran(kTaker, "MoveAwayFromBall"));
+  // A pass, not a shot: slow enough for the drum (below 2 m/s relative speed
+  // where it arrives), and it reached the receiver.
+  EXPECT_LT(FastestBall(m, kick, caught), 4.0);
+  EXPECT_LT(m.ClosestBallApproach(kReceiver, Seconds(kick), Seconds(caught)), 0.5);
+  EXPECT_LT(caught - kick, 3.0) << "the receiver chased the ball";
+  const auto& rs = m.samples(kReceiver);
+  const auto at_end = std::find_if(
+      rs.begin(), rs.end(), [&](const Sample& s) { return wisdom::ToSeconds(s.t) >= caught; });
+  ASSERT_NE(at_end, rs.end());
+  EXPECT_TRUE(at_end->has_ball);
+  // Both end the commitment (STOPPED).
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kStopped, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kStopped, kTaker), 1);
+
+  // Roles fixed during the attempt: the supporter asked, the attacker passed.
+  ExpectRolesFixedDuringAttempts(m, kTaker);
+  ExpectRolesFixedDuringAttempts(m, kReceiver);
+  for (const auto& [attempt, roles] : RolesPerAttempt(m, kReceiver)) {
+    if (std::get<0>(attempt) == kReceiver) {
+      EXPECT_EQ(*roles.begin(), "RoleSupporter");
+    }
+  }
+  for (const auto& [attempt, roles] : RolesPerAttempt(m, kTaker)) {
+    if (std::get<0>(attempt) == kReceiver) {
+      EXPECT_EQ(*roles.begin(), "RoleAttacker");
+    }
+  }
+  // Once the attempt is over the receiver, holding the ball, is the attacker,
+  // and stays it while it holds the ball.
+  bool attacked = false;
+  for (const Sample& s : rs) {
+    if (wisdom::ToSeconds(s.t) <= caught || s.commitment_role != CommitmentRole::kNone) continue;
+    if (!s.has_ball) break;
+    if (s.behavior.empty() || s.behavior == "BehaviorSendStopped") continue;
+    EXPECT_EQ(s.role, "RoleAttacker") << "t=" << wisdom::ToSeconds(s.t) << "\n"
+                                      << m.Trace(kReceiver);
+    attacked = true;
+  }
+  EXPECT_TRUE(attacked) << m.Trace(kReceiver);
+  EXPECT_LE(LongestSeveralAttackers(m, 1.0), 0.1);
+
+  EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
+  ExpectCleanRun(m);
+}
+
+//---------------------------------------------------------------------------------------------
+// The opponents' set pieces (thesis 3.3, table 9)
+//---------------------------------------------------------------------------------------------
+
+TEST(OpponentFreeKick, EveryFieldPlayerDefendsAtTheRuleDistanceAndPlaysOnAfterTheKick) {
+  ScenarioMatch m(Team());
+  const wisdom::Vec2 ball{-3.0, 2.0};
+  const wisdom::Vec2 own_goal = m.world().params().field.own_goal();
+  const double rule = m.world().params().rules.set_piece_opponent_distance;
+  m.world().AddOpponent({-2.5, 2.2});  // their taker, behind the ball
+  m.world().PlaceBall(ball);
+  m.Referee(RefereeCommandKind::kStop);
+  m.RunFor(1.0);
+  m.Referee(RefereeCommandKind::kFreeKick, For::kThem);
+  const double freekick = m.seconds();
+
+  // From ~4 s after FREEKICK until START every robot keeps the rule distance
+  // from the ball, and the attacker stands between the ball and our goal.
+  auto check_positions = [&] {
+    SCOPED_TRACE("t=" + std::to_string(m.seconds()));
+    int attackers = 0;
+    for (int r : {kKeeper, kTaker, kReceiver, 4, 5}) {
+      const wisdom::Pose2D& p = m.world().body(r).pose;
+      EXPECT_GE(wisdom::Distance(p.position(), ball), rule)
+          << "robot " << r << " at (" << p.x << ", " << p.y << ")\n"
+          << m.Trace(r);
+      const Sample& s = m.samples(r).back();
+      if (r == kKeeper) continue;
+      EXPECT_EQ(s.behavior, "BehaviorFoulDefend") << "robot " << r << "\n" << m.Trace(r);
+      if (s.role != "RoleAttacker") continue;
+      ++attackers;
+      EXPECT_EQ(s.body_action, "Move2FreeKickDefendPosition") << m.Trace(r);
+      EXPECT_LT(wisdom::Distance(p.position(), own_goal), wisdom::Distance(ball, own_goal))
+          << "the attacker " << r << " at (" << p.x << ", " << p.y << ")";
+    }
+    EXPECT_EQ(attackers, 1);
+  };
+  m.RunFor(4.0);
+  check_positions();
+  m.RunFor(0.5);
+  check_positions();
+  // Every field player defended the whole time, from the tick after FREEKICK.
+  for (int r : {kTaker, kReceiver, 4, 5}) {
+    for (const Sample& s : m.samples(r)) {
+      const double t = wisdom::ToSeconds(s.t);
+      if (t <= freekick + 0.05) continue;
+      ASSERT_EQ(s.behavior, "BehaviorFoulDefend") << "robot " << r << " at t=" << t << "\n"
+                                                  << m.Trace(r);
+    }
+  }
+
+  // START; a second later their taker kicks the ball towards our half.
+  m.Referee(RefereeCommandKind::kStart);
+  const double start = m.seconds();
+  m.RunFor(1.0);
+  m.world().PlaceBall(m.world().ball(), {-1.5, -1.0});
+  const double kicked = m.seconds();
+  m.RunFor(8.0);
+
+  // The set piece is over (OppFoulTaken): the roles play on.
+  bool attacked = false;
+  for (int r : {kTaker, kReceiver, 4, 5}) {
+    attacked |= m.FirstTime(r, [&](const Sample& s) {
+      return wisdom::ToSeconds(s.t) > start && s.behavior == "BehaviorBaseAttack";
+    }) > kicked;
+    EXPECT_NE(m.samples(r).back().behavior, "BehaviorFoulDefend") << m.Trace(r);
+  }
+  EXPECT_TRUE(attacked);
+  // One attacker at a time (a tick of overlap while the ball changes hands).
+  EXPECT_LE(LongestSeveralAttackers(m, start), 0.1);
+  // A defence is no pass: nobody asked or answered anything.
+  EXPECT_TRUE(m.sent().empty()) << "robot " << m.sent().front().message.sender << " sent "
+                                << wisdom::CommitmentKindName(m.sent().front().message.kind);
+  ExpectCleanRun(m);
 }
 
 //---------------------------------------------------------------------------------------------
