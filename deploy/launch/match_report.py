@@ -31,6 +31,7 @@ print("match: score " + ", ".join(f"{t} {n}" for t, n in score.items()) +
 
 ok = bool(summary)
 anyone_had_ball = False
+cpu = []
 if not summary:
     print("  WRONG: simworld wrote no summary")
 for team in ("cyan", "magenta"):
@@ -58,6 +59,8 @@ for team in ("cyan", "magenta"):
             problems.append(f"team actions failed: {s['action_failures'][:2]}")
         ok &= not problems
         had_ball |= s["has_ball_s"] > 0
+        if s.get("wall_s"):
+            cpu.append((s["cpu_s"] / s["wall_s"], s["control_ticks"] / s["wall_s"]))
         passes += s["commitments"]
         print(f"  {team:7s} {robot}: " +
               ", ".join(f"{k[4:]} {v:.0f} s" for k, v in roles.items()) +
@@ -67,6 +70,14 @@ for team in ("cyan", "magenta"):
     print(f"  {team}: {passes // 2} commitments made" +
           ("" if had_ball else ", never had the ball"))
     anyone_had_ball |= had_ball
+if summary and summary[-1].get("wall_s"):
+    w = summary[-1]
+    print(f"match: simworld used {100 * w['cpu_s'] / w['wall_s']:.1f} % of a core, "
+          f"{w['t_s'] / w['wall_s']:.2f} sim seconds per second")
+if cpu:
+    print(f"match: a robot process used {100 * sum(c for c, _ in cpu) / len(cpu):.1f} % of a core "
+          f"on average (max {100 * max(c for c, _ in cpu):.1f} %) at "
+          f"{sum(t for _, t in cpu) / len(cpu):.1f} control ticks per second")
 if not anyone_had_ball:
     print("  WRONG: nobody ever had the ball")
 ok &= anyone_had_ball

@@ -1,5 +1,7 @@
 #include "sim_robot.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <iostream>
@@ -56,6 +58,14 @@ json PoseJson(const wisdom::Pose2D& p) {
   return json::array({p.x, p.y, p.theta});
 }
 
+// CPU time of this process so far (user + system) [s].
+double CpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 }  // namespace
 
 int RunSimRobot(const SimRobotOptions& o, ShutdownSignal* shutdown) {
@@ -106,6 +116,9 @@ int RunSimRobot(const SimRobotOptions& o, ShutdownSignal* shutdown) {
   }
 
   MatchRecord record;
+  const double cpu_at_start = CpuSeconds();
+  const auto wall_at_start = std::chrono::steady_clock::now();
+  std::uint64_t ticks = 0;
   std::set<int> heard;
   std::vector<wisdom::WorldInfo> infos;
   std::vector<wisdom::CommitmentMessage> messages;
@@ -156,6 +169,7 @@ int RunSimRobot(const SimRobotOptions& o, ShutdownSignal* shutdown) {
 
     // The body senses and runs the action the nets chose last tick; the nets
     // decide on what it sensed; the team hears of it.
+    ++ticks;
     body.Tick(now, inputs);
     CopyBodyState(body.world_info(), core.mutable_own());
     const robot::RobotTick tick = core.Tick();
@@ -231,6 +245,11 @@ int RunSimRobot(const SimRobotOptions& o, ShutdownSignal* shutdown) {
                     {"has_ball_s", record.has_ball_s},
                     {"action_failures", core.action_failures()},
                     {"world_info_refused", bus.world_info_writer().refused()},
+                    {"control_ticks", ticks},
+                    {"cpu_s", CpuSeconds() - cpu_at_start},
+                    {"wall_s",
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_at_start)
+                         .count()},
                     {"pose", PoseJson(body.pose())}}
                    .dump()
             << std::endl;

@@ -3,6 +3,7 @@
 //   simworld [--domain 0] [--per-team 5] [--camera synthetic] [--rtf 1] [--seconds 0]
 //   simworld --bench --robots 10 --seconds 20 --camera none|synthetic|rendered
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -206,6 +207,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> teams;
     for (const sim::TeamSpec& t : config.spec.teams) teams.push_back(t.name);
     Scoreboard score(teams);
+    const auto started = std::chrono::steady_clock::now();
     auto score_json = [&] {
       nlohmann::json j = nlohmann::json::object();
       for (const std::string& t : teams) j[t] = score.goals(t);
@@ -238,14 +240,22 @@ int main(int argc, char** argv) {
       }
     }
     if (goals) {
+      rusage u{};
+      getrusage(RUSAGE_SELF, &u);
+      const double cpu_s = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+                           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+      const double wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const sim::BallTruth ball = sim::GetBallTruth(world.model(), world.state());
-      std::cout << nlohmann::json{{"event", "summary"},
-                                  {"t_s", world.time()},
-                                  {"score", score_json()},
-                                  {"ball",
-                                   nlohmann::json::array({ball.position[0], ball.position[1]})}}
-                       .dump()
-                << std::endl;
+      std::cout
+          << nlohmann::json{{"event", "summary"},
+                            {"t_s", world.time()},
+                            {"score", score_json()},
+                            {"cpu_s", cpu_s},
+                            {"wall_s", wall_s},
+                            {"ball", nlohmann::json::array({ball.position[0], ball.position[1]})}}
+                 .dump()
+          << std::endl;
     }
     return 0;
   } catch (const std::exception& e) {
