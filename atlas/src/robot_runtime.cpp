@@ -117,7 +117,7 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   ActionContext& x = context_;
   x.now = now;
   x.robot = config_.robot;
-  x.role = team.role;
+  ApplyTeamInputs(team, &x);
   x.pose = localization_.pose();
   const BodyTwist& t = odometry_.twist();
   const double c = std::cos(x.pose.theta), s = std::sin(x.pose.theta);
@@ -129,17 +129,9 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   x.ball_seen_by_self = own.visible;
   x.has_ball = has_ball_;
   x.kicker_operational = config_.kicker_operational;
-  x.teammates.clear();
   x.obstacles.clear();
   for (const SeenObstacle& o : obstacles_) x.obstacles.push_back(o.obstacle);
   for (const wisdom::WorldInfo& w : team.teammates) {
-    Teammate m;
-    m.robot = w.robot;
-    m.pose = w.pose;
-    m.role = RoleFromName(w.role);
-    m.has_ball = w.has_ball;
-    m.running = w.running;
-    x.teammates.push_back(m);
     // A teammate not seen by the camera is still in the way.
     bool seen = false;
     for (const wisdom::Obstacle& o : x.obstacles) {
@@ -156,12 +148,6 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   x.field = config_.field;
   x.rules = config_.rules;
   x.start_pose = config_.start_pose;
-  x.set_piece = team.set_piece;
-  x.set_piece_ours = team.set_piece_ours;
-  x.partner = team.partner;
-  x.pass = team.pass;
-  x.thresholds = team.thresholds;
-  x.targets = team.targets;
   x.robot_radius = config_.navigator.robot_radius;
   x.hold_distance = config_.hold_distance;
   x.kick_max_speed = config_.kick_max_speed;
@@ -245,6 +231,26 @@ void RobotRuntime::Actuate(wisdom::Time now, double dt) {
     has_ball_ = false;
     possession_votes_ = 0;
   }
+}
+
+void ApplyTeamInputs(const TeamInputs& team, ActionContext* x) {
+  x->role = team.role;
+  x->teammates.clear();
+  for (const wisdom::WorldInfo& w : team.teammates) {
+    Teammate m;
+    m.robot = w.robot;
+    m.pose = w.pose;
+    m.role = RoleFromName(w.role);
+    m.has_ball = w.has_ball;
+    m.running = w.running;
+    x->teammates.push_back(m);
+  }
+  x->set_piece = team.set_piece;
+  x->set_piece_ours = team.set_piece_ours;
+  x->partner = team.partner;
+  x->pass = team.pass;
+  x->thresholds = team.thresholds;
+  x->targets = team.targets;
 }
 
 ActionStatus RobotRuntime::Tick(wisdom::Time now, const TeamInputs& team) {

@@ -107,7 +107,7 @@ atlas::ActionContext ScenarioWorld::ContextOf(const Body& b, wisdom::Time now,
   atlas::ActionContext x;
   x.now = now;
   x.robot = b.robot;
-  x.role = team.role;
+  atlas::ApplyTeamInputs(team, &x);
   x.pose = b.pose;
   x.velocity = Rotate({b.twist.vx, b.twist.vy}, b.pose.theta);
   x.pose_sigma = 0.01;
@@ -129,15 +129,6 @@ atlas::ActionContext ScenarioWorld::ContextOf(const Body& b, wisdom::Time now,
       }
     }
   }
-  for (const wisdom::WorldInfo& w : team.teammates) {
-    atlas::Teammate m;
-    m.robot = w.robot;
-    m.pose = w.pose;
-    m.role = atlas::RoleFromName(w.role);
-    m.has_ball = w.has_ball;
-    m.running = w.running;
-    x.teammates.push_back(m);
-  }
   for (const auto& other : bodies_) {
     if (other->robot == b.robot) continue;
     wisdom::Obstacle o;
@@ -156,12 +147,6 @@ atlas::ActionContext ScenarioWorld::ContextOf(const Body& b, wisdom::Time now,
   x.field = params_.field;
   x.rules = params_.rules;
   x.start_pose = b.start;
-  x.set_piece = team.set_piece;
-  x.set_piece_ours = team.set_piece_ours;
-  x.partner = team.partner;
-  x.pass = team.pass;
-  x.thresholds = team.thresholds;
-  x.targets = team.targets;
   x.robot_radius = params_.robot_radius;
   x.hold_distance = params_.hold_distance;
   x.kick_max_speed = params_.kick_max_speed;

@@ -79,6 +79,12 @@ struct TeamInputs {
   PositionTargets targets;                 ///< from wisdom/positions.h, when known
 };
 
+/// Writes what @p team says into @p context: the role, the teammates (from
+/// their WorldInfo), the set piece and whose it is, the partner, the pass under
+/// way, the thresholds and the postures of the IsAt... predicates. The robot's
+/// own state, the ball and the obstacles are the caller's (what it senses).
+void ApplyTeamInputs(const TeamInputs& team, ActionContext* context);
+
 /// Runs one robot. Not thread-safe; tick it from one loop.
 class RobotRuntime {
  public:
