@@ -33,7 +33,7 @@ struct MatchRecord {
   std::set<std::string> actions;             // every primitive action that ran
   std::map<std::string, int> action_starts;  // body actions started, by name
   int commitments = 0;                       // attempts that reached Committed
-  int kicks = 0;                             // Kick / Kick2Foul started
+  int kicks = 0;                             // kick commands the body sent
   double has_ball_s = 0.0;
   int referee_commands = 0;
   int teammates_heard = 0;
@@ -171,6 +171,7 @@ int RunSimRobot(const SimRobotOptions& o, ShutdownSignal* shutdown) {
     // decide on what it sensed; the team hears of it.
     ++ticks;
     body.Tick(now, inputs);
+    record.kicks += body.last_output().kick.has_value();
     CopyBodyState(body.world_info(), core.mutable_own());
     const robot::RobotTick tick = core.Tick();
     const std::string next = tick.external.empty() ? std::string() : tick.external.front();
@@ -180,7 +181,6 @@ int RunSimRobot(const SimRobotOptions& o, ShutdownSignal* shutdown) {
       } else {
         body.SetAction(next);
         ++record.action_starts[next];
-        record.kicks += next == "Kick" || next == "Kick2Foul";
       }
       action = next;
     }
