@@ -115,7 +115,9 @@ StationaryResult SolveGaussSeidel(const Ctmc& ctmc, const SteadyStateOptions& op
     codes.Columns(ctmc, xs, [&](int j, double flow) {
       double v = flow / exit[j];
       if (omega != 1.0) v = (1.0 - omega) * xs[j] + omega * v;
-      if (v > 0.0) change = std::max(change, std::abs(v - xs[j]) / v);
+      // Relative to the new value; over-relaxation can make it negative for a
+      // sweep, which must count as a change (not as none).
+      if (v != 0.0) change = std::max(change, std::abs(v - xs[j]) / std::abs(v));
       xs[j] = v;
       sum += v;
     });

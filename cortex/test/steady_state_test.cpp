@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "petrel/cortex/ctmc.h"
 #include "petrel/cortex/gspn_state_space.h"
 #include "petrel/cortex/pnml.h"
 
@@ -24,6 +27,100 @@ PetriNet Load(const std::string& file) {
 double Throughput(const PetriNet& net, const GspnStateSpace& space, const SteadyStateResult& r,
                   const std::string& t) {
   return r.probabilities.dot(space.TransitionRates(net.GetTransition(t)));
+}
+
+// A chain built from (from, to, rate) triples; several triples of one pair add up.
+Ctmc ChainOf(int n, const std::vector<Eigen::Triplet<double>>& edges) {
+  Ctmc c;
+  c.rates.resize(n, n);
+  c.rates.setFromTriplets(edges.begin(), edges.end());
+  c.exit_rates = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < c.rates.outerSize(); ++k) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(c.rates, k); it; ++it) {
+      c.exit_rates[it.row()] += it.value();
+    }
+  }
+  c.initial = Eigen::VectorXd::Zero(n);
+  c.initial[0] = 1.0;
+  return c;
+}
+
+// Over-relaxation makes some probabilities negative in the first sweeps of this
+// chain; that must count as a change. (It did not: the first sweep reported no
+// change, the divergence guard compared every later sweep with 0 and kAuto fell
+// back to Gauss-Seidel although SOR(1.2) converges in 19 sweeps.)
+TEST(SteadyStateTest, AutoKeepsSorWhenANegativeSweepIsFollowedByConvergence) {
+  const Ctmc chain = ChainOf(4, {{0, 1, 6.578032865198284},
+                                 {0, 2, 0.72668382580316759},
+                                 {0, 3, 27.441282430862074},
+                                 {1, 2, 4.2944228774882909},
+                                 {1, 3, 2.0082053142868053},
+                                 {3, 1, 0.42810196062440903},
+                                 {0, 1, 0.01},
+                                 {1, 2, 0.01},
+                                 {2, 3, 0.01},
+                                 {3, 0, 0.01}});
+  SteadyStateOptions automatic;
+  automatic.direct_limit = 0;  // iterate even on a small chain
+  const SteadyStateResult sor = SolveSteadyState(chain, automatic);
+  EXPECT_EQ(sor.method, "sor(1.2)");
+  SteadyStateOptions direct;
+  direct.method = SteadyStateMethod::kDirect;
+  const SteadyStateResult exact = SolveSteadyState(chain, direct);
+  EXPECT_LT((sor.probabilities - exact.probabilities).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
+// SOR(1.2) does not contract on this chain (random rates over four decades): kAuto
+// notices, falls back to Gauss-Seidel and still gets the direct solver's answer.
+TEST(SteadyStateTest, AutoFallsBackToGaussSeidelWhenSorDoesNotContract) {
+  const Ctmc chain = ChainOf(7, {{0, 3, 0.022931365344583034},
+                                 {0, 4, 63.22694928153588},
+                                 {0, 5, 32.114998755491968},
+                                 {1, 0, 87.537122353081116},
+                                 {1, 2, 0.011763826880890258},
+                                 {1, 4, 0.1861164580014838},
+                                 {1, 5, 18.441236274626263},
+                                 {2, 0, 0.041741350716976544},
+                                 {2, 1, 0.040319883069512251},
+                                 {2, 4, 0.028393845029728974},
+                                 {2, 5, 0.059004871815989283},
+                                 {2, 6, 1.5586941030319859},
+                                 {3, 0, 0.055542844145169176},
+                                 {3, 2, 0.27628425423704384},
+                                 {3, 5, 18.238350237440887},
+                                 {4, 2, 13.557811363881706},
+                                 {4, 3, 10.696972672151542},
+                                 {4, 5, 0.16537035902526939},
+                                 {4, 6, 3.1297801119970861},
+                                 {5, 0, 0.027360425115118436},
+                                 {5, 1, 23.752920017516637},
+                                 {5, 4, 45.383331612581927},
+                                 {5, 6, 0.19745633747920777},
+                                 {6, 0, 3.7525008173116885},
+                                 {6, 1, 0.55531043571077554},
+                                 {6, 3, 0.022038206618922637},
+                                 {0, 1, 0.01},
+                                 {1, 2, 0.01},
+                                 {2, 3, 0.01},
+                                 {3, 4, 0.01},
+                                 {4, 5, 0.01},
+                                 {5, 6, 0.01},
+                                 {6, 0, 0.01}});
+  SteadyStateOptions relaxed;
+  relaxed.method = SteadyStateMethod::kGaussSeidel;
+  relaxed.omega = 1.2;
+  relaxed.max_iterations = 2000;
+  EXPECT_THROW(SolveSteadyState(chain, relaxed), std::runtime_error);  // SOR alone: no
+
+  SteadyStateOptions automatic;
+  automatic.direct_limit = 0;
+  const SteadyStateResult fallback = SolveSteadyState(chain, automatic);
+  EXPECT_EQ(fallback.method, "gauss-seidel");
+  SteadyStateOptions direct;
+  direct.method = SteadyStateMethod::kDirect;
+  const SteadyStateResult exact = SolveSteadyState(chain, direct);
+  EXPECT_LT((fallback.probabilities - exact.probabilities).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT(fallback.residual, 1e-9);
 }
 
 // The published throughput of the Kanban entry transition for N = 1.
