@@ -25,9 +25,11 @@ def lines(path):
 world = lines(logs / "simworld.jsonl")
 summary = [e for e in world if e.get("event") == "summary"]
 goals = [e for e in world if e.get("event") == "goal"]
+outs = [e for e in world if e.get("event") == "out"]
 score = summary[-1]["score"] if summary else {}
 print("match: score " + ", ".join(f"{t} {n}" for t, n in score.items()) +
-      "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" for g in goals))
+      "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" for g in goals) +
+      f"\nmatch: the ball left the field {len(outs)} times (simworld put it back inside)")
 
 ok = bool(summary)
 anyone_had_ball = False

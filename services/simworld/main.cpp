@@ -27,6 +27,7 @@ using petrel::simworld::WorldServerConfig;
 namespace sim = petrel::sim;
 namespace atlas = petrel::atlas;
 namespace wisdom = petrel::wisdom;
+using petrel::simworld::OutOfFieldRestart;
 using petrel::simworld::Scoreboard;
 using petrel::simworld::ScoredBy;
 using petrel::simworld::ToTeamFrame;
@@ -167,8 +168,9 @@ int main(int argc, char** argv) {
                "print where every robot starts (JSON lines, its team's field frame) and exit");
   bool goals = false;
   app.add_flag("--goals", goals,
-               "watch for goals: print each (JSON line), keep the score, put the ball back on "
-               "the centre spot; a summary line at the end");
+               "watch for goals and balls out of the field: print each (JSON line), keep the "
+               "score, put the ball back (centre spot after a goal, just inside the line after "
+               "an out); a summary line at the end");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -208,6 +210,7 @@ int main(int argc, char** argv) {
     for (const sim::TeamSpec& t : config.spec.teams) teams.push_back(t.name);
     Scoreboard score(teams);
     const auto started = std::chrono::steady_clock::now();
+    int outs = 0;  // balls put back after leaving the field
     auto score_json = [&] {
       nlohmann::json j = nlohmann::json::object();
       for (const std::string& t : teams) j[t] = score.goals(t);
@@ -230,6 +233,15 @@ int main(int argc, char** argv) {
                            .dump()
                     << std::endl;
           sim::PlaceBall(world.model(), {0.0, 0.0}, {0.0, 0.0}, &world.state());
+        } else if (const auto restart = OutOfFieldRestart(config.spec.field, ball)) {
+          ++outs;
+          std::cout << nlohmann::json{{"event", "out"},
+                                      {"t_s", world.time()},
+                                      {"at",
+                                       nlohmann::json::array({ball.position[0], ball.position[1]})}}
+                           .dump()
+                    << std::endl;
+          sim::PlaceBall(world.model(), *restart, {0.0, 0.0}, &world.state());
         }
       }
       if (world.time() + 1e-9 >= next_log) {

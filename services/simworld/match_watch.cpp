@@ -1,5 +1,6 @@
 #include "match_watch.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace petrel::simworld {
@@ -24,6 +25,24 @@ std::optional<std::string> ScoredBy(const wisdom::FieldGeometry& field, const si
   const std::size_t scorer = x > 0 ? 0 : 1;
   if (scorer >= teams.size()) return std::nullopt;
   return teams[scorer];
+}
+
+std::optional<wisdom::Vec2> OutOfFieldRestart(const wisdom::FieldGeometry& field,
+                                              const sim::BallTruth& ball) {
+  const double x = ball.position[0], y = ball.position[1];
+  // The ball is out when it is wholly over the outer edge of a line.
+  const double out_x = field.half_length() + 0.5 * field.line_width + field.ball_radius;
+  const double out_y = field.half_width() + 0.5 * field.line_width + field.ball_radius;
+  if (std::abs(x) <= out_x && std::abs(y) <= out_y) return std::nullopt;
+  // Behind the goal line between the posts and not past the net: a goal, or on
+  // its way into one (ScoredBy's business).
+  if (std::abs(y) < 0.5 * field.goal_width &&
+      std::abs(x) <= field.half_length() + field.goal_depth + field.ball_radius) {
+    return std::nullopt;
+  }
+  const double inside = 0.5;
+  return wisdom::Vec2{std::clamp(x, -field.half_length() + inside, field.half_length() - inside),
+                      std::clamp(y, -field.half_width() + inside, field.half_width() - inside)};
 }
 
 Scoreboard::Scoreboard(std::vector<std::string> teams) : teams_(std::move(teams)) {

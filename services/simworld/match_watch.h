@@ -1,9 +1,10 @@
 #pragma once
 /// @file
-/// What simworld watches in a match: goals. The MSL referee (a human at the
-/// RefBox) sees a goal and restarts the game; simworld only has the world, so
-/// it notes the goal, keeps the score and puts the ball back on the centre spot
-/// at rest, where the next kickoff takes it. Plain data in, plain data out.
+/// What simworld watches in a match: goals and balls out of the field. The MSL
+/// referee (a human at the RefBox) sees them and restarts the game; simworld
+/// only has the world, so it notes a goal, keeps the score and puts the ball
+/// back on the centre spot at rest, and puts a ball that left the field back
+/// just inside where it left, so play goes on. Plain data in, plain data out.
 
 #include <map>
 #include <optional>
@@ -25,6 +26,13 @@ wisdom::Pose2D ToTeamFrame(const wisdom::Pose2D& world_pose, int team_index);
 /// @p teams: the teams' names in world order (the second may be absent).
 std::optional<std::string> ScoredBy(const wisdom::FieldGeometry& field, const sim::BallTruth& ball,
                                     const std::vector<std::string>& teams);
+
+/// Where to put back a ball that left the field without a goal (world frame):
+/// 0.5 m inside the line it crossed, at the point it crossed (a throw-in or
+/// corner spot without the referee); nullopt while the ball is in the field
+/// (lines included) or in a goal.
+std::optional<wisdom::Vec2> OutOfFieldRestart(const wisdom::FieldGeometry& field,
+                                              const sim::BallTruth& ball);
 
 /// The score of a match, in team order.
 class Scoreboard {

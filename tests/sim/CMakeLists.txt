@@ -16,3 +16,7 @@ add_test(NAME sim_match_processes
                  ${CMAKE_CURRENT_SOURCE_DIR}/games/short-match.txt)
 set_tests_properties(sim_match_processes PROPERTIES LABELS multiprocess TIMEOUT 300
                      RUN_SERIAL TRUE)  # eight processes: alone, so the world keeps real time
+
+# simworld's match watch: goals and balls out of the field (plain functions).
+petrel_add_test(sim_match_watch_test SOURCES match_watch_test.cpp DEPS petrel_simworld_server
+                LABELS unit)
