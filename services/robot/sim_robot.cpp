@@ -36,7 +36,6 @@ struct MatchRecord {
   int kicks = 0;                             // kick commands the body sent
   double has_ball_s = 0.0;
   int referee_commands = 0;
-  int teammates_heard = 0;
 };
 
 // The body's view of itself, as the world model takes it (role, behaviour and
@@ -223,7 +222,6 @@ int RunSimRobot(const SimRobotOptions& o, ShutdownSignal* shutdown) {
     }
   }
   body.ClearAction();
-  record.teammates_heard = static_cast<int>(heard.size());
   json roles = json::object(), behaviors = json::object();
   for (const auto& [k, v] : record.role_s) roles[k] = v;
   for (const auto& [k, v] : record.behavior_s) {
