@@ -64,6 +64,10 @@ class Diagnostics {
 std::optional<int> ParseTokenCount(std::string_view text, int minimum, const char* what, int line,
                                    Diagnostics* diagnostics);
 
+/// A graphics point `<position x=".." y=".."/>` (any element with x and y);
+/// nullopt without @p e, or, reported, without numeric x and y.
+std::optional<Point> ReadPoint(const tinyxml2::XMLElement* e, Diagnostics* diagnostics);
+
 /// An arc as written, before its ends are resolved.
 struct PendingArc {
   Arc arc;  // place/transition unset

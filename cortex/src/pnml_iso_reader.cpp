@@ -8,19 +8,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-std::optional<Point> ReadPoint(const XMLElement* e, Diagnostics* diagnostics) {
-  if (e == nullptr) return std::nullopt;
-  const std::optional<double> x = ParseDecimal(Attribute(e, "x"));
-  const std::optional<double> y = ParseDecimal(Attribute(e, "y"));
-  if (!x || !y) {
-    diagnostics->Error(e->GetLineNum(),
-                       "<" + std::string(LocalName(e)) + "> without numeric x and y",
-                       "x=\"<number>\" y=\"<number>\"");
-    return std::nullopt;
-  }
-  return Point{*x, *y};
-}
-
 // <name><text>..</text><graphics><offset/></graphics></name>
 void ReadName(const XMLElement* owner, std::string* name, std::optional<Point>* offset,
               Diagnostics* diagnostics) {

@@ -18,19 +18,6 @@ std::optional<std::pair<std::string, int>> Value(const XMLElement* owner, std::s
                         v != nullptr ? v->GetLineNum() : e->GetLineNum());
 }
 
-std::optional<Point> ReadPoint(const XMLElement* e, Diagnostics* diagnostics) {
-  if (e == nullptr) return std::nullopt;
-  const std::optional<double> x = ParseDecimal(Attribute(e, "x"));
-  const std::optional<double> y = ParseDecimal(Attribute(e, "y"));
-  if (!x || !y) {
-    diagnostics->Error(e->GetLineNum(),
-                       "<" + std::string(LocalName(e)) + "> without numeric x and y",
-                       "x=\"<number>\" y=\"<number>\"");
-    return std::nullopt;
-  }
-  return Point{*x, *y};
-}
-
 void ReadName(const XMLElement* owner, std::string* name, std::optional<Point>* offset,
               Diagnostics* diagnostics) {
   const XMLElement* n = Child(owner, "name");

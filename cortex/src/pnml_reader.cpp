@@ -80,6 +80,19 @@ std::string FormatDecimal(double v) {
   return std::string(buffer, r.ptr);
 }
 
+std::optional<Point> ReadPoint(const tinyxml2::XMLElement* e, Diagnostics* diagnostics) {
+  if (e == nullptr) return std::nullopt;
+  const std::optional<double> x = ParseDecimal(Attribute(e, "x"));
+  const std::optional<double> y = ParseDecimal(Attribute(e, "y"));
+  if (!x || !y) {
+    diagnostics->Error(e->GetLineNum(),
+                       "<" + std::string(LocalName(e)) + "> without numeric x and y",
+                       "x=\"<number>\" y=\"<number>\"");
+    return std::nullopt;
+  }
+  return Point{*x, *y};
+}
+
 std::optional<int> ParseTokenCount(std::string_view text, int minimum, const char* what, int line,
                                    Diagnostics* diagnostics) {
   const std::string shown(Trim(text));
