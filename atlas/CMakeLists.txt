@@ -1,7 +1,7 @@
-# atlas: the robot's device, sensor and action layer. Device interfaces with DDS
-# drivers (through petrel::comms, never Fast DDS directly) and real drivers
-# (serial boards, OpenCV VideoCapture), omni kinematics (Eigen), vision
-# (OpenCV), fusion, navigation and every primitive action.
+# atlas: the robot's device, sensor and action layer. Device interfaces with the
+# real drivers (serial boards, OpenCV VideoCapture), omni kinematics (Eigen),
+# vision (OpenCV), fusion, navigation and every primitive action. No DDS: the
+# DDS drivers of the same interfaces are petrel::atlas_dds (dds/).
 petrel_add_library(atlas
   SOURCES
     src/action_context.cpp
@@ -16,7 +16,6 @@ petrel_add_library(atlas
     src/ball_filter.cpp
     src/camera_model.cpp
     src/cooperative_ball.cpp
-    src/dds_devices.cpp
     src/field_line_model.cpp
     src/fisheye_camera_model.cpp
     src/navigator.cpp
@@ -31,7 +30,7 @@ petrel_add_library(atlas
     src/set_piece_positions.cpp
     src/video_capture_camera.cpp
     src/vision.cpp
-  PUBLIC_DEPS petrel::comms petrel::wisdom Eigen3::Eigen
+  PUBLIC_DEPS petrel::wisdom Eigen3::Eigen
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_videoio)
 
 if(PETREL_BUILD_TESTS)
@@ -39,12 +38,10 @@ if(PETREL_BUILD_TESTS)
        ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   foreach(f ${_atlas_tests})
     string(REPLACE "_test.cpp" "" t ${f})
-    set(label unit)
-    if(t STREQUAL "dds_devices")
-      set(label dds)  # in-process DDS on loopback
-    endif()
     petrel_add_test(atlas_${t}_test SOURCES test/${t}_test.cpp
                     DEPS petrel::atlas opencv_core opencv_imgproc opencv_videoio
-                    LABELS ${label} TIMEOUT 120)
+                    LABELS unit TIMEOUT 120)
   endforeach()
 endif()
+
+add_subdirectory(dds)

@@ -28,7 +28,7 @@ void BallFilter::Predict(wisdom::Time now) {
   p_ = f * p_ * f.transpose() + qm;
 }
 
-bool BallFilter::Update(const comms::Detection& d, const wisdom::Pose2D& pose,
+bool BallFilter::Update(const wisdom::Detection& d, const wisdom::Pose2D& pose,
                         const Eigen::Matrix3d& pose_cov, wisdom::Time stamp) {
   const double a = pose.theta + d.bearing_rad;
   const double ca = std::cos(a), sa = std::sin(a);

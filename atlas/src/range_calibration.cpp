@@ -29,15 +29,15 @@ LinearRangeCorrection LinearRangeCorrection::Fit(const std::vector<RangeSample>&
   return c;
 }
 
-comms::Detection RangeCalibration::Apply(const comms::Detection& d) const {
-  comms::Detection out = d;
+wisdom::Detection RangeCalibration::Apply(const wisdom::Detection& d) const {
+  wisdom::Detection out = d;
   switch (d.kind) {
-    case comms::DetectionKind::kBall: out.range_m = std::max(0.0, ball.Apply(d.range_m)); break;
-    case comms::DetectionKind::kObstacle:
+    case wisdom::DetectionKind::kBall: out.range_m = std::max(0.0, ball.Apply(d.range_m)); break;
+    case wisdom::DetectionKind::kObstacle:
       out.range_m = std::max(0.0, obstacle.Apply(d.range_m));
       break;
-    case comms::DetectionKind::kGoalPost:
-    case comms::DetectionKind::kLinePoint: break;
+    case wisdom::DetectionKind::kGoalPost:
+    case wisdom::DetectionKind::kLinePoint: break;
   }
   return out;
 }

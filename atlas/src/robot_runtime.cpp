@@ -74,19 +74,19 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
 
   // Camera: line points correct the pose, the ball feeds its filter, robots become obstacles.
   last_line_points_ = 0;
-  if (std::optional<comms::CameraDetections> seen = devices_.camera->Poll()) {
+  if (std::optional<wisdom::CameraDetections> seen = devices_.camera->Poll()) {
     last_line_points_ = localization_.Correct(seen->detections);
     const wisdom::Pose2D pose = localization_.pose();
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-    const comms::Detection* ball = nullptr;
+    const wisdom::Detection* ball = nullptr;
     obstacles_.erase(std::remove_if(obstacles_.begin(), obstacles_.end(),
                                     [&](const SeenObstacle& o) { return o.stamp < seen->stamp; }),
                      obstacles_.end());
-    for (const comms::Detection& d : seen->detections) {
-      if (d.kind == comms::DetectionKind::kBall && (!ball || d.confidence > ball->confidence)) {
+    for (const wisdom::Detection& d : seen->detections) {
+      if (d.kind == wisdom::DetectionKind::kBall && (!ball || d.confidence > ball->confidence)) {
         ball = &d;
       }
-      if (d.kind == comms::DetectionKind::kObstacle) {
+      if (d.kind == wisdom::DetectionKind::kObstacle) {
         const double lx = d.range_m * std::cos(d.bearing_rad),
                      ly = d.range_m * std::sin(d.bearing_rad);
         wisdom::Obstacle o;
@@ -97,7 +97,7 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
       }
     }
     if (ball) ball_filter_.Update(*ball, pose, localization_.covariance(), seen->stamp);
-    std::vector<comms::Detection> balls;
+    std::vector<wisdom::Detection> balls;
     if (ball) balls.push_back(*ball);
     UpdatePossession(balls, seen->stamp);
   }
@@ -173,10 +173,10 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   }
 }
 
-void RobotRuntime::UpdatePossession(const std::vector<comms::Detection>& balls,
+void RobotRuntime::UpdatePossession(const std::vector<wisdom::Detection>& balls,
                                     wisdom::Time stamp) {
   bool in_mouth = false;
-  for (const comms::Detection& d : balls) {
+  for (const wisdom::Detection& d : balls) {
     in_mouth |= d.range_m >= config_.possession_min_range &&
                 d.range_m <= config_.possession_max_range &&
                 std::abs(d.bearing_rad) <= config_.possession_max_bearing;

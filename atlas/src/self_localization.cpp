@@ -33,10 +33,10 @@ void SelfLocalization::Predict(const OdometryIncrement& inc) {
   covariance_ = f * covariance_ * f.transpose() + q;
 }
 
-int SelfLocalization::Correct(const std::vector<comms::Detection>& detections) {
+int SelfLocalization::Correct(const std::vector<wisdom::Detection>& detections) {
   points_.clear();
-  for (const comms::Detection& d : detections) {
-    if (d.kind != comms::DetectionKind::kLinePoint || d.range_m > params_.max_range) continue;
+  for (const wisdom::Detection& d : detections) {
+    if (d.kind != wisdom::DetectionKind::kLinePoint || d.range_m > params_.max_range) continue;
     points_.emplace_back(d.range_m * std::cos(d.bearing_rad), d.range_m * std::sin(d.bearing_rad));
   }
   const int n = static_cast<int>(points_.size());

@@ -47,7 +47,7 @@ VideoCaptureCamera::VideoCaptureCamera(const std::string& source, const wisdom::
 
 VideoCaptureCamera::~VideoCaptureCamera() = default;
 
-std::optional<comms::CameraFrame> VideoCaptureCamera::Grab() {
+std::optional<wisdom::CameraFrame> VideoCaptureCamera::Grab() {
   if (!impl_->capture.read(impl_->frame) || impl_->frame.empty()) {
     if (is_device_) throw std::runtime_error("VideoCaptureCamera: " + source_ + " stopped");
     return std::nullopt;  // end of the file
@@ -64,7 +64,7 @@ std::optional<comms::CameraFrame> VideoCaptureCamera::Grab() {
     }
   }
   if (!bgr.isContinuous()) bgr = bgr.clone();
-  comms::CameraFrame out;
+  wisdom::CameraFrame out;
   out.sequence = ++sequence_;
   out.stamp = clock_.Now();
   out.width = bgr.cols;

@@ -44,9 +44,9 @@ bool TouchesBorder(const CameraModel& cam, int x0, int y0, int w, int h) {
          cam.RegionOf(cu, y0 - 0.5) != region || cam.RegionOf(cu, y0 + h + 0.5) != region;
 }
 
-comms::Detection MakeDetection(comms::DetectionKind kind, const Eigen::Vector2d& p,
-                               double confidence) {
-  comms::Detection d;
+wisdom::Detection MakeDetection(wisdom::DetectionKind kind, const Eigen::Vector2d& p,
+                                double confidence) {
+  wisdom::Detection d;
   d.kind = kind;
   d.range_m = p.norm();
   d.bearing_rad = std::atan2(p.y(), p.x());
@@ -95,7 +95,7 @@ Vision::Vision(std::shared_ptr<const CameraModel> camera, const VisionParams& pa
 
 Vision::~Vision() = default;
 
-comms::CameraDetections Vision::Detect(const comms::CameraFrame& frame) {
+wisdom::CameraDetections Vision::Detect(const wisdom::CameraFrame& frame) {
   const int w = camera_->width(), h = camera_->height();
   if (frame.width != w || frame.height != h) {
     throw std::invalid_argument("Vision: frame is " + std::to_string(frame.width) + "x" +
@@ -115,7 +115,7 @@ comms::CameraDetections Vision::Detect(const comms::CameraFrame& frame) {
   cv::cvtColor(image, m.hsv, rgb ? cv::COLOR_RGB2HSV : cv::COLOR_BGR2HSV);
   const VisionParams& p = params_;
 
-  comms::CameraDetections out;
+  wisdom::CameraDetections out;
   out.sequence = frame.sequence;
   out.stamp = frame.stamp;
 
@@ -181,7 +181,7 @@ comms::CameraDetections Vision::Detect(const comms::CameraFrame& frame) {
     if (best.ground.norm() <= 1.05 * p.max_range) {
       const double conf = std::min(1.0, 0.3 + 0.1 * best.area);
       out.detections.push_back(
-          p.calibration.Apply(MakeDetection(comms::DetectionKind::kBall, best.ground, conf)));
+          p.calibration.Apply(MakeDetection(wisdom::DetectionKind::kBall, best.ground, conf)));
     }
   }
 
@@ -255,8 +255,8 @@ comms::CameraDetections Vision::Detect(const comms::CameraFrame& frame) {
   for (const Foot& f : feet) {
     const double bearing = wisdom::WrapAngle(0.5 * (f.lo + f.hi));
     const double range = f.nearest + p.obstacle_radius;
-    comms::Detection d;
-    d.kind = comms::DetectionKind::kObstacle;
+    wisdom::Detection d;
+    d.kind = wisdom::DetectionKind::kObstacle;
     d.range_m = range;
     d.bearing_rad = bearing;
     d.confidence = f.cut ? 0.5 : 0.9;
@@ -299,8 +299,8 @@ comms::CameraDetections Vision::Detect(const comms::CameraFrame& frame) {
       const auto one_px = IntersectPlane(*camera_, u + 0.5, run_top - 1.0, 0.0);
       const double px_depth = one_px ? (*one_px - *far).norm() : depth;
       if (depth > 2.0 * p.line_width + 2.0 * px_depth) continue;
-      out.detections.push_back(MakeDetection(comms::DetectionKind::kLinePoint, *mid, 0.5));
-      if (out.detections.size() >= comms::kMaxDetections) return out;
+      out.detections.push_back(MakeDetection(wisdom::DetectionKind::kLinePoint, *mid, 0.5));
+      if (out.detections.size() >= wisdom::kMaxDetections) return out;
     }
   }
   return out;

@@ -70,18 +70,18 @@ TEST(OdometryTest, LearnsTheGyroBiasAtAStandstill) {
 }
 
 // Line points seen from @p truth: where 72 radial rays cross the markings within 5 m.
-std::vector<comms::Detection> LinePoints(const FieldLineModel& model, const Pose2D& truth,
-                                         std::mt19937_64* rng, double noise) {
+std::vector<wisdom::Detection> LinePoints(const FieldLineModel& model, const Pose2D& truth,
+                                          std::mt19937_64* rng, double noise) {
   std::normal_distribution<double> n(0.0, noise);
-  std::vector<comms::Detection> out;
+  std::vector<wisdom::Detection> out;
   for (int k = 0; k < 72; ++k) {
     const double b = 2.0 * kPi * k / 72;
     for (double r = 0.3; r < 5.0; r += 0.01) {
       const Eigen::Vector2d p(truth.x + r * std::cos(truth.theta + b),
                               truth.y + r * std::sin(truth.theta + b));
       if (model.Distance(p) < 0.005) {
-        comms::Detection d;
-        d.kind = comms::DetectionKind::kLinePoint;
+        wisdom::Detection d;
+        d.kind = wisdom::DetectionKind::kLinePoint;
         d.range_m = r + n(*rng);
         d.bearing_rad = b;
         out.push_back(d);
@@ -144,16 +144,16 @@ TEST(SelfLocalizationTest, TracksWhileDriving) {
 TEST(SelfLocalizationTest, FewPointsDoNotCorrect) {
   SelfLocalization dut(wisdom::FieldGeometry{});
   dut.Reset({1.0, 1.0, 0.0});
-  std::vector<comms::Detection> two(2);
-  for (auto& d : two) d.kind = comms::DetectionKind::kLinePoint;
+  std::vector<wisdom::Detection> two(2);
+  for (auto& d : two) d.kind = wisdom::DetectionKind::kLinePoint;
   EXPECT_EQ(dut.Correct(two), 0);
   EXPECT_EQ(dut.pose(), (Pose2D{1.0, 1.0, 0.0}));
 }
 
-comms::Detection BallSeenFrom(const Pose2D& robot, double x, double y, std::mt19937_64* rng) {
+wisdom::Detection BallSeenFrom(const Pose2D& robot, double x, double y, std::mt19937_64* rng) {
   std::normal_distribution<double> n(0.0, 1.0);
-  comms::Detection d;
-  d.kind = comms::DetectionKind::kBall;
+  wisdom::Detection d;
+  d.kind = wisdom::DetectionKind::kBall;
   const double r = std::hypot(x - robot.x, y - robot.y);
   d.range_m = r + (0.02 + 0.02 * r) * n(*rng);
   d.bearing_rad = std::atan2(y - robot.y, x - robot.x) - robot.theta + 0.015 * n(*rng);

@@ -57,8 +57,8 @@ class Canvas {
       }
     }
   }
-  comms::CameraFrame Frame() const {
-    comms::CameraFrame f;
+  wisdom::CameraFrame Frame() const {
+    wisdom::CameraFrame f;
     f.width = image_.cols;
     f.height = image_.rows;
     f.encoding = "rgb8";
@@ -71,8 +71,8 @@ class Canvas {
   cv::Mat image_;
 };
 
-std::vector<comms::Detection> Of(const comms::CameraDetections& d, comms::DetectionKind k) {
-  std::vector<comms::Detection> out;
+std::vector<wisdom::Detection> Of(const wisdom::CameraDetections& d, wisdom::DetectionKind k) {
+  std::vector<wisdom::Detection> out;
   for (const auto& x : d.detections) {
     if (x.kind == k) out.push_back(x);
   }
@@ -88,7 +88,7 @@ TEST(VisionTest, FindsTheBallWhereTheCameraModelPutsIt) {
     for (const double r : {0.8, 2.0, 3.5}) {
       Canvas canvas(*cam);
       canvas.Sphere({r * std::cos(yaw), r * std::sin(yaw), 0.11}, 0.11, cv::Scalar(255, 110, 0));
-      const auto balls = Of(dut.Detect(canvas.Frame()), comms::DetectionKind::kBall);
+      const auto balls = Of(dut.Detect(canvas.Frame()), wisdom::DetectionKind::kBall);
       ASSERT_EQ(balls.size(), 1u) << "yaw " << yaw << " r " << r;
       SCOPED_TRACE(::testing::Message() << "yaw " << yaw << " r " << r);
       EXPECT_NEAR(balls[0].bearing_rad, yaw, 0.03);
@@ -107,22 +107,22 @@ TEST(VisionTest, FindsRobotsAndLinesButNotItself) {
                cv::Scalar(255, 255, 255));
   const double bx = 2.5 * std::cos(-2.3), by = 2.5 * std::sin(-2.3);
   canvas.Cylinder(bx, by, 0.24, 0.31, cv::Scalar(10, 10, 10));
-  const comms::CameraDetections d = dut.Detect(canvas.Frame());
-  const auto obstacles = Of(d, comms::DetectionKind::kObstacle);
+  const wisdom::CameraDetections d = dut.Detect(canvas.Frame());
+  const auto obstacles = Of(d, wisdom::DetectionKind::kObstacle);
   ASSERT_EQ(obstacles.size(), 1u);
   EXPECT_NEAR(obstacles[0].bearing_rad, -2.3, 0.05);
   EXPECT_NEAR(obstacles[0].range_m, 2.5, 0.15);
-  const auto lines = Of(d, comms::DetectionKind::kLinePoint);
+  const auto lines = Of(d, wisdom::DetectionKind::kLinePoint);
   ASSERT_GT(lines.size(), 20u);
   for (const auto& p : lines) {
     EXPECT_NEAR(p.range_m * std::sin(p.bearing_rad), 2.0, 0.08);
   }
-  EXPECT_TRUE(Of(d, comms::DetectionKind::kBall).empty());
+  EXPECT_TRUE(Of(d, wisdom::DetectionKind::kBall).empty());
 }
 
 TEST(VisionTest, RefusesFramesOfTheWrongShape) {
   Vision dut(std::make_shared<PanoramicCameraModel>());
-  comms::CameraFrame f;
+  wisdom::CameraFrame f;
   f.width = 640;
   f.height = 480;
   EXPECT_THROW(dut.Detect(f), std::invalid_argument);

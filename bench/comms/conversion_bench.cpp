@@ -33,8 +33,8 @@ BENCHMARK_TEMPLATE(BM_ToWire, wisdom::WorldInfo);
 BENCHMARK_TEMPLATE(BM_FromWire, wisdom::WorldInfo);
 BENCHMARK_TEMPLATE(BM_ToWire, wisdom::CommitmentMessage);
 BENCHMARK_TEMPLATE(BM_FromWire, wisdom::CommitmentMessage);
-BENCHMARK_TEMPLATE(BM_ToWire, CameraFrame);
-BENCHMARK_TEMPLATE(BM_FromWire, CameraFrame);
+BENCHMARK_TEMPLATE(BM_ToWire, wisdom::CameraFrame);
+BENCHMARK_TEMPLATE(BM_FromWire, wisdom::CameraFrame);
 
 }  // namespace
 }  // namespace petrel::comms::internal

@@ -195,18 +195,18 @@ static_assert(static_cast<int>(idl::REFEREE_DROP_BALL) ==
 
 //-------------------------------- devices --------------------------------
 
-void ToIdl(const WheelVelocityCommand& in, idl::WheelVelocityCommand* out) {
+void ToIdl(const wisdom::WheelVelocityCommand& in, idl::WheelVelocityCommand* out) {
   out->sequence_number(in.sequence);
   out->stamp_ns(in.stamp.count());
   out->wheel_rad_s(in.wheel_rad_s);
 }
-void FromIdl(const idl::WheelVelocityCommand& in, WheelVelocityCommand* out) {
+void FromIdl(const idl::WheelVelocityCommand& in, wisdom::WheelVelocityCommand* out) {
   out->sequence = in.sequence_number();
-  out->stamp = Time(in.stamp_ns());
+  out->stamp = wisdom::Time(in.stamp_ns());
   out->wheel_rad_s = in.wheel_rad_s();
 }
 
-void ToIdl(const KickerCommand& in, idl::KickerCommand* out) {
+void ToIdl(const wisdom::KickerCommand& in, idl::KickerCommand* out) {
   if (!(in.strength >= 0.0 && in.strength <= 1.0)) {
     throw CommsError("KickerCommand.strength " + std::to_string(in.strength) +
                      " is outside [0, 1]");
@@ -216,45 +216,45 @@ void ToIdl(const KickerCommand& in, idl::KickerCommand* out) {
   out->strength(in.strength);
   out->lob_angle_rad(in.lob_angle_rad);
 }
-void FromIdl(const idl::KickerCommand& in, KickerCommand* out) {
+void FromIdl(const idl::KickerCommand& in, wisdom::KickerCommand* out) {
   out->sequence = in.sequence_number();
-  out->stamp = Time(in.stamp_ns());
+  out->stamp = wisdom::Time(in.stamp_ns());
   out->strength = in.strength();
   out->lob_angle_rad = in.lob_angle_rad();
 }
 
-void ToIdl(const BallHandlerCommand& in, idl::BallHandlerCommand* out) {
+void ToIdl(const wisdom::BallHandlerCommand& in, idl::BallHandlerCommand* out) {
   out->sequence_number(in.sequence);
   out->stamp_ns(in.stamp.count());
   out->engaged(in.engaged);
   out->drum_rad_s(in.drum_rad_s);
 }
-void FromIdl(const idl::BallHandlerCommand& in, BallHandlerCommand* out) {
+void FromIdl(const idl::BallHandlerCommand& in, wisdom::BallHandlerCommand* out) {
   out->sequence = in.sequence_number();
-  out->stamp = Time(in.stamp_ns());
+  out->stamp = wisdom::Time(in.stamp_ns());
   out->engaged = in.engaged();
   out->drum_rad_s = in.drum_rad_s();
 }
 
-void ToIdl(const EncoderTicks& in, idl::EncoderTicks* out) {
+void ToIdl(const wisdom::EncoderTicks& in, idl::EncoderTicks* out) {
   out->sequence_number(in.sequence);
   out->stamp_ns(in.stamp.count());
   out->ticks(in.ticks);
 }
-void FromIdl(const idl::EncoderTicks& in, EncoderTicks* out) {
+void FromIdl(const idl::EncoderTicks& in, wisdom::EncoderTicks* out) {
   out->sequence = in.sequence_number();
-  out->stamp = Time(in.stamp_ns());
+  out->stamp = wisdom::Time(in.stamp_ns());
   out->ticks = in.ticks();
 }
 
-void ToIdl(const GyroRate& in, idl::GyroRate* out) {
+void ToIdl(const wisdom::GyroRate& in, idl::GyroRate* out) {
   out->sequence_number(in.sequence);
   out->stamp_ns(in.stamp.count());
   out->rate_rad_s(in.rate_rad_s);
 }
-void FromIdl(const idl::GyroRate& in, GyroRate* out) {
+void FromIdl(const idl::GyroRate& in, wisdom::GyroRate* out) {
   out->sequence = in.sequence_number();
-  out->stamp = Time(in.stamp_ns());
+  out->stamp = wisdom::Time(in.stamp_ns());
   out->rate_rad_s = in.rate_rad_s();
 }
 
@@ -266,7 +266,7 @@ int ChannelsOf(const std::string& encoding) {
 }
 }  // namespace
 
-void ToIdl(const CameraFrame& in, idl::CameraFrame* out) {
+void ToIdl(const wisdom::CameraFrame& in, idl::CameraFrame* out) {
   const int channels = ChannelsOf(in.encoding);
   if (channels == 0) {
     throw CommsError("CameraFrame.encoding '" + in.encoding +
@@ -290,17 +290,17 @@ void ToIdl(const CameraFrame& in, idl::CameraFrame* out) {
   PutString(in.encoding, &out->encoding(), "CameraFrame.encoding");
   out->data(in.data);
 }
-void FromIdl(const idl::CameraFrame& in, CameraFrame* out) {
+void FromIdl(const idl::CameraFrame& in, wisdom::CameraFrame* out) {
   out->sequence = in.sequence_number();
-  out->stamp = Time(in.stamp_ns());
+  out->stamp = wisdom::Time(in.stamp_ns());
   out->width = in.width();
   out->height = in.height();
   out->encoding = in.encoding().to_string();
   out->data = in.data();
 }
 
-void ToIdl(const CameraDetections& in, idl::CameraDetections* out) {
-  CheckBound(in.detections, kMaxDetections, "CameraDetections.detections");
+void ToIdl(const wisdom::CameraDetections& in, idl::CameraDetections* out) {
+  CheckBound(in.detections, wisdom::kMaxDetections, "CameraDetections.detections");
   out->sequence_number(in.sequence);
   out->stamp_ns(in.stamp.count());
   out->detections().resize(in.detections.size());
@@ -312,18 +312,18 @@ void ToIdl(const CameraDetections& in, idl::CameraDetections* out) {
     d.confidence(in.detections[i].confidence);
   }
 }
-void FromIdl(const idl::CameraDetections& in, CameraDetections* out) {
+void FromIdl(const idl::CameraDetections& in, wisdom::CameraDetections* out) {
   out->sequence = in.sequence_number();
-  out->stamp = Time(in.stamp_ns());
+  out->stamp = wisdom::Time(in.stamp_ns());
   out->detections.resize(in.detections().size());
   for (std::size_t i = 0; i < in.detections().size(); ++i) {
     const idl::Detection& d = in.detections()[i];
-    out->detections[i] = {static_cast<DetectionKind>(d.kind()), d.range_m(), d.bearing_rad(),
-                          d.confidence()};
+    out->detections[i] = {static_cast<wisdom::DetectionKind>(d.kind()), d.range_m(),
+                          d.bearing_rad(), d.confidence()};
   }
 }
 static_assert(static_cast<int>(idl::DETECTION_LINE_POINT) ==
-              static_cast<int>(DetectionKind::kLinePoint));
+              static_cast<int>(wisdom::DetectionKind::kLinePoint));
 
 //-------------------------------- simulator --------------------------------
 

@@ -12,9 +12,9 @@
 #include "SimPubSubTypes.h"
 #include "WorldInfo.h"
 #include "WorldInfoPubSubTypes.h"
-#include "petrel/comms/device_messages.h"
 #include "petrel/comms/sim_messages.h"
 #include "petrel/wisdom/commitment_message.h"
+#include "petrel/wisdom/device_messages.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -28,20 +28,20 @@ void ToIdl(const wisdom::CommitmentMessage& in, idl::CommitmentMessage* out);
 void FromIdl(const idl::CommitmentMessage& in, wisdom::CommitmentMessage* out);
 void ToIdl(const wisdom::RefereeCommand& in, idl::RefereeCommand* out);
 void FromIdl(const idl::RefereeCommand& in, wisdom::RefereeCommand* out);
-void ToIdl(const WheelVelocityCommand& in, idl::WheelVelocityCommand* out);
-void FromIdl(const idl::WheelVelocityCommand& in, WheelVelocityCommand* out);
-void ToIdl(const KickerCommand& in, idl::KickerCommand* out);
-void FromIdl(const idl::KickerCommand& in, KickerCommand* out);
-void ToIdl(const BallHandlerCommand& in, idl::BallHandlerCommand* out);
-void FromIdl(const idl::BallHandlerCommand& in, BallHandlerCommand* out);
-void ToIdl(const EncoderTicks& in, idl::EncoderTicks* out);
-void FromIdl(const idl::EncoderTicks& in, EncoderTicks* out);
-void ToIdl(const GyroRate& in, idl::GyroRate* out);
-void FromIdl(const idl::GyroRate& in, GyroRate* out);
-void ToIdl(const CameraFrame& in, idl::CameraFrame* out);
-void FromIdl(const idl::CameraFrame& in, CameraFrame* out);
-void ToIdl(const CameraDetections& in, idl::CameraDetections* out);
-void FromIdl(const idl::CameraDetections& in, CameraDetections* out);
+void ToIdl(const wisdom::WheelVelocityCommand& in, idl::WheelVelocityCommand* out);
+void FromIdl(const idl::WheelVelocityCommand& in, wisdom::WheelVelocityCommand* out);
+void ToIdl(const wisdom::KickerCommand& in, idl::KickerCommand* out);
+void FromIdl(const idl::KickerCommand& in, wisdom::KickerCommand* out);
+void ToIdl(const wisdom::BallHandlerCommand& in, idl::BallHandlerCommand* out);
+void FromIdl(const idl::BallHandlerCommand& in, wisdom::BallHandlerCommand* out);
+void ToIdl(const wisdom::EncoderTicks& in, idl::EncoderTicks* out);
+void FromIdl(const idl::EncoderTicks& in, wisdom::EncoderTicks* out);
+void ToIdl(const wisdom::GyroRate& in, idl::GyroRate* out);
+void FromIdl(const idl::GyroRate& in, wisdom::GyroRate* out);
+void ToIdl(const wisdom::CameraFrame& in, idl::CameraFrame* out);
+void FromIdl(const idl::CameraFrame& in, wisdom::CameraFrame* out);
+void ToIdl(const wisdom::CameraDetections& in, idl::CameraDetections* out);
+void FromIdl(const idl::CameraDetections& in, wisdom::CameraDetections* out);
 void ToIdl(const SimClockTick& in, idl::SimClock* out);
 void FromIdl(const idl::SimClock& in, SimClockTick* out);
 void ToIdl(const GroundTruth& in, idl::GroundTruth* out);
@@ -59,13 +59,13 @@ struct WireType;
 PETREL_WIRE_TYPE(wisdom::WorldInfo, WorldInfo);
 PETREL_WIRE_TYPE(wisdom::CommitmentMessage, CommitmentMessage);
 PETREL_WIRE_TYPE(wisdom::RefereeCommand, RefereeCommand);
-PETREL_WIRE_TYPE(WheelVelocityCommand, WheelVelocityCommand);
-PETREL_WIRE_TYPE(KickerCommand, KickerCommand);
-PETREL_WIRE_TYPE(BallHandlerCommand, BallHandlerCommand);
-PETREL_WIRE_TYPE(EncoderTicks, EncoderTicks);
-PETREL_WIRE_TYPE(GyroRate, GyroRate);
-PETREL_WIRE_TYPE(CameraFrame, CameraFrame);
-PETREL_WIRE_TYPE(CameraDetections, CameraDetections);
+PETREL_WIRE_TYPE(wisdom::WheelVelocityCommand, WheelVelocityCommand);
+PETREL_WIRE_TYPE(wisdom::KickerCommand, KickerCommand);
+PETREL_WIRE_TYPE(wisdom::BallHandlerCommand, BallHandlerCommand);
+PETREL_WIRE_TYPE(wisdom::EncoderTicks, EncoderTicks);
+PETREL_WIRE_TYPE(wisdom::GyroRate, GyroRate);
+PETREL_WIRE_TYPE(wisdom::CameraFrame, CameraFrame);
+PETREL_WIRE_TYPE(wisdom::CameraDetections, CameraDetections);
 PETREL_WIRE_TYPE(SimClockTick, SimClock);
 PETREL_WIRE_TYPE(GroundTruth, GroundTruth);
 #undef PETREL_WIRE_TYPE

@@ -372,13 +372,13 @@ std::unique_ptr<Reader<T>> Participant::CreateReader(const EndpointOptions& opti
 PETREL_COMMS_INSTANTIATE(wisdom::WorldInfo);
 PETREL_COMMS_INSTANTIATE(wisdom::CommitmentMessage);
 PETREL_COMMS_INSTANTIATE(wisdom::RefereeCommand);
-PETREL_COMMS_INSTANTIATE(WheelVelocityCommand);
-PETREL_COMMS_INSTANTIATE(KickerCommand);
-PETREL_COMMS_INSTANTIATE(BallHandlerCommand);
-PETREL_COMMS_INSTANTIATE(EncoderTicks);
-PETREL_COMMS_INSTANTIATE(GyroRate);
-PETREL_COMMS_INSTANTIATE(CameraFrame);
-PETREL_COMMS_INSTANTIATE(CameraDetections);
+PETREL_COMMS_INSTANTIATE(wisdom::WheelVelocityCommand);
+PETREL_COMMS_INSTANTIATE(wisdom::KickerCommand);
+PETREL_COMMS_INSTANTIATE(wisdom::BallHandlerCommand);
+PETREL_COMMS_INSTANTIATE(wisdom::EncoderTicks);
+PETREL_COMMS_INSTANTIATE(wisdom::GyroRate);
+PETREL_COMMS_INSTANTIATE(wisdom::CameraFrame);
+PETREL_COMMS_INSTANTIATE(wisdom::CameraDetections);
 PETREL_COMMS_INSTANTIATE(SimClockTick);
 PETREL_COMMS_INSTANTIATE(GroundTruth);
 #undef PETREL_COMMS_INSTANTIATE

@@ -49,13 +49,13 @@ TEST(ParticipantTest, ValuesThatDoNotFitTheWireAreErrorsNotTruncations) {
   info.obstacles.resize(wisdom::kMaxObstacles + 1);
   EXPECT_THAT([&] { world->Write(info); },
               ::testing::ThrowsMessage<CommsError>(HasSubstr("WorldInfo.obstacles has 33")));
-  auto camera = dut->CreateWriter<CameraFrame>();
-  CameraFrame frame = petrel::testing::Sample<CameraFrame>();
+  auto camera = dut->CreateWriter<wisdom::CameraFrame>();
+  wisdom::CameraFrame frame = petrel::testing::Sample<wisdom::CameraFrame>();
   frame.data.pop_back();
   EXPECT_THAT([&] { camera->Write(frame); },
               ::testing::ThrowsMessage<CommsError>(HasSubstr("bytes; a 640x480 rgb8 frame has")));
-  auto kicker = dut->CreateWriter<KickerCommand>();
-  KickerCommand kick;
+  auto kicker = dut->CreateWriter<wisdom::KickerCommand>();
+  wisdom::KickerCommand kick;
   kick.strength = 1.5;
   EXPECT_THAT([&] { kicker->Write(kick); },
               ::testing::ThrowsMessage<CommsError>(HasSubstr("outside [0, 1]")));

@@ -17,7 +17,7 @@ petrel_add_library(robot_core
 # primitive actions read of the decisions (TeamInputsOf).
 petrel_add_library(robot_body
   SOURCES src/team_inputs.cpp
-  PUBLIC_DEPS petrel::robot_core petrel::atlas)
+  PUBLIC_DEPS petrel::robot_core petrel::atlas_dds)
 
 # petrel-robot: the bus-level robot of today (WorldInfo and the referee on the bus).
 # --sim: the whole robot (atlas body, the team's nets) in the simulated world.

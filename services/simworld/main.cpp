@@ -71,7 +71,7 @@ int Bench(WorldServerConfig config, double seconds, int robots) {
     p.width = rig.width;
     p.height_px = rig.height_px;
     vision = std::make_unique<atlas::Vision>(std::make_shared<atlas::PanoramicCameraModel>(p));
-    world.set_frame_hook([&](int, const petrel::comms::CameraFrame& f) {
+    world.set_frame_hook([&](int, const petrel::wisdom::CameraFrame& f) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto d = vision->Detect(f);
       detect_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -13,14 +13,14 @@ double Since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-comms::DetectionKind KindOf(sim::Sighting::Kind k) {
+wisdom::DetectionKind KindOf(sim::Sighting::Kind k) {
   switch (k) {
-    case sim::Sighting::Kind::kBall: return comms::DetectionKind::kBall;
-    case sim::Sighting::Kind::kObstacle: return comms::DetectionKind::kObstacle;
-    case sim::Sighting::Kind::kGoalPost: return comms::DetectionKind::kGoalPost;
-    case sim::Sighting::Kind::kLinePoint: return comms::DetectionKind::kLinePoint;
+    case sim::Sighting::Kind::kBall: return wisdom::DetectionKind::kBall;
+    case sim::Sighting::Kind::kObstacle: return wisdom::DetectionKind::kObstacle;
+    case sim::Sighting::Kind::kGoalPost: return wisdom::DetectionKind::kGoalPost;
+    case sim::Sighting::Kind::kLinePoint: return wisdom::DetectionKind::kLinePoint;
   }
-  return comms::DetectionKind::kBall;
+  return wisdom::DetectionKind::kBall;
 }
 
 }  // namespace
@@ -34,17 +34,17 @@ CameraMode ParseCameraMode(const std::string& name) {
 
 // One robot's device endpoints (in its private partition) and camera.
 struct WorldServer::Robot {
-  std::unique_ptr<comms::Reader<comms::WheelVelocityCommand>> wheels;
-  std::unique_ptr<comms::Reader<comms::KickerCommand>> kicker;
-  std::unique_ptr<comms::Reader<comms::BallHandlerCommand>> handler;
-  std::unique_ptr<comms::Writer<comms::EncoderTicks>> encoders;
-  std::unique_ptr<comms::Writer<comms::GyroRate>> gyro;
-  std::unique_ptr<comms::Writer<comms::CameraFrame>> frames;
-  std::unique_ptr<comms::Writer<comms::CameraDetections>> detections;
+  std::unique_ptr<comms::Reader<wisdom::WheelVelocityCommand>> wheels;
+  std::unique_ptr<comms::Reader<wisdom::KickerCommand>> kicker;
+  std::unique_ptr<comms::Reader<wisdom::BallHandlerCommand>> handler;
+  std::unique_ptr<comms::Writer<wisdom::EncoderTicks>> encoders;
+  std::unique_ptr<comms::Writer<wisdom::GyroRate>> gyro;
+  std::unique_ptr<comms::Writer<wisdom::CameraFrame>> frames;
+  std::unique_ptr<comms::Writer<wisdom::CameraDetections>> detections;
   std::unique_ptr<sim::SyntheticCamera> camera;
   double last_command = 0.0;
   std::uint64_t sequence = 0;
-  std::vector<comms::KickerCommand> kicks;
+  std::vector<wisdom::KickerCommand> kicks;
 };
 
 WorldServer::WorldServer(const WorldServerConfig& config) : config_(config) {
@@ -61,15 +61,15 @@ WorldServer::WorldServer(const WorldServerConfig& config) : config_(config) {
     const sim::RobotHandle& h = model_->robot(i);
     const comms::EndpointOptions at{h.team, h.number};
     auto r = std::make_unique<Robot>();
-    r->wheels = participant_->CreateReader<comms::WheelVelocityCommand>(at);
-    r->kicker = participant_->CreateReader<comms::KickerCommand>(at);
-    r->handler = participant_->CreateReader<comms::BallHandlerCommand>(at);
-    r->encoders = participant_->CreateWriter<comms::EncoderTicks>(at);
-    r->gyro = participant_->CreateWriter<comms::GyroRate>(at);
+    r->wheels = participant_->CreateReader<wisdom::WheelVelocityCommand>(at);
+    r->kicker = participant_->CreateReader<wisdom::KickerCommand>(at);
+    r->handler = participant_->CreateReader<wisdom::BallHandlerCommand>(at);
+    r->encoders = participant_->CreateWriter<wisdom::EncoderTicks>(at);
+    r->gyro = participant_->CreateWriter<wisdom::GyroRate>(at);
     if (config.camera == CameraMode::kRendered) {
-      r->frames = participant_->CreateWriter<comms::CameraFrame>(at);
+      r->frames = participant_->CreateWriter<wisdom::CameraFrame>(at);
     } else if (config.camera == CameraMode::kSynthetic) {
-      r->detections = participant_->CreateWriter<comms::CameraDetections>(at);
+      r->detections = participant_->CreateWriter<wisdom::CameraDetections>(at);
       r->camera = std::make_unique<sim::SyntheticCamera>(
           config.synthetic, config.spec.seed * 1000003u + static_cast<std::uint64_t>(i));
     }
@@ -114,7 +114,7 @@ void WorldServer::TakeCommands() {
     }
     r.kicks.clear();
     r.kicker->Take(&r.kicks);
-    for (const comms::KickerCommand& k : r.kicks) {
+    for (const wisdom::KickerCommand& k : r.kicks) {
       sim::Kick(*model_, index, k.strength, k.lob_angle_rad, state_.get());
     }
   }
@@ -129,12 +129,12 @@ void WorldServer::Publish() {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       Robot& r = *robots_[i];
       const int index = static_cast<int>(i);
-      comms::EncoderTicks e;
+      wisdom::EncoderTicks e;
       e.sequence = ++r.sequence;
       e.stamp = stamp;
       e.ticks = sim::ReadEncoders(*model_, *state_, index);
       r.encoders->Write(e);
-      comms::GyroRate g;
+      wisdom::GyroRate g;
       g.sequence = r.sequence;
       g.stamp = stamp;
       g.rate_rad_s = sim::ReadGyro(*model_, index, state_.get());
@@ -154,18 +154,18 @@ void WorldServer::Publish() {
       const int index = static_cast<int>(i);
       const auto t0 = Clock::now();
       if (config_.camera == CameraMode::kSynthetic) {
-        comms::CameraDetections d;
+        wisdom::CameraDetections d;
         d.sequence = ++r.sequence;
         d.stamp = stamp;
         for (const sim::Sighting& s : r.camera->Observe(*model_, *state_, index)) {
-          if (d.detections.size() >= comms::kMaxDetections) break;
+          if (d.detections.size() >= wisdom::kMaxDetections) break;
           d.detections.push_back({KindOf(s.kind), s.range_m, s.bearing_rad, s.confidence});
         }
         stats_.frame_s += Since(t0);
         r.detections->Write(d);
       } else {
         renderer_->RenderRobotCamera(*model_, index, state_.get(), &image_);
-        comms::CameraFrame f;
+        wisdom::CameraFrame f;
         f.sequence = ++r.sequence;
         f.stamp = stamp;
         f.width = image_.width;

@@ -78,7 +78,7 @@ class WorldServer {
 
   /// Hook for the benchmarks: called with each rendered frame (rendered mode).
   /// Nullable: nullptr removes it.
-  void set_frame_hook(std::function<void(int robot, const comms::CameraFrame&)> hook) {
+  void set_frame_hook(std::function<void(int robot, const wisdom::CameraFrame&)> hook) {
     frame_hook_ = std::move(hook);
   }
   /// Waits (real time, for discovery) until every robot's command writers and
@@ -101,7 +101,7 @@ class WorldServer {
   double next_sensor_ = 0.0, next_camera_ = 0.0, next_truth_ = 0.0;
   WorldServerStats stats_;
   std::chrono::steady_clock::time_point started_;
-  std::function<void(int, const comms::CameraFrame&)> frame_hook_;
+  std::function<void(int, const wisdom::CameraFrame&)> frame_hook_;
   sim::Image image_;
 };
 

@@ -88,13 +88,13 @@ TEST(BusProcessesTest, EveryTopicTypeCrossesProcesses) {
   ExpectCrosses<wisdom::WorldInfo>(in.get(), out.get());
   ExpectCrosses<wisdom::CommitmentMessage>(in.get(), out.get());
   ExpectCrosses<wisdom::RefereeCommand>(in.get(), out.get());
-  ExpectCrosses<comms::WheelVelocityCommand>(in.get(), out.get());
-  ExpectCrosses<comms::KickerCommand>(in.get(), out.get());
-  ExpectCrosses<comms::BallHandlerCommand>(in.get(), out.get());
-  ExpectCrosses<comms::EncoderTicks>(in.get(), out.get());
-  ExpectCrosses<comms::GyroRate>(in.get(), out.get());
-  ExpectCrosses<comms::CameraFrame>(in.get(), out.get());
-  ExpectCrosses<comms::CameraDetections>(in.get(), out.get());
+  ExpectCrosses<wisdom::WheelVelocityCommand>(in.get(), out.get());
+  ExpectCrosses<wisdom::KickerCommand>(in.get(), out.get());
+  ExpectCrosses<wisdom::BallHandlerCommand>(in.get(), out.get());
+  ExpectCrosses<wisdom::EncoderTicks>(in.get(), out.get());
+  ExpectCrosses<wisdom::GyroRate>(in.get(), out.get());
+  ExpectCrosses<wisdom::CameraFrame>(in.get(), out.get());
+  ExpectCrosses<wisdom::CameraDetections>(in.get(), out.get());
   ExpectCrosses<comms::SimClockTick>(in.get(), out.get());
   ExpectCrosses<comms::GroundTruth>(in.get(), out.get());
 }

@@ -6,7 +6,7 @@ foreach(t actions_in_sim set_pieces_in_sim vision)
                   LABELS sim TIMEOUT 300)
 endforeach()
 petrel_add_test(sim_simworld_process_test SOURCES simworld_process_test.cpp
-                DEPS petrel::atlas LABELS multiprocess TIMEOUT 120)
+                DEPS petrel::atlas_dds LABELS multiprocess TIMEOUT 120)
 add_dependencies(sim_simworld_process_test simworld)
 
 # The main demo, short: simworld, three petrel-robot --sim processes per team

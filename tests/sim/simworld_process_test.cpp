@@ -83,8 +83,8 @@ TEST(SimworldProcessTest, ServesARobotsDevicesOverTheBus) {
     devices.encoders.ReadEncoders(&encoders);
     if (auto d = devices.detections.Poll()) {
       ++detection_frames;
-      for (const comms::Detection& x : d->detections) {
-        line_points += x.kind == comms::DetectionKind::kLinePoint;
+      for (const wisdom::Detection& x : d->detections) {
+        line_points += x.kind == wisdom::DetectionKind::kLinePoint;
       }
     }
     if (auto t = truth->TakeLatest(); t && !first) first = t;

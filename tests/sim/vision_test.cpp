@@ -52,14 +52,14 @@ std::vector<Sample> BallSamples(const atlas::VisionParams& params, bool* all_see
       sim::PlaceBall(*model, {robot.x + r * std::cos(a), robot.y + r * std::sin(a)}, {}, &state);
       sim::Image img;
       renderer.RenderRobotCamera(*model, 0, &state, &img);
-      comms::CameraFrame f;
+      wisdom::CameraFrame f;
       f.width = img.width;
       f.height = img.height;
       f.data = std::move(img.rgb);
-      const comms::CameraDetections d = vision.Detect(f);
+      const wisdom::CameraDetections d = vision.Detect(f);
       bool seen = false;
-      for (const comms::Detection& x : d.detections) {
-        if (x.kind != comms::DetectionKind::kBall) continue;
+      for (const wisdom::Detection& x : d.detections) {
+        if (x.kind != wisdom::DetectionKind::kBall) continue;
         out.push_back({r, b, x.range_m, x.bearing_rad});
         seen = true;
       }
@@ -149,13 +149,13 @@ TEST(VisionTest, DetectsRobotsInRenderedFrames) {
                       &state);
       sim::Image img;
       renderer.RenderRobotCamera(*model, 0, &state, &img);
-      comms::CameraFrame f;
+      wisdom::CameraFrame f;
       f.width = img.width;
       f.height = img.height;
       f.data = std::move(img.rgb);
       int found = 0;
-      for (const comms::Detection& x : vision.Detect(f).detections) {
-        if (x.kind != comms::DetectionKind::kObstacle) continue;
+      for (const wisdom::Detection& x : vision.Detect(f).detections) {
+        if (x.kind != wisdom::DetectionKind::kObstacle) continue;
         ++found;
         EXPECT_NEAR(wisdom::WrapAngle(x.bearing_rad - b), 0.0, 0.05);
         EXPECT_NEAR(x.range_m, r, 0.05 + 0.05 * r);

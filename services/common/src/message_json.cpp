@@ -76,12 +76,12 @@ class StrictObject {
   std::set<std::string> known_;
 };
 
-const char* DetectionKindName(comms::DetectionKind k) {
+const char* DetectionKindName(wisdom::DetectionKind k) {
   switch (k) {
-    case comms::DetectionKind::kBall: return "BALL";
-    case comms::DetectionKind::kObstacle: return "OBSTACLE";
-    case comms::DetectionKind::kGoalPost: return "GOAL_POST";
-    case comms::DetectionKind::kLinePoint: return "LINE_POINT";
+    case wisdom::DetectionKind::kBall: return "BALL";
+    case wisdom::DetectionKind::kObstacle: return "OBSTACLE";
+    case wisdom::DetectionKind::kGoalPost: return "GOAL_POST";
+    case wisdom::DetectionKind::kLinePoint: return "LINE_POINT";
   }
   return "?";
 }
@@ -268,10 +268,6 @@ void from_json(const json& j, RefereeCommand& v) {
       .Done();
 }
 
-}  // namespace petrel::wisdom
-
-namespace petrel::comms {
-
 void to_json(json& j, const WheelVelocityCommand& v) {
   j = {{"sequence", v.sequence}, {"stamp_ns", v.stamp.count()}, {"wheel_rad_s", v.wheel_rad_s}};
 }
@@ -383,6 +379,10 @@ void from_json(const json& j, CameraDetections& v) {
       .Get("detections", &v.detections)
       .Done();
 }
+
+}  // namespace petrel::wisdom
+
+namespace petrel::comms {
 
 void to_json(json& j, const SimClockTick& v) {
   j = {{"step", v.step},

@@ -17,9 +17,9 @@ class MessageJsonTest : public ::testing::Test {};
 
 using Messages =
     ::testing::Types<wisdom::WorldInfo, wisdom::CommitmentMessage, wisdom::RefereeCommand,
-                     comms::WheelVelocityCommand, comms::KickerCommand, comms::BallHandlerCommand,
-                     comms::EncoderTicks, comms::GyroRate, comms::CameraDetections,
-                     comms::SimClockTick, comms::GroundTruth>;
+                     wisdom::WheelVelocityCommand, wisdom::KickerCommand,
+                     wisdom::BallHandlerCommand, wisdom::EncoderTicks, wisdom::GyroRate,
+                     wisdom::CameraDetections, comms::SimClockTick, comms::GroundTruth>;
 TYPED_TEST_SUITE(MessageJsonTest, Messages);
 
 TYPED_TEST(MessageJsonTest, RoundTripsEveryField) {
@@ -37,7 +37,7 @@ TEST(MessageJsonTest, WorldInfoKnownSyncFlagsByName) {
 
 TEST(MessageJsonTest, CameraFrameIsSummarizedAndFilled) {
   const json j = json::parse(R"({"width": 4, "height": 2, "encoding": "mono8", "fill": 9})");
-  const auto frame = j.get<comms::CameraFrame>();
+  const auto frame = j.get<wisdom::CameraFrame>();
   EXPECT_EQ(frame.data, std::vector<std::uint8_t>(8, 9));
   const json back = frame;
   EXPECT_EQ(back["bytes"], 8);

@@ -66,34 +66,34 @@ wisdom::RefereeCommand Sample<wisdom::RefereeCommand>(int seed) {
 }
 
 template <>
-comms::WheelVelocityCommand Sample<comms::WheelVelocityCommand>(int seed) {
+wisdom::WheelVelocityCommand Sample<wisdom::WheelVelocityCommand>(int seed) {
   return {10u + static_cast<unsigned>(seed), Time(1000 + seed), {1.5, -2.5, 3.25 * seed}};
 }
 
 template <>
-comms::KickerCommand Sample<comms::KickerCommand>(int seed) {
+wisdom::KickerCommand Sample<wisdom::KickerCommand>(int seed) {
   return {11u + static_cast<unsigned>(seed), Time(2000 + seed), 0.625, 0.125 * seed};
 }
 
 template <>
-comms::BallHandlerCommand Sample<comms::BallHandlerCommand>(int seed) {
+wisdom::BallHandlerCommand Sample<wisdom::BallHandlerCommand>(int seed) {
   return {12u + static_cast<unsigned>(seed), Time(3000 + seed), true, 12.5 * seed};
 }
 
 template <>
-comms::EncoderTicks Sample<comms::EncoderTicks>(int seed) {
+wisdom::EncoderTicks Sample<wisdom::EncoderTicks>(int seed) {
   return {13u + static_cast<unsigned>(seed), Time(4000 + seed), {1000, -2000, 3000000000LL * seed}};
 }
 
 template <>
-comms::GyroRate Sample<comms::GyroRate>(int seed) {
+wisdom::GyroRate Sample<wisdom::GyroRate>(int seed) {
   return {14u + static_cast<unsigned>(seed), Time(5000 + seed), -0.375 * seed};
 }
 
 template <>
-comms::CameraFrame Sample<comms::CameraFrame>(int seed) {
+wisdom::CameraFrame Sample<wisdom::CameraFrame>(int seed) {
   // A full VGA frame: large enough to need fragmentation and a big SHM segment.
-  comms::CameraFrame f;
+  wisdom::CameraFrame f;
   f.sequence = 15 + seed;
   f.stamp = Time(6000 + seed);
   f.width = 640;
@@ -107,13 +107,13 @@ comms::CameraFrame Sample<comms::CameraFrame>(int seed) {
 }
 
 template <>
-comms::CameraDetections Sample<comms::CameraDetections>(int seed) {
-  comms::CameraDetections d;
+wisdom::CameraDetections Sample<wisdom::CameraDetections>(int seed) {
+  wisdom::CameraDetections d;
   d.sequence = 16 + seed;
   d.stamp = Time(7000 + seed);
-  d.detections = {{comms::DetectionKind::kBall, 2.5, 0.25, 0.9},
-                  {comms::DetectionKind::kObstacle, 4.0, -1.0, 0.7},
-                  {comms::DetectionKind::kLinePoint, 1.0 * seed, 3.0, 0.5}};
+  d.detections = {{wisdom::DetectionKind::kBall, 2.5, 0.25, 0.9},
+                  {wisdom::DetectionKind::kObstacle, 4.0, -1.0, 0.7},
+                  {wisdom::DetectionKind::kLinePoint, 1.0 * seed, 3.0, 0.5}};
   return d;
 }
 

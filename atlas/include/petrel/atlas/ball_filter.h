@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "petrel/comms/device_messages.h"
 #include "petrel/wisdom/clock.h"
+#include "petrel/wisdom/device_messages.h"
 #include "petrel/wisdom/geometry.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -36,7 +36,7 @@ class BallFilter {
   /// Adds a ball detection taken at @p stamp by a robot at @p pose with pose
   /// covariance @p pose_cov. Predicts to @p stamp first. Returns false if the
   /// detection was gated out (it then counts towards a track reset).
-  bool Update(const comms::Detection& detection, const wisdom::Pose2D& pose,
+  bool Update(const wisdom::Detection& detection, const wisdom::Pose2D& pose,
               const Eigen::Matrix3d& pose_cov, wisdom::Time stamp);
 
   bool initialized() const { return initialized_; }

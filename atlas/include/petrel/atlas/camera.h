@@ -4,11 +4,11 @@
 
 #include <optional>
 
-#include "petrel/comms/device_messages.h"
+#include "petrel/wisdom/device_messages.h"
 
 namespace petrel::atlas {
 
-/// Delivers images as comms::CameraFrame (the bus's own image type, so a frame
+/// Delivers images as wisdom::CameraFrame (the bus's own image type, so a frame
 /// from the simulated world and one from a V4L2 device look the same).
 /// Implementations: DdsCamera, VideoCaptureCamera.
 class Camera {
@@ -16,7 +16,7 @@ class Camera {
   virtual ~Camera() = default;
   /// The newest frame not returned before, or nullopt if there is none yet.
   /// @throws std::runtime_error if the device failed.
-  virtual std::optional<comms::CameraFrame> Grab() = 0;
+  virtual std::optional<wisdom::CameraFrame> Grab() = 0;
 };
 
 }  // namespace petrel::atlas

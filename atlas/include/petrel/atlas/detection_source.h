@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "petrel/comms/device_messages.h"
+#include "petrel/wisdom/device_messages.h"
 
 namespace petrel::atlas {
 
@@ -15,7 +15,7 @@ class DetectionSource {
  public:
   virtual ~DetectionSource() = default;
   /// The newest detections not returned before, or nullopt if none arrived.
-  virtual std::optional<comms::CameraDetections> Poll() = 0;
+  virtual std::optional<wisdom::CameraDetections> Poll() = 0;
 };
 
 }  // namespace petrel::atlas

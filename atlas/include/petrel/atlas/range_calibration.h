@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "petrel/comms/device_messages.h"
+#include "petrel/wisdom/device_messages.h"
 
 namespace petrel::atlas {
 
@@ -29,7 +29,7 @@ struct RangeCalibration {
   LinearRangeCorrection ball;
   LinearRangeCorrection obstacle;
   /// Corrects @p d's range by its kind (line points and posts are left as measured).
-  comms::Detection Apply(const comms::Detection& d) const;
+  wisdom::Detection Apply(const wisdom::Detection& d) const;
 };
 
 }  // namespace petrel::atlas

@@ -126,7 +126,7 @@ class RobotRuntime {
 
  private:
   void Sense(wisdom::Time now, const TeamInputs& team);
-  void UpdatePossession(const std::vector<comms::Detection>& detections, wisdom::Time stamp);
+  void UpdatePossession(const std::vector<wisdom::Detection>& detections, wisdom::Time stamp);
   void Actuate(wisdom::Time now, double dt);
 
   RobotConfig config_;

@@ -13,7 +13,7 @@
 
 #include "petrel/atlas/field_line_model.h"
 #include "petrel/atlas/odometry.h"
-#include "petrel/comms/device_messages.h"
+#include "petrel/wisdom/device_messages.h"
 #include "petrel/wisdom/geometry.h"
 
 namespace petrel::atlas {
@@ -42,7 +42,7 @@ class SelfLocalization {
   void Predict(const OdometryIncrement& increment);
   /// Corrects with the line points among @p detections (robot-relative).
   /// Returns how many points were used (0: no correction).
-  int Correct(const std::vector<comms::Detection>& detections);
+  int Correct(const std::vector<wisdom::Detection>& detections);
 
   const wisdom::Pose2D& pose() const { return pose_; }
   const Eigen::Matrix3d& covariance() const { return covariance_; }

@@ -23,7 +23,7 @@ class VideoCaptureCamera final : public Camera {
 
   /// The next frame; nullopt at the end of a file. @throws std::runtime_error if
   /// a device stops delivering.
-  std::optional<comms::CameraFrame> Grab() override;
+  std::optional<wisdom::CameraFrame> Grab() override;
 
   const std::string& source() const { return source_; }
 

@@ -7,7 +7,7 @@
 
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/range_calibration.h"
-#include "petrel/comms/device_messages.h"
+#include "petrel/wisdom/device_messages.h"
 
 namespace petrel::atlas {
 
@@ -55,7 +55,7 @@ class Vision {
   /// like the frame: at most one ball (the largest orange blob), every obstacle,
   /// and line points. Ranges are calibrated.
   /// @throws std::invalid_argument naming the expected size or encoding.
-  comms::CameraDetections Detect(const comms::CameraFrame& frame);
+  wisdom::CameraDetections Detect(const wisdom::CameraFrame& frame);
 
   const VisionParams& params() const { return params_; }
   void set_calibration(const RangeCalibration& c) { params_.calibration = c; }

@@ -14,8 +14,8 @@ class VisionDetectionSource final : public DetectionSource {
  public:
   /// Both must outlive this object.
   VisionDetectionSource(Camera& camera, Vision& vision) : camera_(camera), vision_(vision) {}
-  std::optional<comms::CameraDetections> Poll() override {
-    std::optional<comms::CameraFrame> frame = camera_.Grab();
+  std::optional<wisdom::CameraDetections> Poll() override {
+    std::optional<wisdom::CameraFrame> frame = camera_.Grab();
     if (!frame) return std::nullopt;
     return vision_.Detect(*frame);
   }

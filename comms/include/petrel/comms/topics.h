@@ -8,9 +8,9 @@
 #include <string>
 #include <string_view>
 
-#include "petrel/comms/device_messages.h"
 #include "petrel/comms/sim_messages.h"
 #include "petrel/wisdom/commitment_message.h"
+#include "petrel/wisdom/device_messages.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -70,13 +70,13 @@ struct TopicOf;
 PETREL_COMMS_TOPIC(wisdom::WorldInfo, kWorldInfo);
 PETREL_COMMS_TOPIC(wisdom::CommitmentMessage, kCommitment);
 PETREL_COMMS_TOPIC(wisdom::RefereeCommand, kRefereeCommand);
-PETREL_COMMS_TOPIC(WheelVelocityCommand, kWheelVelocityCommand);
-PETREL_COMMS_TOPIC(KickerCommand, kKickerCommand);
-PETREL_COMMS_TOPIC(BallHandlerCommand, kBallHandlerCommand);
-PETREL_COMMS_TOPIC(EncoderTicks, kEncoderTicks);
-PETREL_COMMS_TOPIC(GyroRate, kGyroRate);
-PETREL_COMMS_TOPIC(CameraFrame, kCameraFrame);
-PETREL_COMMS_TOPIC(CameraDetections, kCameraDetections);
+PETREL_COMMS_TOPIC(wisdom::WheelVelocityCommand, kWheelVelocityCommand);
+PETREL_COMMS_TOPIC(wisdom::KickerCommand, kKickerCommand);
+PETREL_COMMS_TOPIC(wisdom::BallHandlerCommand, kBallHandlerCommand);
+PETREL_COMMS_TOPIC(wisdom::EncoderTicks, kEncoderTicks);
+PETREL_COMMS_TOPIC(wisdom::GyroRate, kGyroRate);
+PETREL_COMMS_TOPIC(wisdom::CameraFrame, kCameraFrame);
+PETREL_COMMS_TOPIC(wisdom::CameraDetections, kCameraDetections);
 PETREL_COMMS_TOPIC(SimClockTick, kSimClock);
 PETREL_COMMS_TOPIC(GroundTruth, kGroundTruth);
 #undef PETREL_COMMS_TOPIC

@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "petrel/comms/device_messages.h"
 #include "petrel/comms/sim_messages.h"
 #include "petrel/comms/topics.h"
 #include "petrel/wisdom/commitment_message.h"
+#include "petrel/wisdom/device_messages.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -29,9 +29,6 @@ void to_json(nlohmann::json& j, const CommitmentMessage& v);
 void from_json(const nlohmann::json& j, CommitmentMessage& v);
 void to_json(nlohmann::json& j, const RefereeCommand& v);
 void from_json(const nlohmann::json& j, RefereeCommand& v);
-}  // namespace petrel::wisdom
-
-namespace petrel::comms {
 void to_json(nlohmann::json& j, const WheelVelocityCommand& v);
 void from_json(const nlohmann::json& j, WheelVelocityCommand& v);
 void to_json(nlohmann::json& j, const KickerCommand& v);
@@ -48,6 +45,9 @@ void to_json(nlohmann::json& j, const Detection& v);
 void from_json(const nlohmann::json& j, Detection& v);
 void to_json(nlohmann::json& j, const CameraDetections& v);
 void from_json(const nlohmann::json& j, CameraDetections& v);
+}  // namespace petrel::wisdom
+
+namespace petrel::comms {
 void to_json(nlohmann::json& j, const SimClockTick& v);
 void from_json(const nlohmann::json& j, SimClockTick& v);
 void to_json(nlohmann::json& j, const BodyTruth& v);
@@ -68,13 +68,13 @@ decltype(auto) VisitTopicType(comms::TopicId topic, Fn&& fn) {
     case comms::TopicId::kWorldInfo: return fn(wisdom::WorldInfo{});
     case comms::TopicId::kCommitment: return fn(wisdom::CommitmentMessage{});
     case comms::TopicId::kRefereeCommand: return fn(wisdom::RefereeCommand{});
-    case comms::TopicId::kWheelVelocityCommand: return fn(comms::WheelVelocityCommand{});
-    case comms::TopicId::kKickerCommand: return fn(comms::KickerCommand{});
-    case comms::TopicId::kBallHandlerCommand: return fn(comms::BallHandlerCommand{});
-    case comms::TopicId::kEncoderTicks: return fn(comms::EncoderTicks{});
-    case comms::TopicId::kGyroRate: return fn(comms::GyroRate{});
-    case comms::TopicId::kCameraFrame: return fn(comms::CameraFrame{});
-    case comms::TopicId::kCameraDetections: return fn(comms::CameraDetections{});
+    case comms::TopicId::kWheelVelocityCommand: return fn(wisdom::WheelVelocityCommand{});
+    case comms::TopicId::kKickerCommand: return fn(wisdom::KickerCommand{});
+    case comms::TopicId::kBallHandlerCommand: return fn(wisdom::BallHandlerCommand{});
+    case comms::TopicId::kEncoderTicks: return fn(wisdom::EncoderTicks{});
+    case comms::TopicId::kGyroRate: return fn(wisdom::GyroRate{});
+    case comms::TopicId::kCameraFrame: return fn(wisdom::CameraFrame{});
+    case comms::TopicId::kCameraDetections: return fn(wisdom::CameraDetections{});
     case comms::TopicId::kSimClock: return fn(comms::SimClockTick{});
     case comms::TopicId::kGroundTruth: return fn(comms::GroundTruth{});
   }

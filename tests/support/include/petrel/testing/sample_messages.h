@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "petrel/comms/device_messages.h"
 #include "petrel/comms/sim_messages.h"
 #include "petrel/wisdom/commitment_message.h"
+#include "petrel/wisdom/device_messages.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 

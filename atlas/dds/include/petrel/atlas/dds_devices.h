@@ -33,10 +33,10 @@ class DdsWheelMotors final : public WheelMotors {
  public:
   DdsWheelMotors(comms::Participant& participant, const DeviceAddress& address);
   void SetWheelVelocities(const std::array<double, 3>& wheel_rad_s, wisdom::Time stamp) override;
-  comms::Writer<comms::WheelVelocityCommand>& writer() { return *writer_; }
+  comms::Writer<wisdom::WheelVelocityCommand>& writer() { return *writer_; }
 
  private:
-  std::unique_ptr<comms::Writer<comms::WheelVelocityCommand>> writer_;
+  std::unique_ptr<comms::Writer<wisdom::WheelVelocityCommand>> writer_;
   std::uint64_t sequence_ = 0;
 };
 
@@ -45,10 +45,10 @@ class DdsKicker final : public Kicker {
  public:
   DdsKicker(comms::Participant& participant, const DeviceAddress& address);
   void Kick(double strength, double lob_angle_rad, wisdom::Time stamp) override;
-  comms::Writer<comms::KickerCommand>& writer() { return *writer_; }
+  comms::Writer<wisdom::KickerCommand>& writer() { return *writer_; }
 
  private:
-  std::unique_ptr<comms::Writer<comms::KickerCommand>> writer_;
+  std::unique_ptr<comms::Writer<wisdom::KickerCommand>> writer_;
   std::uint64_t sequence_ = 0;
 };
 
@@ -57,10 +57,10 @@ class DdsBallHandler final : public BallHandler {
  public:
   DdsBallHandler(comms::Participant& participant, const DeviceAddress& address);
   void SetBallHandler(bool engaged, double drum_rad_s, wisdom::Time stamp) override;
-  comms::Writer<comms::BallHandlerCommand>& writer() { return *writer_; }
+  comms::Writer<wisdom::BallHandlerCommand>& writer() { return *writer_; }
 
  private:
-  std::unique_ptr<comms::Writer<comms::BallHandlerCommand>> writer_;
+  std::unique_ptr<comms::Writer<wisdom::BallHandlerCommand>> writer_;
   std::uint64_t sequence_ = 0;
   bool sent_ = false;
   bool engaged_ = false;
@@ -72,11 +72,11 @@ class DdsWheelEncoders final : public WheelEncoders {
  public:
   DdsWheelEncoders(comms::Participant& participant, const DeviceAddress& address);
   std::size_t ReadEncoders(std::vector<EncoderSample>* out) override;
-  comms::Reader<comms::EncoderTicks>& reader() { return *reader_; }
+  comms::Reader<wisdom::EncoderTicks>& reader() { return *reader_; }
 
  private:
-  std::unique_ptr<comms::Reader<comms::EncoderTicks>> reader_;
-  std::vector<comms::EncoderTicks> scratch_;
+  std::unique_ptr<comms::Reader<wisdom::EncoderTicks>> reader_;
+  std::vector<wisdom::EncoderTicks> scratch_;
 };
 
 /// GyroRate in.
@@ -84,33 +84,33 @@ class DdsGyro final : public Gyro {
  public:
   DdsGyro(comms::Participant& participant, const DeviceAddress& address);
   std::size_t ReadGyro(std::vector<GyroSample>* out) override;
-  comms::Reader<comms::GyroRate>& reader() { return *reader_; }
+  comms::Reader<wisdom::GyroRate>& reader() { return *reader_; }
 
  private:
-  std::unique_ptr<comms::Reader<comms::GyroRate>> reader_;
-  std::vector<comms::GyroRate> scratch_;
+  std::unique_ptr<comms::Reader<wisdom::GyroRate>> reader_;
+  std::vector<wisdom::GyroRate> scratch_;
 };
 
 /// CameraFrame in.
 class DdsCamera final : public Camera {
  public:
   DdsCamera(comms::Participant& participant, const DeviceAddress& address);
-  std::optional<comms::CameraFrame> Grab() override;
-  comms::Reader<comms::CameraFrame>& reader() { return *reader_; }
+  std::optional<wisdom::CameraFrame> Grab() override;
+  comms::Reader<wisdom::CameraFrame>& reader() { return *reader_; }
 
  private:
-  std::unique_ptr<comms::Reader<comms::CameraFrame>> reader_;
+  std::unique_ptr<comms::Reader<wisdom::CameraFrame>> reader_;
 };
 
 /// CameraDetections in (the world's synthetic camera, or a remote vision node).
 class DdsDetectionSource final : public DetectionSource {
  public:
   DdsDetectionSource(comms::Participant& participant, const DeviceAddress& address);
-  std::optional<comms::CameraDetections> Poll() override;
-  comms::Reader<comms::CameraDetections>& reader() { return *reader_; }
+  std::optional<wisdom::CameraDetections> Poll() override;
+  comms::Reader<wisdom::CameraDetections>& reader() { return *reader_; }
 
  private:
-  std::unique_ptr<comms::Reader<comms::CameraDetections>> reader_;
+  std::unique_ptr<comms::Reader<wisdom::CameraDetections>> reader_;
 };
 
 /// Every DDS device driver of one robot, created together.

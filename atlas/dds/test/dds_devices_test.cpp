@@ -25,13 +25,13 @@ TEST(DdsDevicesTest, CommandsOutSensorsIn) {
   auto world = Make(101, 0, "world");
   auto robot = Make(101, 3, "robot3");
   DdsDevices dut(*robot, {});  // the robot's own partition: cyan/3
-  auto wheels_in = world->CreateReader<comms::WheelVelocityCommand>({"cyan", 3});
-  auto kick_in = world->CreateReader<comms::KickerCommand>({"cyan", 3});
-  auto handler_in = world->CreateReader<comms::BallHandlerCommand>({"cyan", 3});
-  auto ticks_out = world->CreateWriter<comms::EncoderTicks>({"cyan", 3});
-  auto gyro_out = world->CreateWriter<comms::GyroRate>({"cyan", 3});
-  auto det_out = world->CreateWriter<comms::CameraDetections>({"cyan", 3});
-  auto other_robot = world->CreateWriter<comms::EncoderTicks>({"cyan", 4});
+  auto wheels_in = world->CreateReader<wisdom::WheelVelocityCommand>({"cyan", 3});
+  auto kick_in = world->CreateReader<wisdom::KickerCommand>({"cyan", 3});
+  auto handler_in = world->CreateReader<wisdom::BallHandlerCommand>({"cyan", 3});
+  auto ticks_out = world->CreateWriter<wisdom::EncoderTicks>({"cyan", 3});
+  auto gyro_out = world->CreateWriter<wisdom::GyroRate>({"cyan", 3});
+  auto det_out = world->CreateWriter<wisdom::CameraDetections>({"cyan", 3});
+  auto other_robot = world->CreateWriter<wisdom::EncoderTicks>({"cyan", 4});
   ASSERT_TRUE(dut.motors.writer().WaitForReaders(1, seconds(10)));
   ASSERT_TRUE(ticks_out->WaitForReaders(1, seconds(10)));
   ASSERT_TRUE(gyro_out->WaitForReaders(1, seconds(10)));
@@ -56,25 +56,25 @@ TEST(DdsDevicesTest, CommandsOutSensorsIn) {
   dut.ball_handler.SetBallHandler(true, 10.0, wisdom::Seconds(2.0));
   dut.ball_handler.SetBallHandler(true, 10.0, wisdom::Seconds(2.1));  // unchanged: not sent
   ASSERT_TRUE(handler_in->WaitForData(std::chrono::milliseconds(2000)));
-  std::vector<comms::BallHandlerCommand> hs;
+  std::vector<wisdom::BallHandlerCommand> hs;
   handler_in->Take(&hs);
   ASSERT_EQ(hs.size(), 1u);
   EXPECT_TRUE(hs[0].engaged);
 
-  comms::EncoderTicks t;
+  wisdom::EncoderTicks t;
   t.stamp = wisdom::Seconds(3.0);
   t.ticks = {10, 20, 30};
   ticks_out->Write(t);
-  comms::EncoderTicks foreign = t;
+  wisdom::EncoderTicks foreign = t;
   foreign.ticks = {-1, -1, -1};
   other_robot->Write(foreign);  // robot 4's: never seen here
-  comms::GyroRate g;
+  wisdom::GyroRate g;
   g.stamp = wisdom::Seconds(3.0);
   g.rate_rad_s = 0.25;
   gyro_out->Write(g);
-  comms::CameraDetections d;
+  wisdom::CameraDetections d;
   d.stamp = wisdom::Seconds(3.0);
-  d.detections.push_back({comms::DetectionKind::kBall, 2.0, 0.1, 1.0});
+  d.detections.push_back({wisdom::DetectionKind::kBall, 2.0, 0.1, 1.0});
   det_out->Write(d);
   ASSERT_TRUE(dut.encoders.reader().WaitForData(std::chrono::milliseconds(2000)));
   ASSERT_TRUE(dut.gyro.reader().WaitForData(std::chrono::milliseconds(2000)));

@@ -1,8 +1,10 @@
 #pragma once
 /// @file
-/// The device vocabulary on the bus: what the motor, kicker and ball-handler
-/// boards take and what the encoders, gyro and camera give. The simulated world
-/// serves exactly these topics, so robot code cannot tell it from hardware.
+/// The device vocabulary: what the motor, kicker and ball-handler boards take
+/// and what the encoders, gyro and camera give, as plain data. atlas reads and
+/// writes these; comms carries them as DDS topics (the simulated world serves
+/// exactly these, so robot code cannot tell it from hardware), and none of them
+/// needs DDS.
 
 #include <array>
 #include <cstdint>
@@ -11,9 +13,7 @@
 
 #include "petrel/wisdom/clock.h"
 
-namespace petrel::comms {
-
-using wisdom::Time;
+namespace petrel::wisdom {
 
 /// Angular velocity set points of the three omni wheels [rad/s].
 struct WheelVelocityCommand {
@@ -111,4 +111,4 @@ struct CameraDetections {
   }
 };
 
-}  // namespace petrel::comms
+}  // namespace petrel::wisdom

@@ -13,11 +13,11 @@ comms::EndpointOptions Options(const DeviceAddress& a) {
 }  // namespace
 
 DdsWheelMotors::DdsWheelMotors(comms::Participant& p, const DeviceAddress& a)
-    : writer_(p.CreateWriter<comms::WheelVelocityCommand>(Options(a))) {}
+    : writer_(p.CreateWriter<wisdom::WheelVelocityCommand>(Options(a))) {}
 
 void DdsWheelMotors::SetWheelVelocities(const std::array<double, 3>& wheel_rad_s,
                                         wisdom::Time stamp) {
-  comms::WheelVelocityCommand c;
+  wisdom::WheelVelocityCommand c;
   c.sequence = ++sequence_;
   c.stamp = stamp;
   c.wheel_rad_s = wheel_rad_s;
@@ -25,7 +25,7 @@ void DdsWheelMotors::SetWheelVelocities(const std::array<double, 3>& wheel_rad_s
 }
 
 DdsKicker::DdsKicker(comms::Participant& p, const DeviceAddress& a)
-    : writer_(p.CreateWriter<comms::KickerCommand>(Options(a))) {}
+    : writer_(p.CreateWriter<wisdom::KickerCommand>(Options(a))) {}
 
 void DdsKicker::Kick(double strength, double lob_angle_rad, wisdom::Time stamp) {
   if (!(strength >= 0.0 && strength <= 1.0)) {
@@ -33,7 +33,7 @@ void DdsKicker::Kick(double strength, double lob_angle_rad, wisdom::Time stamp) 
                                 " is outside [0, 1]");
   }
   if (!(lob_angle_rad >= 0.0)) throw std::invalid_argument("Kick: lob angle must be >= 0");
-  comms::KickerCommand c;
+  wisdom::KickerCommand c;
   c.sequence = ++sequence_;
   c.stamp = stamp;
   c.strength = strength;
@@ -42,11 +42,11 @@ void DdsKicker::Kick(double strength, double lob_angle_rad, wisdom::Time stamp) 
 }
 
 DdsBallHandler::DdsBallHandler(comms::Participant& p, const DeviceAddress& a)
-    : writer_(p.CreateWriter<comms::BallHandlerCommand>(Options(a))) {}
+    : writer_(p.CreateWriter<wisdom::BallHandlerCommand>(Options(a))) {}
 
 void DdsBallHandler::SetBallHandler(bool engaged, double drum_rad_s, wisdom::Time stamp) {
   if (sent_ && engaged == engaged_ && drum_rad_s == drum_) return;
-  comms::BallHandlerCommand c;
+  wisdom::BallHandlerCommand c;
   c.sequence = ++sequence_;
   c.stamp = stamp;
   c.engaged = engaged;
@@ -58,36 +58,36 @@ void DdsBallHandler::SetBallHandler(bool engaged, double drum_rad_s, wisdom::Tim
 }
 
 DdsWheelEncoders::DdsWheelEncoders(comms::Participant& p, const DeviceAddress& a)
-    : reader_(p.CreateReader<comms::EncoderTicks>(Options(a))) {}
+    : reader_(p.CreateReader<wisdom::EncoderTicks>(Options(a))) {}
 
 std::size_t DdsWheelEncoders::ReadEncoders(std::vector<EncoderSample>* out) {
   scratch_.clear();
   reader_->Take(&scratch_);
-  for (const comms::EncoderTicks& t : scratch_) out->push_back({t.stamp, t.ticks});
+  for (const wisdom::EncoderTicks& t : scratch_) out->push_back({t.stamp, t.ticks});
   return scratch_.size();
 }
 
 DdsGyro::DdsGyro(comms::Participant& p, const DeviceAddress& a)
-    : reader_(p.CreateReader<comms::GyroRate>(Options(a))) {}
+    : reader_(p.CreateReader<wisdom::GyroRate>(Options(a))) {}
 
 std::size_t DdsGyro::ReadGyro(std::vector<GyroSample>* out) {
   scratch_.clear();
   reader_->Take(&scratch_);
-  for (const comms::GyroRate& g : scratch_) out->push_back({g.stamp, g.rate_rad_s});
+  for (const wisdom::GyroRate& g : scratch_) out->push_back({g.stamp, g.rate_rad_s});
   return scratch_.size();
 }
 
 DdsCamera::DdsCamera(comms::Participant& p, const DeviceAddress& a)
-    : reader_(p.CreateReader<comms::CameraFrame>(Options(a))) {}
+    : reader_(p.CreateReader<wisdom::CameraFrame>(Options(a))) {}
 
-std::optional<comms::CameraFrame> DdsCamera::Grab() {
+std::optional<wisdom::CameraFrame> DdsCamera::Grab() {
   return reader_->TakeLatest();
 }
 
 DdsDetectionSource::DdsDetectionSource(comms::Participant& p, const DeviceAddress& a)
-    : reader_(p.CreateReader<comms::CameraDetections>(Options(a))) {}
+    : reader_(p.CreateReader<wisdom::CameraDetections>(Options(a))) {}
 
-std::optional<comms::CameraDetections> DdsDetectionSource::Poll() {
+std::optional<wisdom::CameraDetections> DdsDetectionSource::Poll() {
   return reader_->TakeLatest();
 }
 
