@@ -4,6 +4,7 @@
 petrel_add_library(cortex
   SOURCES
     src/absorption.cpp
+    src/action_args.cpp
     src/action_registry.cpp
     src/compiled_net.cpp
     src/ctmc_solvers.cpp
@@ -51,7 +52,7 @@ if(PETREL_BUILD_TESTS)
   petrel_set_warnings(cortex_test_nets)
 
   foreach(unit IN ITEMS
-      action_registry dot_writer hierarchy_executor hierarchy_loader hierarchy_manifest label
+      action_args action_registry dot_writer hierarchy_executor hierarchy_loader hierarchy_manifest label
       net net_executor net_statistics_observer net_validator pnml_reader pnml_writer
       predicate_registry rate_expression reachability tick_script)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${unit}_test.cpp)

@@ -28,20 +28,51 @@ void ActionRegistry::Register(ActionManifest manifest, ActionFactory factory) {
   entries_.emplace(std::move(key), Entry{std::move(manifest), std::move(factory)});
 }
 
-void ActionRegistry::Register(std::string name, ActionFactory factory) {
-  Register(ActionManifest{std::move(name), {}, {}}, std::move(factory));
+void ActionRegistry::Register(ActionManifest manifest, PlainActionFactory factory) {
+  if (!manifest.args.empty()) {
+    throw std::invalid_argument("action [" + manifest.name +
+                                "] declares arguments: register a factory that takes them");
+  }
+  if (!factory) throw std::invalid_argument("action [" + manifest.name + "] has no factory");
+  Register(std::move(manifest),
+           ActionFactory([f = std::move(factory)](const ActionArgs& /*args*/) { return f(); }));
+}
+
+void ActionRegistry::Register(std::string name, PlainActionFactory factory) {
+  Register(ActionManifest{std::move(name), {}, {}, {}}, std::move(factory));
 }
 
 bool ActionRegistry::Contains(std::string_view name) const {
   return entries_.count(std::string(name)) != 0;
 }
 
-std::unique_ptr<PrimitiveAction> ActionRegistry::Create(std::string_view name) const {
+const ActionManifest* ActionRegistry::Find(std::string_view name) const {
+  const auto it = entries_.find(std::string(name));
+  return it == entries_.end() ? nullptr : &it->second.manifest;
+}
+
+std::unique_ptr<PrimitiveAction> ActionRegistry::Create(
+    std::string_view name, const std::vector<std::pair<std::string, ArgValue>>& given) const {
+  const ActionManifest* manifest = Find(name);
+  if (manifest == nullptr) {
+    throw std::out_of_range("action [" + std::string(name) + "] is not registered");
+  }
+  ActionArgs args;
+  try {
+    args = BindArgs(manifest->args, given);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("action [" + std::string(name) + "]: " + e.what());
+  }
+  return CreateBound(name, args);
+}
+
+std::unique_ptr<PrimitiveAction> ActionRegistry::CreateBound(std::string_view name,
+                                                             const ActionArgs& args) const {
   const auto it = entries_.find(std::string(name));
   if (it == entries_.end()) {
     throw std::out_of_range("action [" + std::string(name) + "] is not registered");
   }
-  std::unique_ptr<PrimitiveAction> action = it->second.factory();
+  std::unique_ptr<PrimitiveAction> action = it->second.factory(args);
   if (!action) {
     throw std::runtime_error("the factory of action [" + std::string(name) + "] returned null");
   }

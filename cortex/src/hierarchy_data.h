@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "compiled_net.h"
+#include "petrel/cortex/action_args.h"
 #include "petrel/cortex/hierarchy.h"
 
 namespace petrel::cortex::internal {
@@ -16,6 +17,9 @@ struct ChildBinding {
   Kind kind = Kind::kNet;
   int node = -1;    // kNet: the child node
   int action = -1;  // kAction: index into HierarchyData::actions
+  // kAction: the arguments its place gives, as written (checked against the
+  // manifest by the loader when it had the registry, bound by the executor).
+  std::vector<std::pair<std::string, ArgValue>> args;
 };
 
 struct HierarchyNodeData {

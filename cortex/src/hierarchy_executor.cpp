@@ -105,7 +105,7 @@ class HierarchyExecutor::Impl {
         const ChildBinding& b = d.children[slot];
         if (b.kind != ChildBinding::Kind::kAction) continue;
         const std::string& name = data.actions[static_cast<std::size_t>(b.action)];
-        n.actions[slot] = actions.Create(name);
+        n.actions[slot] = actions.Create(name, b.args);
         n.contexts[slot] = std::make_unique<Context>(this, static_cast<int>(i), name);
       }
       for (std::size_t e = 0; e < d.net->event_names.size(); ++e) {

@@ -175,10 +175,28 @@ class TreeBuilder {
       if (p.kind == PlaceKind::kAction && level == Level::kBehaviorExecutor) {
         children[slot].kind = ChildBinding::Kind::kAction;
         children[slot].action = IndexOf(&action_index_, p.base_name);
-        if (actions_ != nullptr && !actions_->Contains(p.base_name)) {
+        children[slot].args = ParseArgList(p.arguments);  // the syntax was checked with the net
+        const ActionManifest* manifest = actions_ ? actions_->Find(p.base_name) : nullptr;
+        if (actions_ != nullptr && manifest == nullptr) {
           Missing("action", p.base_name, at, "an action registered in the ActionRegistry");
+        } else if (manifest != nullptr) {
+          try {
+            (void)BindArgs(manifest->args, children[slot].args);
+          } catch (const std::invalid_argument& e) {
+            errors_.push_back(MakeError(
+                file, p.source_line,
+                "place " + p.id + " '" + p.name + "': action [" + p.base_name + "]: " + e.what(),
+                "the arguments [" + p.base_name + "] takes: " + DescribeArgs(manifest->args)));
+          }
         }
         continue;
+      }
+      if (!p.arguments.empty()) {
+        errors_.push_back(MakeError(
+            file, p.source_line,
+            "place " + p.id + " '" + p.name + "' runs the net [" + p.base_name +
+                "] and gives it arguments",
+            "arguments on the action places of behaviour nets (primitive actions) only"));
       }
       const bool macro = p.kind == PlaceKind::kMacro;
       const Level child_level = macro ? level : static_cast<Level>(static_cast<int>(level) + 1);

@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "petrel/cortex/action_args.h"
+
 namespace petrel::cortex {
 namespace {
 
@@ -82,7 +84,28 @@ LabelClass<PlaceKind> ClassifyPlaceLabel(std::string_view label) {
   std::string_view name;
   if (split->prefix == "action" || split->prefix == "macro") {
     out.kind = split->prefix == "action" ? PlaceKind::kAction : PlaceKind::kMacro;
-    if (!SplitInstanceSuffix(split->rest, &name)) {
+    std::string_view rest = split->rest;
+    const std::size_t open = rest.find('(');
+    if (open != std::string_view::npos) {
+      if (rest.back() != ')') {
+        out.error = "arguments without a closing ')' in place label '" + std::string(label) + "'";
+        out.expected = "action.<Name>(key=value, ...)";
+      } else if (out.kind == PlaceKind::kMacro) {
+        out.error = "macro place '" + std::string(label) + "' has arguments";
+        out.expected = "arguments on action places of primitive actions only";
+      } else {
+        out.arguments = std::string(rest.substr(open + 1, rest.size() - open - 2));
+        try {
+          (void)ParseArgList(out.arguments);
+        } catch (const ArgSyntaxError& e) {
+          out.error = "bad arguments in place label '" + std::string(label) + "': " + e.what();
+          out.expected = "action.<Name>(key=value, ...) with numbers, true/false, words or "
+                         "\"strings\"";
+        }
+      }
+      rest = rest.substr(0, open);
+    }
+    if (!SplitInstanceSuffix(rest, &name) && out.error.empty()) {
       out.error = "invalid name '" + std::string(split->rest) + "' in place label '" +
                   std::string(label) + "'";
       out.expected = kNameRule;

@@ -34,6 +34,7 @@ PlaceId PetriNet::AddPlace(Place place) {
   LabelClass<PlaceKind> label = ClassifyPlaceLabel(place.name);
   place.kind = label.kind;
   place.base_name = std::move(label.base_name);
+  place.arguments = std::move(label.arguments);
   const PlaceId id(num_places());
   place_by_id_.emplace(place.id, id.value());
   places_.push_back(std::move(place));

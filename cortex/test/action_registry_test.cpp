@@ -22,7 +22,7 @@ TEST(ActionRegistryTest, CreatesActionsByName) {
   ActionRegistry dut;
   dut.Register<Kick>("Kick", "kicks the ball");
   int made = 0;
-  dut.Register(ActionManifest{"SendFoulTaken", "tells the team", {"FoulTakenSent"}}, [&made] {
+  dut.Register(ActionManifest{"SendFoulTaken", "tells the team", {"FoulTakenSent"}, {}}, [&made] {
     ++made;
     return std::make_unique<Kick>();
   });
@@ -45,7 +45,9 @@ TEST(ActionRegistryTest, RefusesDuplicatesAndBadEntries) {
   EXPECT_THAT([&] { dut.Register<Kick>("Move2Ball"); },
               testing::ThrowsMessage<std::invalid_argument>(
                   testing::StrEq("action [Move2Ball] already registered")));
-  EXPECT_THROW(dut.Register("Null", ActionFactory()), std::invalid_argument);
+  EXPECT_THROW(dut.Register("Null", PlainActionFactory()), std::invalid_argument);
+  EXPECT_THROW(dut.Register(ActionManifest{"Null2", "", {}, {}}, ActionFactory()),
+               std::invalid_argument);
   EXPECT_THROW(dut.Register<Kick>("bad name"), std::invalid_argument);
   dut.Register("Broken", [] { return std::unique_ptr<PrimitiveAction>(); });
   EXPECT_THROW(dut.Create("Broken"), std::runtime_error);

@@ -51,7 +51,9 @@ PetriNet BuildNet(std::string_view spec, const std::string& id) {
       std::istringstream tokens(body);
       std::string token;
       while (tokens >> token) {
-        const std::size_t eq = token.find('=');
+        // `action.Kick(strength=1)=2`: the count's '=' comes after the arguments.
+        const std::size_t close = token.rfind(')');
+        const std::size_t eq = token.find('=', close == std::string::npos ? 0 : close);
         const std::string name = token.substr(0, eq);
         const int k = eq == std::string::npos ? 1 : std::stoi(token.substr(eq + 1));
         marking.emplace_back(name, k);

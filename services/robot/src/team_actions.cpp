@@ -173,7 +173,7 @@ const std::vector<TeamActionSpec>& Specs() {
 void RegisterTeamActions(const TeamActionEnvironment& env, cortex::ActionRegistry* registry) {
   if (env.world == nullptr) throw std::invalid_argument("RegisterTeamActions: no world model");
   for (const TeamActionSpec& spec : Specs()) {
-    registry->Register(cortex::ActionManifest{spec.name, spec.doc, {spec.event}},
+    registry->Register(cortex::ActionManifest{spec.name, spec.doc, {spec.event}, {}},
                        [&spec, env] { return std::make_unique<TeamAction>(spec, env); });
   }
 }

@@ -69,8 +69,11 @@ class HierarchyLoader {
   /// Resolves the tree from net @p root at @p level.
   /// @throws LoadError listing every problem at once: PNML errors in any
   /// file, every missing role, behaviour, macro, predicate and action (each
-  /// at the line of the first place naming it), macros without GOAL_REACHED
-  /// or GOAL_NOT_REACHED places, macro cycles.
+  /// at the line of the first place naming it), every action place whose
+  /// arguments do not fit the action's manifest (an unknown argument, a wrong
+  /// type, a required one missing: file, line, place and what it takes),
+  /// arguments on places that run nets, macros without GOAL_REACHED or
+  /// GOAL_NOT_REACHED places, macro cycles.
   Hierarchy Load(const std::string& root, Level level = Level::kTeamOrganizer) const;
 
   /// Reads the nets @p manifest points to and loads from its root.

@@ -38,10 +38,11 @@ namespace petrel::cortex {
 class HierarchyExecutor {
  public:
   /// Creates every net instance and one action object per `action.` place of
-  /// every behaviour net instance.
+  /// every behaviour net instance, with the arguments its place gives.
   /// @throws std::invalid_argument if a predicate or action @p hierarchy
-  /// names is not registered (load it with the same registries to get all
-  /// of them listed with file and line instead).
+  /// names is not registered or an action place's arguments do not fit its
+  /// manifest (load it with the same registries to get all of them listed
+  /// with file and line instead).
   HierarchyExecutor(const Hierarchy& hierarchy, const PredicateRegistry& predicates,
                     const ActionRegistry& actions, ExecutorOptions options = {});
   /// Stops every running action.

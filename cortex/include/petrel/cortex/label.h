@@ -22,14 +22,19 @@ template <class Kind>
 struct LabelClass {
   Kind kind{};
   std::string base_name;  ///< the label without prefix (and without NOT_)
+  /// Action places: the text between the parentheses of `action.X(...)`
+  /// (action_args.h), empty when there are none. Checked for syntax here; the
+  /// loader checks the names and types against the action's manifest.
+  std::string arguments;
   /// Why the label is not valid (unknown prefix, empty name, ...); empty when valid.
   std::string error;
   /// What a valid label would look like, for messages.
   std::string expected;
 };
 
-/// Classifies a place label: `action.X`, `predicate.X`, `predicate.NOT_X`,
-/// `macro.X`, `GOAL_REACHED`, `GOAL_NOT_REACHED`, or a memory place.
+/// Classifies a place label: `action.X[#suffix][(args)]`, `predicate.X`,
+/// `predicate.NOT_X`, `macro.X[#suffix]`, `GOAL_REACHED`, `GOAL_NOT_REACHED`,
+/// or a memory place.
 LabelClass<PlaceKind> ClassifyPlaceLabel(std::string_view label);
 /// Classifies a transition label: `event.X`, `GOAL_REACHED[_suffix]`,
 /// `GOAL_NOT_REACHED[_suffix]`, or an immediate transition.

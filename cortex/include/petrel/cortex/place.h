@@ -42,6 +42,9 @@ struct Place {
   /// The label without its prefix: `Move2Ball` for `action.Move2Ball`, `SeeBall`
   /// for both `predicate.SeeBall` and `predicate.NOT_SeeBall`. Set by AddPlace.
   std::string base_name;
+  /// Action places: the arguments of `action.Kick(strength=0.5)`, the text
+  /// between the parentheses (`strength=0.5`); empty without. Set by AddPlace.
+  std::string arguments;
   int initial_tokens = 0;            ///< initial marking (>= 0)
   int capacity = 0;                  ///< PIPE2 capacity; 0 means unbounded
   std::optional<Point> position;     ///< centre in the drawing
