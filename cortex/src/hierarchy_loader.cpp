@@ -192,11 +192,11 @@ class TreeBuilder {
         continue;
       }
       if (!p.arguments.empty()) {
-        errors_.push_back(MakeError(
-            file, p.source_line,
-            "place " + p.id + " '" + p.name + "' runs the net [" + p.base_name +
-                "] and gives it arguments",
-            "arguments on the action places of behaviour nets (primitive actions) only"));
+        errors_.push_back(
+            MakeError(file, p.source_line,
+                      "place " + p.id + " '" + p.name + "' runs the net [" + p.base_name +
+                          "] and gives it arguments",
+                      "arguments on the action places of behaviour nets (primitive actions) only"));
       }
       const bool macro = p.kind == PlaceKind::kMacro;
       const Level child_level = macro ? level : static_cast<Level>(static_cast<int>(level) + 1);

@@ -99,8 +99,9 @@ LabelClass<PlaceKind> ClassifyPlaceLabel(std::string_view label) {
           (void)ParseArgList(out.arguments);
         } catch (const ArgSyntaxError& e) {
           out.error = "bad arguments in place label '" + std::string(label) + "': " + e.what();
-          out.expected = "action.<Name>(key=value, ...) with numbers, true/false, words or "
-                         "\"strings\"";
+          out.expected =
+              "action.<Name>(key=value, ...) with numbers, true/false, words or "
+              "\"strings\"";
         }
       }
       rest = rest.substr(0, open);
