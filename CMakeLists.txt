@@ -51,7 +51,7 @@ endif()
 
 # Libraries, in dependency order: each only links the ones above it.
 add_subdirectory(wisdom)   # world model + predicates; no DDS, MuJoCo or OpenCV
-add_subdirectory(cortex)   # Petri net engine + analysis; no DDS, MuJoCo or OpenCV
+add_subdirectory(cortex)   # Petri net engine, and its GSPN/CTMC analysis (cortex/analysis)
 add_subdirectory(idl)      # fastddsgen-generated topic types (private to comms)
 add_subdirectory(comms)    # the only library that sees Fast DDS
 add_subdirectory(atlas)    # devices, sensors, fusion, vision, navigation, actions

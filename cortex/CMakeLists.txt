@@ -1,19 +1,13 @@
 # cortex: the Petri net engine. Nets (PNML in and out), the thesis' execution
-# rules over the three levels, reachability analysis. No DDS, MuJoCo or OpenCV,
-# and no petrel::wisdom: time comes in as std::chrono durations.
+# rules over the three levels, reachability analysis. No DDS, MuJoCo, OpenCV or
+# Eigen, and no petrel::wisdom: time comes in as std::chrono durations. The
+# GSPN/CTMC analysis is a library of its own on top of it (analysis/).
 petrel_add_library(cortex
   SOURCES
-    src/absorption.cpp
     src/action_registry.cpp
     src/compiled_net.cpp
-    src/ctmc_solvers.cpp
     src/diagnostic.cpp
     src/dot_writer.cpp
-    src/gspn_analysis.cpp
-    src/gspn_compiled_net.cpp
-    src/gspn_measure.cpp
-    src/gspn_state_space.cpp
-    src/gspn_vanishing.cpp
     src/hierarchy_executor.cpp
     src/hierarchy_loader.cpp
     src/hierarchy_manifest.cpp
@@ -21,7 +15,6 @@ petrel_add_library(cortex
     src/level.cpp
     src/marking.cpp
     src/net.cpp
-    src/net_composition.cpp
     src/net_library.cpp
     src/net_executor.cpp
     src/net_observer.cpp
@@ -37,11 +30,7 @@ petrel_add_library(cortex
     src/rate_expression.cpp
     src/reach_liveness.cpp
     src/reachability.cpp
-    src/sensitivity.cpp
-    src/steady_state.cpp
     src/tick_script.cpp
-    src/transient.cpp
-  PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS tinyxml2::tinyxml2 yaml-cpp)
 
 if(PETREL_BUILD_TESTS)
@@ -62,17 +51,12 @@ if(PETREL_BUILD_TESTS)
   # Its own binary: it replaces the global operator new to count allocations.
   petrel_add_test(cortex_allocation_test SOURCES test/allocation_test.cpp
                   DEPS petrel::cortex cortex_test_nets LABELS unit)
-  # The GSPN analysis (docs/gspn.md).
-  foreach(unit IN ITEMS gspn_state_space steady_state transient absorption net_composition
-                        gspn_measure gspn_analysis analysis_models)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${unit}_test.cpp)
-      petrel_add_test(cortex_${unit}_test SOURCES test/${unit}_test.cpp
-                      DEPS petrel::cortex LABELS unit)
-    endif()
-  endforeach()
   petrel_add_test(cortex_reachability_mcc_test SOURCES test/reachability_mcc_test.cpp
                   DEPS petrel::cortex LABELS unit TIMEOUT 300)
 endif()
+
+# The GSPN/CTMC analysis (docs/gspn.md): petrel::cortex_analysis.
+add_subdirectory(analysis)
 
 if(PETREL_BUILD_BENCH)
   add_subdirectory(bench)

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "petrel/cortex/gspn_analysis.h"
+#include "petrel/cortex/analysis/gspn_analysis.h"
 
 namespace petrel::pnet {
 

@@ -10,7 +10,7 @@
 
 #include "gspn_commands.h"
 #include "gspn_options.h"
-#include "petrel/cortex/sensitivity.h"
+#include "petrel/cortex/analysis/sensitivity.h"
 
 namespace petrel::pnet {
 namespace {

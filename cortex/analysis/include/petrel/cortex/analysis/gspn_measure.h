@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/ids.h"
 
 namespace petrel::cortex {

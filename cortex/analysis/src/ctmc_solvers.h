@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "petrel/cortex/ctmc.h"
-#include "petrel/cortex/steady_state.h"
+#include "petrel/cortex/analysis/ctmc.h"
+#include "petrel/cortex/analysis/steady_state.h"
 
 namespace petrel::cortex::gspn_internal {
 

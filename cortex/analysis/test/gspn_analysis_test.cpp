@@ -1,6 +1,6 @@
-// Tests for cortex/src/gspn_analysis.cpp and cortex/src/sensitivity.cpp.
+// Tests for cortex/analysis/src/gspn_analysis.cpp and cortex/analysis/src/sensitivity.cpp.
 
-#include "petrel/cortex/gspn_analysis.h"
+#include "petrel/cortex/analysis/gspn_analysis.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "petrel/cortex/sensitivity.h"
+#include "petrel/cortex/analysis/sensitivity.h"
 
 namespace petrel::cortex {
 namespace {

@@ -1,4 +1,4 @@
-#include "petrel/cortex/steady_state.h"
+#include "petrel/cortex/analysis/steady_state.h"
 
 #include <algorithm>
 #include <stdexcept>

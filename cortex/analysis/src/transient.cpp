@@ -1,4 +1,4 @@
-#include "petrel/cortex/transient.h"
+#include "petrel/cortex/analysis/transient.h"
 
 #include <algorithm>
 #include <chrono>

@@ -9,7 +9,7 @@
 
 #include "gspn_compiled_net.h"
 #include "gspn_marking_table.h"
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 
 namespace petrel::cortex::gspn_internal {
 

@@ -1,11 +1,11 @@
-#include "petrel/cortex/gspn_analysis.h"
+#include "petrel/cortex/analysis/gspn_analysis.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
-#include "petrel/cortex/absorption.h"
+#include "petrel/cortex/analysis/absorption.h"
 
 namespace petrel::cortex {
 namespace {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <map>
 
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 
 namespace petrel::cortex::gspn_internal {
 

@@ -1,4 +1,4 @@
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 
 #include <algorithm>
 #include <chrono>

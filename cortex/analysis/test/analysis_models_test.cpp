@@ -1,5 +1,5 @@
 // Tests for the thesis' analysis models (cortex/nets/analysis/case1, case2),
-// solved with cortex/src/gspn_analysis.cpp: they must reproduce the thesis'
+// solved with cortex/analysis/src/gspn_analysis.cpp: they must reproduce the thesis'
 // conclusions (5.2, 5.3).
 
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "petrel/cortex/gspn_analysis.h"
-#include "petrel/cortex/net_composition.h"
-#include "petrel/cortex/sensitivity.h"
+#include "petrel/cortex/analysis/gspn_analysis.h"
+#include "petrel/cortex/analysis/net_composition.h"
+#include "petrel/cortex/analysis/sensitivity.h"
 
 namespace petrel::cortex {
 namespace {

@@ -9,11 +9,11 @@
 #include <string_view>
 #include <vector>
 
-#include "petrel/cortex/gspn_measure.h"
-#include "petrel/cortex/gspn_state_space.h"
-#include "petrel/cortex/net_composition.h"
-#include "petrel/cortex/steady_state.h"
-#include "petrel/cortex/transient.h"
+#include "petrel/cortex/analysis/gspn_measure.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
+#include "petrel/cortex/analysis/net_composition.h"
+#include "petrel/cortex/analysis/steady_state.h"
+#include "petrel/cortex/analysis/transient.h"
 
 namespace petrel::cortex {
 

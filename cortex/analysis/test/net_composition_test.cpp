@@ -1,6 +1,6 @@
-// Tests for cortex/src/net_composition.cpp.
+// Tests for cortex/analysis/src/net_composition.cpp.
 
-#include "petrel/cortex/net_composition.h"
+#include "petrel/cortex/analysis/net_composition.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

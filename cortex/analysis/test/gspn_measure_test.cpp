@@ -1,6 +1,6 @@
-// Tests for cortex/src/gspn_measure.cpp.
+// Tests for cortex/analysis/src/gspn_measure.cpp.
 
-#include "petrel/cortex/gspn_measure.h"
+#include "petrel/cortex/analysis/gspn_measure.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,13 +1,13 @@
-// Tests for cortex/src/absorption.cpp.
+// Tests for cortex/analysis/src/absorption.cpp.
 
-#include "petrel/cortex/absorption.h"
+#include "petrel/cortex/analysis/absorption.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/pnml.h"
 
 namespace petrel::cortex {

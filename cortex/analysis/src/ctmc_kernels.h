@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "petrel/cortex/ctmc.h"
+#include "petrel/cortex/analysis/ctmc.h"
 
 namespace petrel::cortex::gspn_internal {
 

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "petrel/cortex/ctmc.h"
+#include "petrel/cortex/analysis/ctmc.h"
 
 namespace petrel::cortex {
 

@@ -1,6 +1,6 @@
-// Tests for cortex/src/steady_state.cpp.
+// Tests for cortex/analysis/src/steady_state.cpp.
 
-#include "petrel/cortex/steady_state.h"
+#include "petrel/cortex/analysis/steady_state.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "petrel/cortex/ctmc.h"
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/ctmc.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/pnml.h"
 
 namespace petrel::cortex {

@@ -1,4 +1,4 @@
-#include "petrel/cortex/absorption.h"
+#include "petrel/cortex/analysis/absorption.h"
 
 namespace petrel::cortex {
 

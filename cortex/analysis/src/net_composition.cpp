@@ -1,4 +1,4 @@
-#include "petrel/cortex/net_composition.h"
+#include "petrel/cortex/analysis/net_composition.h"
 
 #include <algorithm>
 #include <map>

@@ -1,6 +1,6 @@
-// Tests for cortex/src/gspn_state_space.cpp.
+// Tests for cortex/analysis/src/gspn_state_space.cpp.
 
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

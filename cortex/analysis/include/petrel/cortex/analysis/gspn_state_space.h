@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "petrel/cortex/ctmc.h"
+#include "petrel/cortex/analysis/ctmc.h"
 #include "petrel/cortex/ids.h"
 #include "petrel/cortex/marking.h"
 #include "petrel/cortex/net.h"

@@ -1,4 +1,4 @@
-#include "petrel/cortex/sensitivity.h"
+#include "petrel/cortex/analysis/sensitivity.h"
 
 #include <algorithm>
 #include <cctype>

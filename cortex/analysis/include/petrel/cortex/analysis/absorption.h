@@ -5,8 +5,8 @@
 
 #include <limits>
 
-#include "petrel/cortex/ctmc.h"
-#include "petrel/cortex/steady_state.h"
+#include "petrel/cortex/analysis/ctmc.h"
+#include "petrel/cortex/analysis/steady_state.h"
 
 namespace petrel::cortex {
 

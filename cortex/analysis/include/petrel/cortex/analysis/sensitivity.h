@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "petrel/cortex/gspn_analysis.h"
-#include "petrel/cortex/net_composition.h"
+#include "petrel/cortex/analysis/gspn_analysis.h"
+#include "petrel/cortex/analysis/net_composition.h"
 
 namespace petrel::cortex {
 

@@ -1,4 +1,4 @@
-#include "petrel/cortex/gspn_measure.h"
+#include "petrel/cortex/analysis/gspn_measure.h"
 
 #include <cctype>
 #include <limits>

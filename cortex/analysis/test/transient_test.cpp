@@ -1,6 +1,6 @@
-// Tests for cortex/src/transient.cpp.
+// Tests for cortex/analysis/src/transient.cpp.
 
-#include "petrel/cortex/transient.h"
+#include "petrel/cortex/analysis/transient.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <numeric>
 #include <string>
 
-#include "petrel/cortex/gspn_state_space.h"
+#include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/pnml.h"
 
 namespace petrel::cortex {

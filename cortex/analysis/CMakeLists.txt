@@ -1,0 +1,27 @@
+# cortex/analysis: the GSPN/CTMC analysis of cortex's nets (docs/gspn.md).
+# Composed action models, the tangible state space as a CTMC, steady-state,
+# transient and absorption solutions, measures and sensitivity; what
+# `pnet solve` and `pnet sensitivity` run. Built on petrel::cortex; the
+# solvers use Eigen.
+petrel_add_library(cortex_analysis
+  SOURCES
+    src/absorption.cpp
+    src/ctmc_solvers.cpp
+    src/gspn_analysis.cpp
+    src/gspn_compiled_net.cpp
+    src/gspn_measure.cpp
+    src/gspn_state_space.cpp
+    src/gspn_vanishing.cpp
+    src/net_composition.cpp
+    src/sensitivity.cpp
+    src/steady_state.cpp
+    src/transient.cpp
+  PUBLIC_DEPS petrel::cortex Eigen3::Eigen)
+
+if(PETREL_BUILD_TESTS)
+  foreach(unit IN ITEMS gspn_state_space steady_state transient absorption net_composition
+                        gspn_measure gspn_analysis analysis_models)
+    petrel_add_test(cortex_analysis_${unit}_test SOURCES test/${unit}_test.cpp
+                    DEPS petrel::cortex_analysis LABELS unit)
+  endforeach()
+endif()
