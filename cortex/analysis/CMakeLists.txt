@@ -1,11 +1,13 @@
 # cortex/analysis: the GSPN/CTMC analysis of cortex's nets (docs/gspn.md).
 # Composed action models, the tangible state space as a CTMC, steady-state,
 # transient and absorption solutions, measures and sensitivity; what
-# `pnet solve` and `pnet sensitivity` run. Built on petrel::cortex; the
-# solvers use Eigen.
+# `pnet solve` and `pnet sensitivity` run. Built on petrel::cortex. The
+# solvers use Eigen, privately: the public headers hold plain vectors only
+# (ctmc.h's RateMatrix is a compressed-sparse-column matrix of std::vectors).
 petrel_add_library(cortex_analysis
   SOURCES
     src/absorption.cpp
+    src/ctmc.cpp
     src/ctmc_solvers.cpp
     src/gspn_analysis.cpp
     src/gspn_compiled_net.cpp
@@ -16,11 +18,13 @@ petrel_add_library(cortex_analysis
     src/sensitivity.cpp
     src/steady_state.cpp
     src/transient.cpp
-  PUBLIC_DEPS petrel::cortex Eigen3::Eigen)
+  PUBLIC_DEPS petrel::cortex
+  PRIVATE_DEPS Eigen3::Eigen)
 
 if(PETREL_BUILD_TESTS)
+  # public_headers: the headers compile without Eigen's include directory.
   foreach(unit IN ITEMS gspn_state_space steady_state transient absorption net_composition
-                        gspn_measure gspn_analysis analysis_models)
+                        gspn_measure gspn_analysis analysis_models public_headers)
     petrel_add_test(cortex_analysis_${unit}_test SOURCES test/${unit}_test.cpp
                     DEPS petrel::cortex_analysis LABELS unit)
   endforeach()

@@ -16,8 +16,8 @@ namespace petrel::cortex::gspn_internal {
 class RateCodes {
  public:
   explicit RateCodes(const Ctmc& ctmc) {
-    const auto nnz = static_cast<std::size_t>(ctmc.rates.nonZeros());
-    const double* values = ctmc.rates.valuePtr();
+    const auto nnz = static_cast<std::size_t>(ctmc.rates.non_zeros());
+    const double* values = ctmc.rates.value.data();
     // A small open-addressing dictionary of bit patterns.
     constexpr std::size_t kSlots = 1 << 17;
     std::vector<std::uint64_t> keys(kSlots);
@@ -60,9 +60,9 @@ class RateCodes {
   template <class Body>
   void Columns(const Ctmc& ctmc, const double* x, Body&& body) const {
     const auto& q = ctmc.rates;
-    const int n = static_cast<int>(q.outerSize());
-    const int* outer = q.outerIndexPtr();
-    const int* inner = q.innerIndexPtr();
+    const int n = q.size();
+    const int* outer = q.col_starts.data();
+    const int* inner = q.row_index.data();
     if (width_ == 1) {
       const std::uint8_t* c = codes8_.data();
       const double* t = table_.data();
@@ -80,7 +80,7 @@ class RateCodes {
         body(j, flow);
       }
     } else {
-      const double* v = q.valuePtr();
+      const double* v = q.value.data();
       for (int j = 0; j < n; ++j) {
         double flow = 0.0;
         for (int k = outer[j]; k < outer[j + 1]; ++k) flow += x[inner[k]] * v[k];

@@ -6,27 +6,13 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/SparseLU>
 
 #include "ctmc_kernels.h"
 
-namespace petrel::cortex {
-
-double GeneratorResidual(const Ctmc& ctmc, const Eigen::VectorXd& x) {
-  const auto& q = ctmc.rates;
-  double worst = 0.0;
-  for (int j = 0; j < q.outerSize(); ++j) {
-    double flow = -x[j] * ctmc.exit_rates[j];
-    for (Eigen::SparseMatrix<double>::InnerIterator it(q, j); it; ++it) {
-      flow += x[it.index()] * it.value();
-    }
-    worst = std::max(worst, std::abs(flow));
-  }
-  return worst;
-}
-
-namespace gspn_internal {
+namespace petrel::cortex::gspn_internal {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -67,12 +53,12 @@ StationaryResult SolveDirect(const Ctmc& ctmc) {
   const int n = ctmc.num_states();
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(ctmc.num_edges() + 2 * n));
-  const auto& q = ctmc.rates;
+  const int* outer = ctmc.rates.col_starts.data();
+  const int* inner = ctmc.rates.row_index.data();
+  const double* values = ctmc.rates.value.data();
   for (int j = 0; j < n - 1; ++j) {
-    t.emplace_back(j, j, -ctmc.exit_rates[j]);
-    for (Eigen::SparseMatrix<double>::InnerIterator it(q, j); it; ++it) {
-      t.emplace_back(j, static_cast<int>(it.index()), it.value());
-    }
+    t.emplace_back(j, j, -ctmc.exit_rates[static_cast<std::size_t>(j)]);
+    for (int k = outer[j]; k < outer[j + 1]; ++k) t.emplace_back(j, inner[k], values[k]);
   }
   for (int i = 0; i < n; ++i) t.emplace_back(n - 1, i, 1.0);
   Eigen::SparseMatrix<double> a(n, n);
@@ -100,7 +86,7 @@ StationaryResult SolveGaussSeidel(const Ctmc& ctmc, const SteadyStateOptions& op
                                   bool guarded) {
   const int n = ctmc.num_states();
   const double* exit = ctmc.exit_rates.data();
-  const double max_exit = ctmc.exit_rates.maxCoeff();
+  const double max_exit = *std::max_element(ctmc.exit_rates.begin(), ctmc.exit_rates.end());
   const RateCodes codes(ctmc);
   Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 1.0 / n);
   double* xs = x.data();
@@ -126,7 +112,7 @@ StationaryResult SolveGaussSeidel(const Ctmc& ctmc, const SteadyStateOptions& op
     if (guarded && it > 10 && !(change <= 10.0 * best)) return StationaryResult{};
     best = std::min(best, change);
     if (change <= options.tolerance) {
-      r.residual = GeneratorResidual(ctmc, x);
+      r.residual = GeneratorResidual(ctmc, xs);
       if (r.residual <= options.tolerance * max_exit) {
         r.pi = std::move(x);
         r.iterations = it;
@@ -145,9 +131,8 @@ Components FindComponents(const Ctmc& ctmc) {
   // Tarjan on the reversed graph (column j lists the predecessors of j): its
   // components are the same as the chain's.
   const int n = ctmc.num_states();
-  const auto& q = ctmc.rates;
-  const int* outer = q.outerIndexPtr();
-  const int* inner = q.innerIndexPtr();
+  const int* outer = ctmc.rates.col_starts.data();
+  const int* inner = ctmc.rates.row_index.data();
   Components c;
   c.component.assign(static_cast<std::size_t>(n), -1);
   std::vector<int> order(static_cast<std::size_t>(n), -1);
@@ -206,9 +191,8 @@ Components FindComponents(const Ctmc& ctmc) {
 
 bool AllReach(const Ctmc& ctmc, int target) {
   const int n = ctmc.num_states();
-  const auto& q = ctmc.rates;
-  const int* outer = q.outerIndexPtr();
-  const int* inner = q.innerIndexPtr();
+  const int* outer = ctmc.rates.col_starts.data();
+  const int* inner = ctmc.rates.row_index.data();
   std::vector<char> seen(static_cast<std::size_t>(n), 0);
   std::vector<int> queue{target};
   seen[static_cast<std::size_t>(target)] = 1;
@@ -236,26 +220,25 @@ StationaryResult SolveIrreducible(const Ctmc& ctmc, const SteadyStateOptions& op
                       (options.method == SteadyStateMethod::kAuto && n <= options.direct_limit);
   if (direct) {
     StationaryResult r = SolveDirect(ctmc);
-    r.residual = GeneratorResidual(ctmc, r.pi);
+    r.residual = GeneratorResidual(ctmc, r.pi.data());
     return r;
   }
   if (options.method == SteadyStateMethod::kAuto) {
     // SOR(1.2) halves the sweeps on Kanban; fall back to Gauss-Seidel when it
     // does not contract.
     StationaryResult r = SolveGaussSeidel(ctmc, options, kAutoOmega, true);
-    if (r.pi.size() == n) return r;
+    if (r.pi.size() == n) return r;  // else it gave up
   }
   return SolveGaussSeidel(ctmc, options, options.omega, false);
 }
 
-Eigen::VectorXd SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
-                             const Eigen::VectorXd& start, const SteadyStateOptions& options,
-                             long long* iterations) {
+std::vector<double> SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
+                                 const std::vector<double>& start,
+                                 const SteadyStateOptions& options, long long* iterations) {
   const int n = ctmc.num_states();
-  const auto& q = ctmc.rates;
-  const int* outer = q.outerIndexPtr();
-  const int* inner = q.innerIndexPtr();
-  const double* values = q.valuePtr();
+  const int* outer = ctmc.rates.col_starts.data();
+  const int* inner = ctmc.rates.row_index.data();
+  const double* values = ctmc.rates.value.data();
   std::vector<int> local(static_cast<std::size_t>(n), -1);
   std::vector<int> members;
   for (int s = 0; s < n; ++s) {
@@ -264,7 +247,8 @@ Eigen::VectorXd SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
       members.push_back(s);
     }
   }
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  std::vector<double> z(static_cast<std::size_t>(n), 0.0);
+  const double* exit = ctmc.exit_rates.data();
   *iterations = 0;
   const int m = static_cast<int>(members.size());
   if (m == 0) return z;
@@ -276,8 +260,8 @@ Eigen::VectorXd SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
     Eigen::VectorXd b(m);
     for (int lj = 0; lj < m; ++lj) {
       const int j = members[static_cast<std::size_t>(lj)];
-      b[lj] = start[j];
-      t.emplace_back(lj, lj, ctmc.exit_rates[j]);
+      b[lj] = start[static_cast<std::size_t>(j)];
+      t.emplace_back(lj, lj, exit[j]);
       for (int k = outer[j]; k < outer[j + 1]; ++k) {
         const int li = local[static_cast<std::size_t>(inner[k])];
         if (li >= 0) t.emplace_back(lj, li, -values[k]);
@@ -291,20 +275,23 @@ Eigen::VectorXd SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
                                lu.lastErrorMessage());
     }
     const Eigen::VectorXd x = lu.solve(b);
-    for (int lj = 0; lj < m; ++lj) z[members[static_cast<std::size_t>(lj)]] = std::max(0.0, x[lj]);
+    for (int lj = 0; lj < m; ++lj) {
+      z[static_cast<std::size_t>(members[static_cast<std::size_t>(lj)])] = std::max(0.0, x[lj]);
+    }
     return z;
   }
   ProgressTimer timer(options);
   for (long long it = 1; it <= options.max_iterations; ++it) {
     double change = 0.0;
+    double* zs = z.data();
     for (int j : members) {
-      double flow = start[j];
+      double flow = start[static_cast<std::size_t>(j)];
       for (int k = outer[j]; k < outer[j + 1]; ++k) {
-        if (in_set[static_cast<std::size_t>(inner[k])]) flow += z[inner[k]] * values[k];
+        if (in_set[static_cast<std::size_t>(inner[k])]) flow += zs[inner[k]] * values[k];
       }
-      const double v = flow / ctmc.exit_rates[j];
-      if (v > 0.0) change = std::max(change, std::abs(v - z[j]) / v);
-      z[j] = v;
+      const double v = flow / exit[j];
+      if (v > 0.0) change = std::max(change, std::abs(v - zs[j]) / v);
+      zs[j] = v;
     }
     timer.Tick("sojourn", it, change);
     if (change <= options.tolerance) {
@@ -321,22 +308,31 @@ Ctmc SubChain(const Ctmc& ctmc, const std::vector<int>& states) {
   std::vector<int> local(static_cast<std::size_t>(ctmc.num_states()), -1);
   for (int k = 0; k < m; ++k)
     local[static_cast<std::size_t>(states[static_cast<std::size_t>(k)])] = k;
-  std::vector<Eigen::Triplet<double>> t;
+  const int* outer = ctmc.rates.col_starts.data();
+  const int* inner = ctmc.rates.row_index.data();
+  const double* values = ctmc.rates.value.data();
   Ctmc sub;
-  sub.exit_rates.resize(m);
+  sub.exit_rates.resize(static_cast<std::size_t>(m));
+  sub.rates.col_starts.assign(static_cast<std::size_t>(m) + 1, 0);
+  std::vector<std::pair<int, double>> column;
   for (int lj = 0; lj < m; ++lj) {
     const int j = states[static_cast<std::size_t>(lj)];
-    sub.exit_rates[lj] = ctmc.exit_rates[j];
-    for (Eigen::SparseMatrix<double>::InnerIterator it(ctmc.rates, j); it; ++it) {
-      const int li = local[static_cast<std::size_t>(it.index())];
-      if (li >= 0) t.emplace_back(li, lj, it.value());
+    sub.exit_rates[static_cast<std::size_t>(lj)] = ctmc.exit_rates[static_cast<std::size_t>(j)];
+    column.clear();
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      const int li = local[static_cast<std::size_t>(inner[k])];
+      if (li >= 0) column.emplace_back(li, values[k]);
     }
+    std::sort(column.begin(), column.end());  // renumbering may reorder the rows
+    for (const auto& [li, rate] : column) {
+      sub.rates.row_index.push_back(li);
+      sub.rates.value.push_back(rate);
+    }
+    sub.rates.col_starts[static_cast<std::size_t>(lj) + 1] =
+        static_cast<int>(sub.rates.value.size());
   }
-  sub.rates.resize(m, m);
-  sub.rates.setFromTriplets(t.begin(), t.end());
-  sub.initial = Eigen::VectorXd::Constant(m, 1.0 / m);
+  sub.initial.assign(static_cast<std::size_t>(m), 1.0 / m);
   return sub;
 }
 
-}  // namespace gspn_internal
-}  // namespace petrel::cortex
+}  // namespace petrel::cortex::gspn_internal

@@ -11,6 +11,13 @@
 
 namespace petrel::cortex::gspn_internal {
 
+/// ||x Q||_inf for @p x of ctmc.num_states() entries (GeneratorResidual()).
+double GeneratorResidual(const Ctmc& ctmc, const double* x);
+
+/// Throws std::invalid_argument unless the sizes of @p ctmc's vectors agree
+/// (n states, n + 1 column starts from 0 to one row index and value per edge).
+void CheckShape(const Ctmc& ctmc);
+
 /// Strongly connected components of the chain's graph: component[s] for each
 /// state, numbered 0..count-1; bottom[c] tells whether c has no exit.
 struct Components {
@@ -36,9 +43,9 @@ StationaryResult SolveIrreducible(const Ctmc& ctmc, const SteadyStateOptions& op
 /// Expected time z_j spent in each state j with in_set[j] before leaving the
 /// set, from the initial mass @p start: z (-Q_SS) = start_S. @pre every state
 /// of the set can leave it.
-Eigen::VectorXd SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
-                             const Eigen::VectorXd& start, const SteadyStateOptions& options,
-                             long long* iterations);
+std::vector<double> SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
+                                 const std::vector<double>& start,
+                                 const SteadyStateOptions& options, long long* iterations);
 
 /// The sub-chain on @p states (which must be closed), renumbered in that order.
 Ctmc SubChain(const Ctmc& ctmc, const std::vector<int>& states);

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <Eigen/Core>
+
 #include "petrel/cortex/analysis/absorption.h"
 
 namespace petrel::cortex {
@@ -85,7 +87,7 @@ GspnAnalysisReport AnalyzeGspn(const ComposedNet& net, const GspnAnalysisRequest
   report.ctmc_edges = space.ctmc().num_edges();
   report.state_space_bytes = space.memory_bytes();
 
-  std::vector<Eigen::VectorXd> rewards;
+  std::vector<std::vector<double>> rewards;
   for (const Measure& m : measures) rewards.push_back(MeasureRewards(m, space));
 
   if (request.steady || request.absorption) {
@@ -93,8 +95,11 @@ GspnAnalysisReport AnalyzeGspn(const ComposedNet& net, const GspnAnalysisRequest
     const AbsorptionResult a = AnalyzeAbsorption(space.ctmc(), request.steady_options);
     report.steady_seconds = Seconds(start);
     report.has_steady = request.steady;
-    for (const Eigen::VectorXd& r : rewards)
-      report.steady.push_back(a.long_run.probabilities.dot(r));
+    const auto n = static_cast<Eigen::Index>(a.long_run.probabilities.size());
+    const Eigen::Map<const Eigen::VectorXd> pi(a.long_run.probabilities.data(), n);
+    for (const std::vector<double>& r : rewards) {
+      report.steady.push_back(pi.dot(Eigen::Map<const Eigen::VectorXd>(r.data(), n)));
+    }
     report.residual = a.long_run.residual;
     report.steady_iterations = a.long_run.iterations;
     report.steady_method = a.long_run.method;

@@ -176,22 +176,22 @@ Measure ParseMeasure(std::string_view spec, const PlaceLookup& places,
   return Parser(spec, places, transitions).Parse();
 }
 
-Eigen::VectorXd MeasureRewards(const Measure& measure, const GspnStateSpace& space) {
+std::vector<double> MeasureRewards(const Measure& measure, const GspnStateSpace& space) {
   if (measure.kind == MeasureKind::kThroughput) return space.TransitionRates(measure.transition);
   const int n = space.num_tangible();
-  Eigen::VectorXd r(n);
+  std::vector<double> r(static_cast<std::size_t>(n));
   std::vector<int> tokens(static_cast<std::size_t>(space.num_places()));
   for (int s = 0; s < n; ++s) {
     space.Tokens(s, tokens.data());
     if (measure.kind == MeasureKind::kTokens) {
-      r[s] = tokens[static_cast<std::size_t>(measure.place.value())];
+      r[static_cast<std::size_t>(s)] = tokens[static_cast<std::size_t>(measure.place.value())];
       continue;
     }
     bool all = true;
     for (const MeasureCondition& c : measure.conditions) {
       all = all && c.Holds(tokens[static_cast<std::size_t>(c.place.value())]);
     }
-    r[s] = all ? 1.0 : 0.0;
+    r[static_cast<std::size_t>(s)] = all ? 1.0 : 0.0;
   }
   return r;
 }

@@ -38,8 +38,7 @@ class EdgeStore {
   std::uint64_t size() const { return size_; }
 
   /// Column-major rates(i, j) from rows whose entries end at row_end[i].
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> Assemble(
-      int n, const std::vector<std::uint64_t>& row_end) {
+  RateMatrix Assemble(int n, const std::vector<std::uint64_t>& row_end) {
     if (size_ > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
       throw GspnError("more than 2^31 - 1 CTMC edges");
     }
@@ -48,11 +47,12 @@ class EdgeStore {
       for (std::uint32_t j : chunk) ++start[j + 1];
     }
     for (int j = 0; j < n; ++j) start[static_cast<std::size_t>(j) + 1] += start[j];
-    Eigen::SparseMatrix<double, Eigen::ColMajor, int> m(n, n);
-    m.resizeNonZeros(static_cast<Eigen::Index>(size_));
-    std::copy(start.begin(), start.end(), m.outerIndexPtr());
-    int* inner = m.innerIndexPtr();
-    double* values = m.valuePtr();
+    RateMatrix m;
+    m.col_starts = start;
+    m.row_index.resize(static_cast<std::size_t>(size_));
+    m.value.resize(static_cast<std::size_t>(size_));
+    int* inner = m.row_index.data();
+    double* values = m.value.data();
     std::uint64_t e = 0;
     int row = 0;
     for (std::size_t c = 0; c < targets_.size(); ++c) {
@@ -228,8 +228,9 @@ GspnStateSpace GspnStateSpace::Build(const PetriNet& net, const StateSpaceOption
                       context.tangible.state(0) + static_cast<std::size_t>(n) * impl->words);
   context.tangible = MarkingTable(1);
   impl->ctmc.rates = edges.Assemble(n, row_end);
-  impl->ctmc.exit_rates = Eigen::Map<const Eigen::VectorXd>(exit.data(), n);
-  impl->ctmc.initial = Eigen::VectorXd::Zero(n);
+  impl->ctmc.exit_rates = std::move(exit);
+  impl->ctmc.exit_rates.shrink_to_fit();
+  impl->ctmc.initial.assign(static_cast<std::size_t>(n), 0.0);
   for (const auto& [state, p] : start) impl->ctmc.initial[state] += p;
   return GspnStateSpace(std::move(impl));
 }
@@ -257,7 +258,7 @@ Marking GspnStateSpace::marking(int s) const {
   return m;
 }
 
-Eigen::VectorXd GspnStateSpace::TransitionRates(TransitionId id) const {
+std::vector<double> GspnStateSpace::TransitionRates(TransitionId id) const {
   const CompiledGspn& compiled = impl_->compiled;
   if (!id.is_valid() || id.value() >= impl_->net.num_transitions()) {
     throw std::invalid_argument("no transition " + std::to_string(id.value()));
@@ -269,11 +270,12 @@ Eigen::VectorXd GspnStateSpace::TransitionRates(TransitionId id) const {
                                 "] is immediate: it has no firing rate in a tangible marking");
   }
   const int n = num_tangible();
-  Eigen::VectorXd rates(n);
+  std::vector<double> rates(static_cast<std::size_t>(n));
   std::vector<int> tokens(static_cast<std::size_t>(num_places()));
   for (int s = 0; s < n; ++s) {
     Tokens(s, tokens.data());
-    rates[s] = compiled.Enabled(t, tokens.data()) ? compiled.Rate(t, tokens.data()) : 0.0;
+    rates[static_cast<std::size_t>(s)] =
+        compiled.Enabled(t, tokens.data()) ? compiled.Rate(t, tokens.data()) : 0.0;
   }
   return rates;
 }
@@ -281,7 +283,7 @@ Eigen::VectorXd GspnStateSpace::TransitionRates(TransitionId id) const {
 std::size_t GspnStateSpace::memory_bytes() const {
   const Ctmc& c = impl_->ctmc;
   return impl_->states.capacity() * sizeof(std::uint64_t) +
-         static_cast<std::size_t>(c.rates.nonZeros()) * (sizeof(double) + sizeof(int)) +
+         static_cast<std::size_t>(c.rates.non_zeros()) * (sizeof(double) + sizeof(int)) +
          static_cast<std::size_t>(c.num_states()) * (3 * sizeof(double) + sizeof(int));
 }
 

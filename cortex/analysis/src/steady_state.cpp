@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <Eigen/Core>
+
 #include "ctmc_solvers.h"
 
 namespace petrel::cortex {
@@ -11,14 +13,16 @@ SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& o
   if (!(options.omega > 0.0 && options.omega < 2.0)) {
     throw std::invalid_argument("SOR omega must be in (0, 2)");
   }
+  gspn_internal::CheckShape(ctmc);
   const int n = ctmc.num_states();
+  if (n == 0) throw std::invalid_argument("a chain without states has no steady state");
   SteadyStateResult out;
-  out.sojourn = Eigen::VectorXd::Zero(n);
+  out.sojourn.assign(static_cast<std::size_t>(n), 0.0);
   // The usual case: the initial state is state 0 and every state reaches it.
   const bool single_start = ctmc.initial[0] == 1.0;
   if (single_start && gspn_internal::AllReach(ctmc, 0)) {
     gspn_internal::StationaryResult r = gspn_internal::SolveIrreducible(ctmc, options);
-    out.probabilities = std::move(r.pi);
+    out.probabilities.assign(r.pi.data(), r.pi.data() + r.pi.size());
     out.residual = r.residual;
     out.iterations = r.iterations;
     out.method = r.method;
@@ -40,12 +44,15 @@ SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& o
   // Mass entering each bottom component: initial mass plus the flow from the
   // transient states.
   std::vector<double> reach(static_cast<std::size_t>(c.count), 0.0);
+  const int* outer = ctmc.rates.col_starts.data();
+  const int* inner = ctmc.rates.row_index.data();
+  const double* values = ctmc.rates.value.data();
   for (int j = 0; j < n; ++j) {
     if (transient[static_cast<std::size_t>(j)]) continue;
-    double mass = ctmc.initial[j];
-    for (Eigen::SparseMatrix<double>::InnerIterator it(ctmc.rates, j); it; ++it) {
-      if (transient[static_cast<std::size_t>(it.index())])
-        mass += out.sojourn[it.index()] * it.value();
+    double mass = ctmc.initial[static_cast<std::size_t>(j)];
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      const auto i = static_cast<std::size_t>(inner[k]);
+      if (transient[i]) mass += out.sojourn[i] * values[k];
     }
     reach[static_cast<std::size_t>(c.component[static_cast<std::size_t>(j)])] += mass;
   }
@@ -55,7 +62,7 @@ SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& o
       members[static_cast<std::size_t>(c.component[static_cast<std::size_t>(s)])].push_back(s);
     }
   }
-  out.probabilities = Eigen::VectorXd::Zero(n);
+  out.probabilities.assign(static_cast<std::size_t>(n), 0.0);
   out.method = "trivial";
   for (int k = 0; k < c.count; ++k) {
     if (!c.bottom[static_cast<std::size_t>(k)]) continue;
@@ -63,7 +70,7 @@ SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& o
     const std::vector<int>& states = members[static_cast<std::size_t>(k)];
     const double mass = reach[static_cast<std::size_t>(k)];
     if (states.size() == 1) {
-      out.probabilities[states[0]] += mass;
+      out.probabilities[static_cast<std::size_t>(states[0])] += mass;
       out.absorption_probability += mass;
       continue;
     }
@@ -73,12 +80,14 @@ SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& o
     out.iterations = std::max(out.iterations, r.iterations);
     out.method = r.method;
     for (std::size_t i = 0; i < states.size(); ++i) {
-      out.probabilities[states[i]] += mass * r.pi[static_cast<Eigen::Index>(i)];
+      out.probabilities[static_cast<std::size_t>(states[i])] +=
+          mass * r.pi[static_cast<Eigen::Index>(i)];
     }
   }
-  const double total = out.probabilities.sum();
-  if (total > 0.0) out.probabilities /= total;
-  out.residual = GeneratorResidual(ctmc, out.probabilities);
+  Eigen::Map<Eigen::VectorXd> probabilities(out.probabilities.data(), n);
+  const double total = probabilities.sum();
+  if (total > 0.0) probabilities /= total;
+  out.residual = gspn_internal::GeneratorResidual(ctmc, out.probabilities.data());
   out.irreducible = c.count == 1;
   return out;
 }

@@ -6,7 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "ctmc_kernels.h"
+#include "ctmc_solvers.h"
 
 namespace petrel::cortex {
 
@@ -69,7 +72,7 @@ PoissonWeights ComputePoissonWeights(double lambda, double epsilon) {
 }
 
 TransientResult SolveTransient(const Ctmc& ctmc, const std::vector<double>& times,
-                               const std::vector<Eigen::VectorXd>& rewards,
+                               const std::vector<std::vector<double>>& rewards,
                                const TransientOptions& options) {
   const int n = ctmc.num_states();
   for (double t : times) {
@@ -77,8 +80,15 @@ TransientResult SolveTransient(const Ctmc& ctmc, const std::vector<double>& time
       throw std::invalid_argument("transient time " + std::to_string(t) + " is not >= 0");
     }
   }
+  gspn_internal::CheckShape(ctmc);
+  for (const std::vector<double>& r : rewards) {
+    if (r.size() != static_cast<std::size_t>(n)) {
+      throw std::invalid_argument("a reward vector of " + std::to_string(r.size()) +
+                                  " entries for a chain of " + std::to_string(n) + " states");
+    }
+  }
   TransientResult out;
-  const double q = n > 0 ? ctmc.exit_rates.maxCoeff() : 0.0;
+  const double q = n > 0 ? *std::max_element(ctmc.exit_rates.begin(), ctmc.exit_rates.end()) : 0.0;
   out.uniformization_rate = q;
   std::vector<PoissonWeights> poisson;
   int last = 0;
@@ -94,9 +104,11 @@ TransientResult SolveTransient(const Ctmc& ctmc, const std::vector<double>& time
   std::vector<double> dots(rewards.size());
   const gspn_internal::RateCodes codes(ctmc);
   Eigen::VectorXd stay(n);
-  for (int j = 0; j < n; ++j) stay[j] = q > 0.0 ? 1.0 - ctmc.exit_rates[j] / q : 1.0;
+  for (int j = 0; j < n; ++j) {
+    stay[j] = q > 0.0 ? 1.0 - ctmc.exit_rates[static_cast<std::size_t>(j)] / q : 1.0;
+  }
   const double scale = q > 0.0 ? 1.0 / q : 0.0;
-  Eigen::VectorXd x = ctmc.initial;
+  Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(ctmc.initial.data(), n);
   Eigen::VectorXd y(n);
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
@@ -107,7 +119,9 @@ TransientResult SolveTransient(const Ctmc& ctmc, const std::vector<double>& time
       if (k < w.left || k > w.right) continue;
       const double weight = w.weights[static_cast<std::size_t>(k - w.left)];
       if (!dotted) {
-        for (std::size_t r = 0; r < rewards.size(); ++r) dots[r] = x.dot(rewards[r]);
+        for (std::size_t r = 0; r < rewards.size(); ++r) {
+          dots[r] = x.dot(Eigen::Map<const Eigen::VectorXd>(rewards[r].data(), n));
+        }
         dotted = true;
       }
       for (std::size_t r = 0; r < rewards.size(); ++r) values_at[i][r] += weight * dots[r];
@@ -142,7 +156,7 @@ TransientResult SolveTransient(const Ctmc& ctmc, const std::vector<double>& time
     // mass, and the dropped terms are the tail mass again.
     point.error_bound = 2.0 * poisson[i].tail_bound;
     point.values = std::move(values_at[i]);
-    if (options.keep_distributions) point.distribution = std::move(acc[i]);
+    if (options.keep_distributions) point.distribution.assign(acc[i].data(), acc[i].data() + n);
     out.points.push_back(std::move(point));
   }
   return out;

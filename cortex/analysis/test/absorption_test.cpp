@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/pnml.h"
@@ -35,24 +36,15 @@ TEST(AbsorptionTest, ErlangMeanTime) {
 // 0 -> 1 (absorbing) at rate 1, 0 -> 2 at rate 1, and 2 <-> 3 forever:
 // absorption has probability 1/2, so its mean time is infinite.
 TEST(AbsorptionTest, UncertainAbsorptionHasInfiniteMeanTime) {
-  Ctmc c;
-  std::vector<Eigen::Triplet<double>> t = {{0, 1, 1.0}, {0, 2, 1.0}, {2, 3, 1.0}, {3, 2, 1.0}};
-  c.rates.resize(4, 4);
-  c.rates.setFromTriplets(t.begin(), t.end());
-  c.exit_rates = Eigen::Vector4d(2.0, 0.0, 1.0, 1.0);
-  c.initial = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);
+  const Ctmc c =
+      MakeCtmc(4, {{0, 1, 1.0}, {0, 2, 1.0}, {2, 3, 1.0}, {3, 2, 1.0}}, {1.0, 0.0, 0.0, 0.0});
   const AbsorptionResult dut = AnalyzeAbsorption(c);
   EXPECT_NEAR(dut.probability, 0.5, 1e-14);
   EXPECT_TRUE(std::isinf(dut.mean_time));
 }
 
 TEST(AbsorptionTest, IrreducibleChainHasNoAbsorbingState) {
-  Ctmc c;
-  std::vector<Eigen::Triplet<double>> t = {{0, 1, 1.0}, {1, 0, 2.0}};
-  c.rates.resize(2, 2);
-  c.rates.setFromTriplets(t.begin(), t.end());
-  c.exit_rates = Eigen::Vector2d(1.0, 2.0);
-  c.initial = Eigen::Vector2d(1.0, 0.0);
+  const Ctmc c = MakeCtmc(2, {{0, 1, 1.0}, {1, 0, 2.0}}, {1.0, 0.0});
   const AbsorptionResult dut = AnalyzeAbsorption(c);
   EXPECT_FALSE(dut.has_absorbing_states);
   EXPECT_TRUE(std::isinf(dut.mean_time));

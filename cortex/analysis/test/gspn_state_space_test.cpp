@@ -5,7 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <numeric>
 #include <string>
+#include <vector>
 
 #include "petrel/cortex/pnml.h"
 
@@ -48,7 +50,8 @@ TEST(GspnStateSpaceTest, KanbanStateCounts) {
     EXPECT_EQ(dut.num_tangible(), expected[n - 1]) << "N = " << n;
     EXPECT_EQ(dut.num_vanishing(), 0u);
     EXPECT_EQ(dut.ctmc().num_edges(), edges[n - 1]) << "N = " << n;
-    EXPECT_DOUBLE_EQ(dut.ctmc().initial.sum(), 1.0);
+    EXPECT_DOUBLE_EQ(std::accumulate(dut.ctmc().initial.begin(), dut.ctmc().initial.end(), 0.0),
+                     1.0);
     EXPECT_EQ(dut.ctmc().initial[0], 1.0);
   }
 }
@@ -152,14 +155,14 @@ TEST(GspnStateSpaceTest, MarkingDependentAndInfiniteServerRates) {
   const PetriNet mmck = Load("queues/mmck.pnml");
   const GspnStateSpace queue = GspnStateSpace::Build(mmck);
   ASSERT_EQ(queue.num_tangible(), 9);  // 0..8 customers (inhibitor at 8)
-  const Eigen::VectorXd serve = queue.TransitionRates(mmck.GetTransition("serve"));
+  const std::vector<double> serve = queue.TransitionRates(mmck.GetTransition("serve"));
   for (int s = 0; s < 9; ++s) {
     const int n = queue.marking(s)[mmck.GetPlace("customers")];
     EXPECT_DOUBLE_EQ(serve[s], 0.75 * std::min(n, 3));
   }
   const PetriNet mminf = Load("queues/mminf.pnml");
   const GspnStateSpace servers = GspnStateSpace::Build(mminf);
-  const Eigen::VectorXd rates = servers.TransitionRates(mminf.GetTransition("serve"));
+  const std::vector<double> rates = servers.TransitionRates(mminf.GetTransition("serve"));
   for (int s = 0; s < servers.num_tangible(); ++s) {
     EXPECT_DOUBLE_EQ(rates[s], servers.marking(s)[mminf.GetPlace("customers")]);
   }

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "petrel/cortex/analysis/ctmc.h"
@@ -26,23 +29,30 @@ PetriNet Load(const std::string& file) {
 
 double Throughput(const PetriNet& net, const GspnStateSpace& space, const SteadyStateResult& r,
                   const std::string& t) {
-  return r.probabilities.dot(space.TransitionRates(net.GetTransition(t)));
+  const std::vector<double> rates = space.TransitionRates(net.GetTransition(t));
+  return std::inner_product(r.probabilities.begin(), r.probabilities.end(), rates.begin(), 0.0);
 }
 
-// A chain built from (from, to, rate) triples; several triples of one pair add up.
-Ctmc ChainOf(int n, const std::vector<Eigen::Triplet<double>>& edges) {
-  Ctmc c;
-  c.rates.resize(n, n);
-  c.rates.setFromTriplets(edges.begin(), edges.end());
-  c.exit_rates = Eigen::VectorXd::Zero(n);
-  for (int k = 0; k < c.rates.outerSize(); ++k) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(c.rates, k); it; ++it) {
-      c.exit_rates[it.row()] += it.value();
-    }
+double Sum(const std::vector<double>& x) {
+  return std::accumulate(x.begin(), x.end(), 0.0);
+}
+
+// ||a - b||_inf, or with @p one_norm ||a - b||_1.
+double Distance(const std::vector<double>& a, const std::vector<double>& b, bool one_norm = false) {
+  EXPECT_EQ(a.size(), b.size());
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    d = one_norm ? d + std::abs(a[i] - b[i]) : std::max(d, std::abs(a[i] - b[i]));
   }
-  c.initial = Eigen::VectorXd::Zero(n);
-  c.initial[0] = 1.0;
-  return c;
+  return d;
+}
+
+// A chain built from (from, to, rate) edges starting in state 0; several edges
+// of one pair add up.
+Ctmc ChainOf(int n, const std::vector<CtmcEdge>& edges) {
+  std::vector<double> initial(static_cast<std::size_t>(n), 0.0);
+  initial[0] = 1.0;
+  return MakeCtmc(n, edges, std::move(initial));
 }
 
 // Over-relaxation makes some probabilities negative in the first sweeps of this
@@ -67,7 +77,7 @@ TEST(SteadyStateTest, AutoKeepsSorWhenANegativeSweepIsFollowedByConvergence) {
   SteadyStateOptions direct;
   direct.method = SteadyStateMethod::kDirect;
   const SteadyStateResult exact = SolveSteadyState(chain, direct);
-  EXPECT_LT((sor.probabilities - exact.probabilities).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT(Distance(sor.probabilities, exact.probabilities), 1e-9);
 }
 
 // SOR(1.2) does not contract on this chain (random rates over four decades): kAuto
@@ -119,7 +129,7 @@ TEST(SteadyStateTest, AutoFallsBackToGaussSeidelWhenSorDoesNotContract) {
   SteadyStateOptions direct;
   direct.method = SteadyStateMethod::kDirect;
   const SteadyStateResult exact = SolveSteadyState(chain, direct);
-  EXPECT_LT((fallback.probabilities - exact.probabilities).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT(Distance(fallback.probabilities, exact.probabilities), 1e-9);
   EXPECT_LT(fallback.residual, 1e-9);
 }
 
@@ -135,7 +145,7 @@ TEST(SteadyStateTest, KanbanThroughputMatchesPublishedValue) {
     EXPECT_TRUE(dut.irreducible);
     EXPECT_NEAR(Throughput(net, space, dut, "in1"), 0.0925846346333826, 1e-12);
     EXPECT_LT(dut.residual, 1e-13);
-    EXPECT_NEAR(dut.probabilities.sum(), 1.0, 1e-14);
+    EXPECT_NEAR(Sum(dut.probabilities), 1.0, 1e-14);
   }
 }
 
@@ -168,7 +178,7 @@ TEST(SteadyStateTest, IterativeAndDirectAgreeOnKanban) {
       SteadyStateOptions direct;
       direct.method = SteadyStateMethod::kDirect;
       const SteadyStateResult exact = SolveSteadyState(space.ctmc(), direct);
-      EXPECT_LT((exact.probabilities - iterative.probabilities).lpNorm<1>(), 1e-9);
+      EXPECT_LT(Distance(exact.probabilities, iterative.probabilities, true), 1e-9);
       EXPECT_NEAR(in, 0.17387170617784758, 1e-10);
     }
   }
@@ -200,12 +210,8 @@ TEST(SteadyStateTest, MatchesMmckClosedForm) {
 // A reducible chain: from 0, rate 1 to the absorbing state 1 and rate 3 to
 // the closed class {2, 3} (2 -> 3 at rate 1, 3 -> 2 at rate 2).
 TEST(SteadyStateTest, MixesBottomComponentsByReachProbability) {
-  Ctmc c;
-  std::vector<Eigen::Triplet<double>> t = {{0, 1, 1.0}, {0, 2, 3.0}, {2, 3, 1.0}, {3, 2, 2.0}};
-  c.rates.resize(4, 4);
-  c.rates.setFromTriplets(t.begin(), t.end());
-  c.exit_rates = Eigen::Vector4d(4.0, 0.0, 1.0, 2.0);
-  c.initial = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);
+  const Ctmc c = ChainOf(4, {{0, 1, 1.0}, {0, 2, 3.0}, {2, 3, 1.0}, {3, 2, 2.0}});
+  EXPECT_EQ(c.exit_rates, (std::vector<double>{4.0, 0.0, 1.0, 2.0}));
   const SteadyStateResult dut = SolveSteadyState(c);
   EXPECT_FALSE(dut.irreducible);
   EXPECT_EQ(dut.bottom_components, 2);
@@ -218,13 +224,38 @@ TEST(SteadyStateTest, MixesBottomComponentsByReachProbability) {
 }
 
 TEST(SteadyStateTest, RejectsBadOmega) {
-  Ctmc c;
-  c.rates.resize(1, 1);
-  c.exit_rates = Eigen::VectorXd::Zero(1);
-  c.initial = Eigen::VectorXd::Ones(1);
+  const Ctmc c = ChainOf(1, {});
   SteadyStateOptions options;
   options.omega = 2.5;
   EXPECT_THROW(SolveSteadyState(c, options), std::invalid_argument);
+}
+
+TEST(SteadyStateTest, RejectsInconsistentChains) {
+  Ctmc c = ChainOf(2, {{0, 1, 1.0}, {1, 0, 1.0}});
+  c.initial.push_back(0.0);  // three initial probabilities for two states
+  EXPECT_THROW(SolveSteadyState(c), std::invalid_argument);
+  EXPECT_THROW(SolveSteadyState(Ctmc{}), std::invalid_argument);  // no states
+}
+
+// MakeCtmc() stores the chain by column, rows increasing, repeated pairs merged.
+TEST(CtmcTest, MakeCtmcBuildsCompressedColumns) {
+  const Ctmc c = ChainOf(3, {{2, 0, 1.5}, {1, 0, 0.5}, {0, 2, 2.0}, {1, 0, 0.25}});
+  EXPECT_EQ(c.num_states(), 3);
+  EXPECT_EQ(c.num_edges(), 3);
+  EXPECT_EQ(c.rates.col_starts, (std::vector<int>{0, 2, 2, 3}));
+  EXPECT_EQ(c.rates.row_index, (std::vector<int>{1, 2, 0}));
+  EXPECT_EQ(c.rates.value, (std::vector<double>{0.75, 1.5, 2.0}));
+  EXPECT_EQ(c.exit_rates, (std::vector<double>{2.0, 0.75, 1.5}));
+  EXPECT_DOUBLE_EQ(c.rates.coeff(1, 0), 0.75);
+  EXPECT_DOUBLE_EQ(c.rates.coeff(0, 1), 0.0);
+  // Nothing enters state 1; pi = (3, 0, 4) / 7 balances every state.
+  EXPECT_NEAR(GeneratorResidual(c, {3.0 / 7, 0.0, 4.0 / 7}), 0.0, 1e-15);
+  EXPECT_NEAR(GeneratorResidual(c, {1.0, 0.0, 0.0}), 2.0, 1e-15);
+  EXPECT_THROW(GeneratorResidual(c, {1.0}), std::invalid_argument);
+  EXPECT_THROW(MakeCtmc(2, {{0, 2, 1.0}}, {1.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(MakeCtmc(2, {{1, 1, 1.0}}, {1.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(MakeCtmc(2, {{0, 1, -1.0}}, {1.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(MakeCtmc(2, {{0, 1, 1.0}}, {1.0}), std::invalid_argument);
 }
 
 }  // namespace

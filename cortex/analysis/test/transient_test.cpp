@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <vector>
 
 #include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/pnml.h"
@@ -44,11 +45,12 @@ TEST(TransientTest, MatchesInfiniteServerQueue) {
   const PetriNet net = Load("queues/mminf.pnml");
   const GspnStateSpace space = GspnStateSpace::Build(net);
   const PlaceId customers = net.GetPlace("customers");
-  Eigen::VectorXd tokens(space.num_tangible());
-  Eigen::VectorXd two(space.num_tangible());
+  const auto n = static_cast<std::size_t>(space.num_tangible());
+  std::vector<double> tokens(n);
+  std::vector<double> two(n);
   for (int s = 0; s < space.num_tangible(); ++s) {
-    tokens[s] = space.marking(s)[customers];
-    two[s] = space.marking(s)[customers] == 2 ? 1.0 : 0.0;
+    tokens[static_cast<std::size_t>(s)] = space.marking(s)[customers];
+    two[static_cast<std::size_t>(s)] = space.marking(s)[customers] == 2 ? 1.0 : 0.0;
   }
   TransientOptions options;
   options.epsilon = 1e-12;
@@ -68,9 +70,9 @@ TEST(TransientTest, MatchesInfiniteServerQueue) {
 TEST(TransientTest, MatchesErlangDistribution) {
   const PetriNet net = Load("queues/erlang.pnml");
   const GspnStateSpace space = GspnStateSpace::Build(net);
-  Eigen::VectorXd done(space.num_tangible());
+  std::vector<double> done(static_cast<std::size_t>(space.num_tangible()));
   for (int s = 0; s < space.num_tangible(); ++s) {
-    done[s] = space.marking(s)[net.GetPlace("stage4")];
+    done[static_cast<std::size_t>(s)] = space.marking(s)[net.GetPlace("stage4")];
   }
   TransientOptions options;
   options.keep_distributions = true;
@@ -79,9 +81,11 @@ TEST(TransientTest, MatchesErlangDistribution) {
     const double x = 2.0 * p.time;
     const double cdf = 1.0 - std::exp(-x) * (1.0 + x + x * x / 2.0 + x * x * x / 6.0);
     EXPECT_NEAR(p.values[0], cdf, 1e-10) << p.time;
-    EXPECT_NEAR(p.distribution.sum(), 1.0, 1e-10);
+    EXPECT_EQ(p.distribution.size(), done.size());
+    EXPECT_NEAR(std::accumulate(p.distribution.begin(), p.distribution.end(), 0.0), 1.0, 1e-10);
   }
   EXPECT_THROW(SolveTransient(space.ctmc(), {-1.0}, {done}), std::invalid_argument);
+  EXPECT_THROW(SolveTransient(space.ctmc(), {1.0}, {{1.0}}), std::invalid_argument);  // too short
 }
 
 }  // namespace

@@ -3,12 +3,36 @@
 /// Ctmc: the continuous-time Markov chain of a GSPN's tangible markings, as a
 /// sparse rate matrix stored by column (the rates into each state), which is
 /// the layout Gauss-Seidel and the vector-matrix products of uniformization
-/// read.
+/// read. Plain vectors only: the solvers' linear algebra stays inside the
+/// library.
 
-#include <Eigen/Core>
-#include <Eigen/SparseCore>
+#include <vector>
 
 namespace petrel::cortex {
+
+/// The off-diagonal rates of a Ctmc in compressed sparse column (CSC) form.
+///
+/// Column j lists the states that lead into state j: for every k in
+/// [col_starts[j], col_starts[j + 1]) there is an edge from state
+/// row_index[k] to state j at rate value[k]. `col_starts` has n + 1 entries
+/// (col_starts[0] == 0, col_starts[n] == non_zeros()); `row_index` and
+/// `value` have one entry per edge. The matrices this library builds have,
+/// within each column, increasing rows, at most one entry per pair of
+/// states, no diagonal entry and only positive rates. (The same arrays as a
+/// compressed column-major Eigen::SparseMatrix<double, Eigen::ColMajor, int>
+/// or a SuiteSparse CSC matrix.)
+struct RateMatrix {
+  std::vector<int> col_starts{0};  ///< n + 1 offsets into row_index and value
+  std::vector<int> row_index;      ///< source state of each edge
+  std::vector<double> value;       ///< rate of each edge
+
+  /// n, the number of rows and of columns.
+  int size() const { return static_cast<int>(col_starts.size()) - 1; }
+  long long non_zeros() const { return static_cast<long long>(value.size()); }
+  /// The rate from state @p i to state @p j, 0 if there is no such edge
+  /// (searches column j). @pre 0 <= i, j < size().
+  double coeff(int i, int j) const;
+};
 
 /// A finite CTMC with an initial distribution.
 ///
@@ -17,16 +41,32 @@ namespace petrel::cortex {
 /// is column-major, so column j lists the states that lead into j. The
 /// generator is Q = rates - diag(exit_rates).
 struct Ctmc {
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> rates;  ///< (n x n), no diagonal
-  Eigen::VectorXd exit_rates;                               ///< row sums of rates (n)
-  Eigen::VectorXd initial;  ///< initial distribution over the states (n), sums to 1
+  RateMatrix rates;                ///< (n x n), no diagonal
+  std::vector<double> exit_rates;  ///< row sums of rates (n)
+  std::vector<double> initial;     ///< initial distribution over the states (n), sums to 1
 
   int num_states() const { return static_cast<int>(exit_rates.size()); }
   /// Off-diagonal non-zeros (edges of the chain).
-  long long num_edges() const { return rates.nonZeros(); }
+  long long num_edges() const { return rates.non_zeros(); }
 };
 
+/// One edge of a chain given to MakeCtmc().
+struct CtmcEdge {
+  int from = 0;
+  int to = 0;
+  double rate = 0.0;
+};
+
+/// The chain on states 0..@p num_states - 1 with @p edges (several edges of
+/// one pair add up), exit rates their row sums, starting from @p initial
+/// (num_states entries).
+/// @throws std::invalid_argument on a state out of range, an edge from a
+/// state to itself, a rate that is not positive and finite, or an initial
+/// distribution of the wrong size.
+Ctmc MakeCtmc(int num_states, const std::vector<CtmcEdge>& edges, std::vector<double> initial);
+
 /// The residual ||x Q||_inf of a distribution @p x (x is used as given).
-double GeneratorResidual(const Ctmc& ctmc, const Eigen::VectorXd& x);
+/// @throws std::invalid_argument unless x has ctmc.num_states() entries.
+double GeneratorResidual(const Ctmc& ctmc, const std::vector<double>& x);
 
 }  // namespace petrel::cortex

@@ -11,8 +11,6 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/ids.h"
 
@@ -72,6 +70,6 @@ Measure ParseMeasure(std::string_view spec, const PlaceLookup& places,
 /// The measure's value in every tangible state of @p space, so that its
 /// expectation under a distribution pi is pi . rewards.
 /// @throws std::invalid_argument for throughput() of an immediate transition.
-Eigen::VectorXd MeasureRewards(const Measure& measure, const GspnStateSpace& space);
+std::vector<double> MeasureRewards(const Measure& measure, const GspnStateSpace& space);
 
 }  // namespace petrel::cortex

@@ -11,8 +11,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "petrel/cortex/analysis/ctmc.h"
 #include "petrel/cortex/ids.h"
 #include "petrel/cortex/marking.h"
@@ -79,7 +77,7 @@ class GspnStateSpace {
   void Tokens(int s, int* tokens) const;
   /// The firing rate of timed transition @p t in every tangible state (0 where
   /// it is disabled). @throws std::invalid_argument if @p t is immediate.
-  Eigen::VectorXd TransitionRates(TransitionId t) const;
+  std::vector<double> TransitionRates(TransitionId t) const;
   /// Bytes held by the chain and the stored markings.
   std::size_t memory_bytes() const;
 

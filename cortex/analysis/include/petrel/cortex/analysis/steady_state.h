@@ -7,8 +7,7 @@
 
 #include <functional>
 #include <string>
-
-#include <Eigen/Core>
+#include <vector>
 
 #include "petrel/cortex/analysis/ctmc.h"
 
@@ -16,7 +15,7 @@ namespace petrel::cortex {
 
 enum class SteadyStateMethod {
   kAuto,         ///< direct up to `direct_limit` states, else SOR(1.2), else Gauss-Seidel
-  kDirect,       ///< sparse LU (Eigen::SparseLU, COLAMD ordering)
+  kDirect,       ///< sparse LU (COLAMD ordering)
   kGaussSeidel,  ///< forward Gauss-Seidel; SOR when omega != 1
 };
 
@@ -46,13 +45,13 @@ struct SteadyStateOptions {
 };
 
 struct SteadyStateResult {
-  Eigen::VectorXd probabilities;  ///< the long-run distribution (sums to 1)
-  double residual = 0.0;          ///< ||pi Q||_inf of `probabilities`
-  long long iterations = 0;       ///< sweeps of the iterative method (0 for direct)
-  std::string method;             ///< "direct", "gauss-seidel", "sor(omega)" or "trivial"
-  int bottom_components = 0;      ///< closed classes of the chain
+  std::vector<double> probabilities;  ///< the long-run distribution (n, sums to 1)
+  double residual = 0.0;              ///< ||pi Q||_inf of `probabilities`
+  long long iterations = 0;           ///< sweeps of the iterative method (0 for direct)
+  std::string method;                 ///< "direct", "gauss-seidel", "sor(omega)" or "trivial"
+  int bottom_components = 0;          ///< closed classes of the chain
   bool irreducible = false;
-  Eigen::VectorXd sojourn;  ///< expected time spent in each transient state (0 elsewhere)
+  std::vector<double> sojourn;  ///< expected time spent in each transient state (n; 0 elsewhere)
   /// Probability of ending in an absorbing state (a state without exits).
   double absorption_probability = 0.0;
 };
@@ -62,7 +61,8 @@ struct SteadyStateResult {
 /// distribution; otherwise the mixture of the bottom components' stationary
 /// distributions, weighted by the probability of reaching each.
 /// @throws std::runtime_error if the iterative method does not converge in
-/// `max_iterations`.
+/// `max_iterations`; std::invalid_argument for an omega outside (0, 2), a
+/// chain without states, or one whose vectors' sizes disagree.
 SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& options = {});
 
 }  // namespace petrel::cortex

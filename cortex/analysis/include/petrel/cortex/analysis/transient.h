@@ -7,8 +7,6 @@
 #include <functional>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "petrel/cortex/analysis/ctmc.h"
 #include "petrel/cortex/analysis/steady_state.h"
 
@@ -37,10 +35,10 @@ struct TransientOptions {
 
 struct TransientPoint {
   double time = 0.0;
-  std::vector<double> values;    ///< one per reward vector: pi(t) . reward
-  Eigen::VectorXd distribution;  ///< pi(t), when keep_distributions
-  double error_bound = 0.0;      ///< ||pi(t) - computed||_1 <= error_bound
-  int left = 0, right = 0;       ///< Poisson terms used
+  std::vector<double> values;        ///< one per reward vector: pi(t) . reward
+  std::vector<double> distribution;  ///< pi(t) (n), when keep_distributions
+  double error_bound = 0.0;          ///< ||pi(t) - computed||_1 <= error_bound
+  int left = 0, right = 0;           ///< Poisson terms used
 };
 
 struct TransientResult {
@@ -52,9 +50,11 @@ struct TransientResult {
 /// pi(t) = pi0 exp(Q t) for every t of @p times (each >= 0) and the values
 /// pi(t) . r for every r of @p rewards (each of ctmc.num_states()).
 /// A reward with |r| <= R has error at most R * error_bound.
-/// @throws std::invalid_argument on a negative or non-finite time.
+/// @throws std::invalid_argument on a negative or non-finite time, a reward
+/// vector whose size is not ctmc.num_states(), or a chain whose vectors'
+/// sizes disagree.
 TransientResult SolveTransient(const Ctmc& ctmc, const std::vector<double>& times,
-                               const std::vector<Eigen::VectorXd>& rewards,
+                               const std::vector<std::vector<double>>& rewards,
                                const TransientOptions& options = {});
 
 }  // namespace petrel::cortex
