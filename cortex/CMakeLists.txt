@@ -1,7 +1,8 @@
 # cortex: the Petri net engine. Nets (PNML in and out), the thesis' execution
 # rules over the three levels, reachability analysis. No DDS, MuJoCo, OpenCV or
-# Eigen, and no petrel::wisdom: time comes in as std::chrono durations. The
-# GSPN/CTMC analysis is a library of its own on top of it (analysis/).
+# linear-algebra library, and no petrel::wisdom: time comes in as std::chrono
+# durations. The GSPN/CTMC analysis is a library of its own on top of it
+# (analysis/, petrel::cortex_analysis).
 petrel_add_library(cortex
   SOURCES
     src/action_registry.cpp
