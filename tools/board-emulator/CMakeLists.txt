@@ -8,7 +8,16 @@ target_compile_features(petrel_board_emulator_core PUBLIC cxx_std_17)
 target_link_libraries(petrel_board_emulator_core PUBLIC petrel::atlas nlohmann_json::nlohmann_json)
 petrel_set_warnings(petrel_board_emulator_core)
 
+petrel_add_executable(petrel-board-emulator SOURCES main.cpp
+  DEPS petrel_board_emulator_core CLI11::CLI11)
+
 if(PETREL_BUILD_TESTS)
   petrel_add_test(board_emulator_unit_test SOURCES test/boards_test.cpp
                   DEPS petrel_board_emulator_core LABELS unit)
+  # The emulator as a child process, driven through its ptys by atlas's host
+  # drivers (SerialMotorBoard, SerialKickerBoard).
+  petrel_add_test(board_emulator_process_test SOURCES test/board_emulator_process_test.cpp
+                  DEPS petrel::atlas petrel_test_subprocess nlohmann_json::nlohmann_json
+                  LABELS multiprocess TIMEOUT 120)
+  add_dependencies(board_emulator_process_test petrel-board-emulator)
 endif()
