@@ -12,6 +12,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "petrel/atlas/odometry.h"
 #include "petrel/atlas/omni_kinematics.h"
@@ -233,10 +234,18 @@ TEST(BoardEmulatorProcessTest, HostOdometryFollowsTheEmulatedBody) {
   Drive(&host, &emulator, {0.0, 0.0, 0.0}, 0.3, &r);  // stop, and read what follows
   ASSERT_GT(sent, 50);
 
+  // Frames read together carry one host stamp, and atlas::Odometry drops the
+  // motion between equal stamps (see DISABLED_HostOdometryAtTheControlRate...
+  // below); the counts are cumulative, so the last of each batch loses nothing.
+  std::vector<EncoderSample> distinct;
+  for (const EncoderSample& e : r.encoders) {
+    if (!distinct.empty() && distinct.back().stamp == e.stamp) distinct.pop_back();
+    distinct.push_back(e);
+  }
   Odometry odometry;
   odometry.SetPose({-3.0, 1.0, 0.0});
   std::vector<OdometryIncrement> increments;
-  odometry.Update(r.gyro, r.encoders, &increments);
+  odometry.Update(r.gyro, distinct, &increments);
   // --quiet-wheels: the start and the stop only; the stop's line has the final pose.
   const auto lines = emulator.Of("wheels");
   ASSERT_EQ(lines.size(), 2u);
@@ -417,6 +426,40 @@ TEST(BoardEmulatorProcessTest, LinksNameThePortsAndSigtermEndsCleanly) {
   EXPECT_NE(lstat((dir + "/motor").c_str(), &st), 0) << "the link outlived the emulator";
   EXPECT_NE(lstat((dir + "/kicker").c_str(), &st), 0);
   EXPECT_NE(lstat(dir.c_str(), &st), 0) << "the emulator made the directory: it removes it too";
+}
+
+// Known host issue (atlas, not the emulator): SerialMotorBoard stamps every
+// frame of one read with the same host time, and atlas::Odometry treats a
+// sample whose stamp is not later than the last one as a restart, dropping the
+// wheel motion in between. A control loop reading once per 20 ms gets two
+// ODOMETRY frames (100 Hz) per read, so its odometry sees half the distance:
+// 0.59 m of the 1.18 m driven. Enable once fixed in atlas.
+TEST(BoardEmulatorProcessTest, DISABLED_HostOdometryAtTheControlRateFollowsTheBody) {
+  Emulator emulator({"--quiet-wheels", "--for", "60"});
+  const wisdom::Clock& clock = wisdom::SteadyClock::Instance();
+  SerialMotorBoard host(emulator.motor(), 115200, clock);
+  const Eigen::Vector3d w = OmniKinematics().WheelSpeeds({0.6, 0.0, 0.0});
+  Odometry odometry;
+  std::vector<OdometryIncrement> increments;
+  std::vector<EncoderSample> encoders;
+  std::vector<GyroSample> gyro;
+  auto next = Clock::now();
+  for (int tick = 0; tick < 100; ++tick) {  // 2 s of a 50 Hz control loop, as RobotRuntime runs
+    const bool last = tick == 99;
+    host.SetWheelVelocities(
+        last ? std::array<double, 3>{} : std::array<double, 3>{w[0], w[1], w[2]}, clock.Now());
+    next += milliseconds(20);
+    std::this_thread::sleep_until(next);  // the loop's period: it reads once per tick
+    encoders.clear();
+    gyro.clear();
+    host.ReadEncoders(&encoders);
+    host.ReadGyro(&gyro);
+    odometry.Update(gyro, encoders, &increments);
+    emulator.Drain();
+  }
+  const auto lines = emulator.Of("wheels");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NEAR(odometry.pose().x, lines.back()["pose"][0].get<double>(), 0.03);
 }
 
 // Runs the emulator through sh (for redirections); its exit code and output.
