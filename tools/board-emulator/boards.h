@@ -66,7 +66,7 @@ class Board {
   /// payload (answered with an ERROR frame).
   virtual bool Handle(const atlas::serial::Frame& frame, double t_s,
                       std::vector<std::uint8_t>* reply) = 0;
-  /// The frame types Handle takes, for the ERROR text ("SET_WHEEL_SPEEDS").
+  /// The frame types this board takes, for the log line of a refused frame.
   virtual std::string Commands() const = 0;
   void Emit(Json event) const;
   void Send(const atlas::serial::Frame& frame, std::vector<std::uint8_t>* out) const;
