@@ -8,9 +8,5 @@ cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DPETREL_BUILD_TESTS=OFF -DPETREL_BUILD_BENCH=OFF
 cmake --build build/release -j"$(nproc)"
 # A simulated match: simworld, ten petrel-robot --sim processes, the referee
-# box (deploy/launch/sim-match.sh; about two minutes). PETREL_DEMO=bus runs the
-# team bus demo instead (two teams on the bus, no simulator).
-if [ "${PETREL_DEMO:-match}" = bus ]; then
-  exec ./deploy/launch/demo-team-bus.sh build/release "${PETREL_DOMAIN:-0}"
-fi
+# box (deploy/launch/sim-match.sh; about two minutes).
 exec ./deploy/launch/sim-match.sh build/release "${PETREL_DOMAIN:-0}" "${PETREL_PER_TEAM:-5}"

@@ -28,7 +28,10 @@ void Odometry::AddGyro(const GyroSample& g) {
 }
 
 std::optional<OdometryIncrement> Odometry::AddEncoders(const EncoderSample& e) {
-  if (!last_encoders_ || e.stamp <= last_encoders_->stamp) {
+  // A sample stamped like the last one adds no interval; the counters are
+  // cumulative, so its motion is counted by the next one (nothing is lost).
+  if (last_encoders_ && e.stamp == last_encoders_->stamp) return std::nullopt;
+  if (!last_encoders_ || e.stamp < last_encoders_->stamp) {
     last_encoders_ = e;
     gyro_heading_ = gyro_raw_ = gyro_time_ = 0.0;
     return std::nullopt;

@@ -1,5 +1,6 @@
 #include "petrel/atlas/serial_boards.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -72,12 +73,43 @@ void SerialMotorBoard::Poll() {
         last_raw_[i] = o.ticks[i];
       }
       have_ticks_ = true;
-      encoder_queue_.push_back({now, ticks_});
-      gyro_queue_.push_back({now, o.gyro_rad_s});
+      const wisdom::Time stamp = StampOf(o.board_time_us, now);
+      encoder_queue_.push_back({stamp, ticks_});
+      gyro_queue_.push_back({stamp, o.gyro_rad_s});
     } catch (const serial::ProtocolError& e) {
       errors_.push_back(std::string("motor board frame: ") + e.what());
     }
   }
+}
+
+wisdom::Time SerialMotorBoard::StampOf(std::uint32_t board_time_us, wisdom::Time received) {
+  constexpr wisdom::Duration kResync = std::chrono::milliseconds(200);
+  if (have_board_time_) {
+    const auto step = static_cast<std::int32_t>(board_time_us - last_board_raw_);
+    if (step < 0) {
+      have_board_time_ = false;  // the board restarted: its clock begins again
+    } else {
+      board_us_ += step;
+    }
+  }
+  const wisdom::Time board = std::chrono::microseconds(board_us_);
+  if (!have_board_time_) {
+    board_us_ = 0;
+    offset_ = received - wisdom::Time(0);
+    have_board_time_ = true;
+  } else {
+    const wisdom::Duration seen = received - board;
+    // The smallest offset is the least delayed frame; a much larger one means
+    // the host clock jumped or the board's drifted: follow it.
+    if (seen < offset_ || seen - offset_ > kResync) offset_ = seen;
+  }
+  last_board_raw_ = board_time_us;
+  wisdom::Time stamp = wisdom::Time(std::chrono::microseconds(board_us_)) + offset_;
+  // Never later than received, never before the previous frame.
+  stamp = std::min(stamp, received);
+  if (stamp <= last_stamp_) stamp = last_stamp_ + std::chrono::microseconds(1);
+  last_stamp_ = stamp;
+  return stamp;
 }
 
 bool SerialMotorBoard::WaitAndPoll(std::chrono::milliseconds timeout) {

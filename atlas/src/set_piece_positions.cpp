@@ -10,6 +10,7 @@ namespace petrel::atlas {
 namespace {
 
 using wisdom::Pose2D;
+using wisdom::Role;
 using wisdom::Vec2;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kSlotAngle = 28.0 * kPi / 180.0;
@@ -74,8 +75,11 @@ Vec2 AlongPenaltyEdge(const ActionContext& c, const Vec2& ball, const Vec2& p, d
 // Rank of this robot among the running non-keepers with the same role.
 int RankInRole(const ActionContext& c) {
   int rank = 0;
-  for (const Teammate& t : c.teammates) {
-    if (t.running && t.role == c.role && t.robot < c.robot) ++rank;
+  for (const wisdom::WorldInfo& t : c.team.teammates) {
+    if (t.running && !t.is_goalkeeper && wisdom::RoleOfNet(t.role) == c.team.role &&
+        t.robot < c.robot) {
+      ++rank;
+    }
   }
   return rank;
 }
@@ -95,8 +99,8 @@ int RankByBallDistance(const ActionContext& c) {
   const Vec2 ball = c.ball.position;
   const double mine = wisdom::Distance(c.pose.position(), ball);
   int rank = 0;
-  for (const Teammate& t : c.teammates) {
-    if (!t.running || t.role == Role::kGoalkeeper) continue;
+  for (const wisdom::WorldInfo& t : c.team.teammates) {
+    if (!t.running || t.is_goalkeeper) continue;
     const double theirs = wisdom::Distance(t.pose.position(), ball);
     if (theirs < mine || (theirs == mine && t.robot < c.robot)) ++rank;
   }
@@ -105,10 +109,10 @@ int RankByBallDistance(const ActionContext& c) {
 
 Pose2D FreeKickDefendPosition(const ActionContext& c) {
   const Vec2 ball = c.ball.position;
-  if (c.role == Role::kGoalkeeper) return KeeperPosition(c, ball);
+  if (c.team.goalkeeper) return KeeperPosition(c, ball);
   const double d = RuleDistance(c);
   const Vec2 u = Unit(c.field.own_goal() - ball);
-  if (c.role == Role::kAttacker || c.role == Role::kNone) {
+  if (c.team.role == Role::kAttacker || c.team.role == Role::kNone) {
     // Towards our goal at the rule distance, but never into our goal area.
     double s = d;
     while (s > 0.0 && InOwnGoalAreaBody(c, ball + s * u)) s -= 0.05;
@@ -118,7 +122,7 @@ Pose2D FreeKickDefendPosition(const ActionContext& c) {
   const Vec2 left = ball + d * Rotate(u, kSlotAngle), right = ball + d * Rotate(u, -kSlotAngle);
   const double centre_side = std::abs(left.y) < std::abs(right.y) ? 1.0 : -1.0;
   const int step = 1 + RankInRole(c);
-  const double side = c.role == Role::kSupporter ? centre_side : -centre_side;
+  const double side = c.team.role == Role::kSupporter ? centre_side : -centre_side;
   Vec2 p = ball + d * Rotate(u, side * step * kSlotAngle);
   if (InOwnPenaltyAreaBody(c, p)) p = AlongPenaltyEdge(c, ball, p, d);
   p = ClampToField(c, p);
@@ -133,8 +137,8 @@ Pose2D CornerKickDefendPosition(const ActionContext& c) {
   const double r = c.robot_radius;
   Vec2 p;
   if (ball.x < 0.0) {  // a corner at our end: defend
-    if (c.role == Role::kGoalkeeper) return Facing({-hl + 0.35, s * 0.5}, ball);
-    switch (c.role) {
+    if (c.team.goalkeeper) return Facing({-hl + 0.35, s * 0.5}, ball);
+    switch (c.team.role) {
       case Role::kAttacker:
       case Role::kNone: {
         const Vec2 u = Unit(c.field.own_penalty_mark() - ball);
@@ -148,18 +152,16 @@ Pose2D CornerKickDefendPosition(const ActionContext& c) {
         p = RankInRole(c) == 0 ? Vec2{-hl + 1.5, -s * 1.5}
                                : Vec2{-hl + c.field.penalty_area_depth + r + 0.3, s * 2.0};
         break;
-      case Role::kGoalkeeper: break;
     }
   } else {  // our corner: the taker and receiver are busy; cover and wait
-    if (c.role == Role::kGoalkeeper) return KeeperPosition(c, ball);
-    switch (c.role) {
+    if (c.team.goalkeeper) return KeeperPosition(c, ball);
+    switch (c.team.role) {
       case Role::kDefender: p = {-1.0, 0.0}; break;
       case Role::kSupporter:
         p = RankInRole(c) == 0 ? Vec2{hl - 3.5, -s * 1.0} : Vec2{hl - 5.0, s * 2.0};
         break;
       case Role::kAttacker:
-      case Role::kNone:
-      case Role::kGoalkeeper: p = {hl - 4.5, -s * 2.5}; break;
+      case Role::kNone: p = {hl - 4.5, -s * 2.5}; break;
     }
   }
   p = ClampToField(c, AwayFromBall(ball, p, d));
@@ -168,7 +170,7 @@ Pose2D CornerKickDefendPosition(const ActionContext& c) {
 
 Pose2D ThrowInDefendPosition(const ActionContext& c) {
   const Vec2 ball = c.ball.position;
-  if (c.role == Role::kGoalkeeper) return KeeperPosition(c, ball);
+  if (c.team.goalkeeper) return KeeperPosition(c, ball);
   const double d = RuleDistance(c);
   const int rank = RankByBallDistance(c);
   const Vec2 to_goal = Unit(c.field.own_goal() - ball);
@@ -195,19 +197,19 @@ Pose2D ThrowInDefendPosition(const ActionContext& c) {
 }
 
 Pose2D ReceiveFoulPosition(const ActionContext& c) {
-  if (c.targets.receive_foul) return *c.targets.receive_foul;
+  if (c.team.postures.receive_foul) return *c.team.postures.receive_foul;
   const Vec2 ball = c.ball.position;
   const Vec2 u = wisdom::FoulPassDirection(ball);
-  Vec2 p = ball + c.thresholds.receive_foul_distance * u;
+  Vec2 p = ball + c.team.thresholds.receive_foul_distance * u;
   if (c.field.InOpponentGoalArea(p, c.robot_radius)) p = p - Vec2{1.0, 0.0};
   return Facing(ClampToField(c, p), ball);
 }
 
 Pose2D TakeFoulPosition(const ActionContext& c) {
-  if (c.targets.take_foul) return *c.targets.take_foul;
+  if (c.team.postures.take_foul) return *c.team.postures.take_foul;
   const Vec2 ball = c.ball.position;
   const Vec2 u = wisdom::FoulPassDirection(ball);
-  const Vec2 p = ball - c.thresholds.take_foul_distance * u;
+  const Vec2 p = ball - c.team.thresholds.take_foul_distance * u;
   return {p.x, p.y, wisdom::Heading(u)};
 }
 

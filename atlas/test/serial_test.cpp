@@ -165,7 +165,10 @@ TEST(SerialBoardsTest, MotorBoardRoundTripsThroughAPty) {
   EXPECT_EQ(enc[1].ticks[0], 150);
   EXPECT_EQ(enc[1].ticks[1], -260);
   EXPECT_EQ(enc[1].ticks[2] - enc[0].ticks[2], 100);  // unwrapped
-  EXPECT_EQ(enc[1].stamp, wisdom::Seconds(5.0));      // host clock at reception
+  // Read together at the host's 5 s: stamped from the board's time, in order,
+  // about when they came.
+  EXPECT_NEAR(wisdom::ToSeconds(enc[1].stamp), 5.0, 1e-3);
+  EXPECT_GT(enc[1].stamp, enc[0].stamp);
   EXPECT_NEAR(gyro[1].rate_rad_s, 0.25, 0.0005);
   const auto acks = dut.TakeAcks();
   ASSERT_EQ(acks.size(), 1u);

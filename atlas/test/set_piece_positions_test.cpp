@@ -9,11 +9,19 @@
 namespace petrel::atlas {
 namespace {
 
+// The roles a robot can play at a set piece; the keeper has none of wisdom's.
+enum class Role { kAttacker, kSupporter, kDefender, kGoalkeeper };
+
 ActionContext WithBall(double x, double y, Role role) {
   ActionContext c;
   c.ball.confidence = 1.0;
   c.ball.position = {x, y};
-  c.role = role;
+  switch (role) {
+    case Role::kAttacker: c.team.role = wisdom::Role::kAttacker; break;
+    case Role::kSupporter: c.team.role = wisdom::Role::kSupporter; break;
+    case Role::kDefender: c.team.role = wisdom::Role::kDefender; break;
+    case Role::kGoalkeeper: c.team.goalkeeper = true; break;
+  }
   c.pose = {0.0, 0.0, 0.0};
   return c;
 }
@@ -99,13 +107,15 @@ TEST(ThrowInDefendTest, TheTwoClosestCoverTheOthersGoHome) {
   c.robot = 1;
   c.pose = {-2.0, 3.0, 0.0};
   c.start_pose = {-5.0, -1.0, 0.0};
-  Teammate far;
+  wisdom::WorldInfo far;
   far.robot = 2;
   far.pose = {-6.0, -4.0, 0.0};
-  Teammate near;
+  far.running = true;
+  wisdom::WorldInfo near;
   near.robot = 3;
   near.pose = {-1.0, 4.5, 0.0};
-  c.teammates = {far, near};
+  near.running = true;
+  c.team.teammates = {far, near};
   EXPECT_EQ(RankByBallDistance(c), 1);
   const wisdom::Pose2D second = ThrowInDefendPosition(c);
   ExpectLegal(c, second, 3.0);
@@ -124,12 +134,12 @@ TEST(ThrowInDefendTest, TheTwoClosestCoverTheOthersGoHome) {
 TEST(StaticPassPositionsTest, ReceiverAndTakerAreWisdomsPostures) {
   ActionContext c = WithBall(4.0, -5.9, Role::kSupporter);
   const wisdom::Pose2D r = ReceiveFoulPosition(c);
-  ExpectLegal(c, r, c.thresholds.receive_foul_distance);
-  EXPECT_NEAR(wisdom::Distance(r.position(), c.ball.position), c.thresholds.receive_foul_distance,
-              1e-9);
+  ExpectLegal(c, r, c.team.thresholds.receive_foul_distance);
+  EXPECT_NEAR(wisdom::Distance(r.position(), c.ball.position),
+              c.team.thresholds.receive_foul_distance, 1e-9);
   EXPECT_LT(r.position().norm(), c.ball.position.norm());  // towards the centre
   const wisdom::Pose2D k = TakeFoulPosition(c);
-  EXPECT_NEAR(wisdom::Distance(k.position(), c.ball.position), c.thresholds.take_foul_distance,
+  EXPECT_NEAR(wisdom::Distance(k.position(), c.ball.position), c.team.thresholds.take_foul_distance,
               1e-9);
   // Ball between taker and receiver, taker facing the receiver's side.
   const double to_r = std::atan2(r.y - k.y, r.x - k.x);
@@ -141,7 +151,7 @@ TEST(StaticPassPositionsTest, ReceiverAndTakerAreWisdomsPostures) {
   EXPECT_NEAR(ReceiveFoulPosition(kickoff).x, 0.0, 1e-9);
   EXPECT_NEAR(TakeFoulPosition(kickoff).x, 0.0, 1e-9);
   // A posture given by the world model wins.
-  c.targets.receive_foul = wisdom::Pose2D{1.0, 2.0, 3.0};
+  c.team.postures.receive_foul = wisdom::Pose2D{1.0, 2.0, 3.0};
   EXPECT_EQ(ReceiveFoulPosition(c), (wisdom::Pose2D{1.0, 2.0, 3.0}));
 }
 

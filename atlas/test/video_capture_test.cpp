@@ -42,6 +42,30 @@ TEST(VideoCaptureCameraTest, ReadsAVideoFileFrameByFrame) {
   std::remove(path.c_str());
 }
 
+// A video file standing in for a camera: frames come at its rate of the
+// clock, and a looping file never ends.
+TEST(VideoCaptureCameraTest, PacesAndLoopsAFile) {
+  const std::string path =
+      ::testing::TempDir() + "petrel_video_paced_" + std::to_string(getpid()) + ".avi";
+  {
+    cv::VideoWriter w(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(32, 24));
+    ASSERT_TRUE(w.isOpened());
+    for (int i = 0; i < 3; ++i) w.write(cv::Mat(24, 32, CV_8UC3, cv::Scalar(0, 50 * i, 0)));
+  }
+  wisdom::ManualClock clock(wisdom::Seconds(2.0));
+  VideoCaptureOptions options;
+  options.file_fps = 0.0;  // the file's own 10 fps
+  options.loop = true;
+  VideoCaptureCamera dut(path, clock, options);
+  int frames = 0;
+  for (int tick = 0; tick < 100; ++tick) {  // 2 s of 50 Hz control ticks
+    if (dut.Grab()) ++frames;
+    clock.Advance(wisdom::Seconds(0.02));
+  }
+  EXPECT_EQ(frames, 20);  // 10 per second, the 3 frames over and over
+  std::remove(path.c_str());
+}
+
 TEST(VideoCaptureCameraTest, MissingSourcesAreNamed) {
   wisdom::ManualClock clock;
   EXPECT_THAT([&] { VideoCaptureCamera("/nonexistent/petrel.avi", clock); },

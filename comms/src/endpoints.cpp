@@ -13,6 +13,7 @@
 
 #include "conversions.h"
 #include "participant_core.h"
+#include "petrel/comms/wakeup.h"
 #include "qos.h"
 
 namespace petrel::comms {
@@ -148,6 +149,7 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
   std::condition_variable cv;
   std::deque<std::pair<wisdom::Time, T>> queue;  // (due time, sample), due times ascending
   std::function<void(const T&)> listener;
+  Wakeup* wakeup = nullptr;
   ReaderStats stats;
   Wire wire;
   T scratch;  // the listener's sample
@@ -178,9 +180,11 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
       }
       queue.emplace_back(core->clock().Now() + delay, std::move(sample));
     }
+    Wakeup* ring = wakeup;
     lock.unlock();
     // Wakes WaitForData and WaitForReceived alike.
     cv.notify_all();
+    if (ring != nullptr) ring->Notify();
   }
 
   void on_subscription_matched(dds::DataReader*,
@@ -250,6 +254,24 @@ bool Reader<T>::WaitForData(std::chrono::milliseconds timeout) {
     impl_->cv.wait_for(lock, slice);
   }
   return true;
+}
+
+template <typename T>
+std::size_t Reader<T>::Pending() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::size_t n = 0;
+  const wisdom::Time now = impl_->core->clock().Now();
+  for (const auto& [due, sample] : impl_->queue) {
+    if (due > now) break;
+    ++n;
+  }
+  return n;
+}
+
+template <typename T>
+void Reader<T>::SetWakeup(Wakeup* wakeup) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->wakeup = wakeup;
 }
 
 template <typename T>

@@ -3,6 +3,10 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <netinet/in.h>
+
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -76,6 +80,28 @@ void ConfigureTransport(const ParticipantConfig& config, dds::DomainParticipantQ
   }
 }
 
+// @p host as a dotted IPv4 address: itself if it is one, else the first IPv4
+// address the resolver gives (a robot laptop's name on the team's Wi-Fi).
+std::string ResolveIPv4(const std::string& host) {
+  in_addr parsed{};
+  if (inet_pton(AF_INET, host.c_str(), &parsed) == 1) return host;
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* found = nullptr;
+  const int rc = getaddrinfo(host.c_str(), nullptr, &hints, &found);
+  if (rc != 0 || found == nullptr) {
+    throw CommsError("discovery server host '" + host +
+                     "' is not an IPv4 address and does not resolve (" + gai_strerror(rc) +
+                     "): expected a dotted IPv4 address or a host name with an IPv4 address");
+  }
+  char text[INET_ADDRSTRLEN] = {};
+  const auto* in = reinterpret_cast<const sockaddr_in*>(found->ai_addr);
+  inet_ntop(AF_INET, &in->sin_addr, text, sizeof(text));
+  freeaddrinfo(found);
+  return text;
+}
+
 void ConfigureDiscoveryServer(const ParticipantConfig& config, dds::DomainParticipantQos* qos) {
   std::string list = config.discovery_servers;
   if (list.empty()) {
@@ -99,10 +125,8 @@ void ConfigureDiscoveryServer(const ParticipantConfig& config, dds::DomainPartic
                        " is outside Fast DDS's range 0..255");
     }
     rtps::Locator_t locator;
-    rtps::IPLocator::setIPv4(locator, address.host);
-    if (!rtps::IPLocator::isIPv4(address.host)) {
-      throw CommsError("discovery server address '" + address.host + "' is not an IPv4 address");
-    }
+    const std::string ip = ResolveIPv4(address.host);
+    rtps::IPLocator::setIPv4(locator, ip);
     locator.port = static_cast<std::uint32_t>(address.port);
     server.metatrafficUnicastLocatorList.push_back(locator);
     builtin.discovery_config.m_DiscoveryServers.push_back(server);

@@ -68,4 +68,13 @@ std::size_t TeamBus::TakeRefereeCommands(std::vector<wisdom::RefereeCommand>* ou
   return referee_in_->Take(out);
 }
 
+bool TeamBus::HasUrgent() const {
+  return commitment_in_->Pending() > 0 || referee_in_->Pending() > 0;
+}
+
+void TeamBus::SetWakeup(Wakeup* wakeup) {
+  commitment_in_->SetWakeup(wakeup);
+  referee_in_->SetWakeup(wakeup);
+}
+
 }  // namespace petrel::comms

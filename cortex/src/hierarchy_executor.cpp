@@ -355,6 +355,25 @@ std::vector<std::string> HierarchyExecutor::RunningActions() const {
   return out;
 }
 
+void HierarchyExecutor::CollectRunningActions(std::vector<ActionRef>* out) const {
+  out->clear();
+  if (!impl_->nodes_[0].active) return;
+  // Depth first in place order, as RunningNodes(), without its vector.
+  struct Walker {
+    const Impl& impl;
+    std::vector<ActionRef>* out;
+    void Visit(int i) const {
+      const Impl::Node& n = impl.nodes_[static_cast<std::size_t>(i)];
+      for (int slot : n.running_actions) {
+        out->push_back(ActionRef{i, n.data->info.path,
+                                 n.contexts[static_cast<std::size_t>(slot)]->action_name()});
+      }
+      for (int c : n.running_children) Visit(c);
+    }
+  };
+  Walker{*impl_, out}.Visit(0);
+}
+
 Subscription HierarchyExecutor::Subscribe(NetObserver& observer) {
   return impl_->observers_.Subscribe(observer);
 }

@@ -1,18 +1,11 @@
 #!/usr/bin/env bash
-# One robot of a team on its own host (a robot's laptop on the team's Wi-Fi).
-#   deploy/launch/robot.sh TEAM ROBOT [more petrel-robot options]
+# One robot of a team on its own computer (a robot's laptop on the team's Wi-Fi):
+# its robot file names the team, the number, the bus and the devices.
+#   deploy/launch/robot.sh deploy/robots/cyan-3.yaml [more petrel-robot options]
 # Environment:
-#   PETREL_BIN            where the executables are (default: build/release/bin)
-#   PETREL_DOMAIN         DDS domain of the match (default 0)
-#   ROS_DISCOVERY_SERVER  the team's Discovery Server, host:port (see discovery-server.sh);
-#                         unset: multicast discovery (a wired LAN)
+#   PETREL_BIN   where the executables are (default: build/release/bin)
 set -euo pipefail
-team=${1:?team name}
-robot=${2:?robot number}
-shift 2
+config=${1:?"a robot file, e.g. deploy/robots/cyan-3.yaml (docs/deploy.md)"}
+shift
 bin=${PETREL_BIN:-build/release/bin}
-args=(--domain "${PETREL_DOMAIN:-0}" --team "$team" --robot "$robot" --transport network)
-if [ -n "${ROS_DISCOVERY_SERVER:-}" ]; then
-  args+=(--discovery-server "$ROS_DISCOVERY_SERVER")
-fi
-exec "$bin/petrel-robot" "${args[@]}" "$@"
+exec "$bin/petrel-robot" --config "$config" "$@"

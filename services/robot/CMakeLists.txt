@@ -1,34 +1,37 @@
 # services/robot: one robot of a team.
 #
-# petrel_robot_core (petrel::robot_core): the robot's decisions without a body
-# or a network: wisdom's world model and predicates, the team's actions (the
-# commitment protocol, the synchronism flags) and the nets of
-# cortex/nets/team run by cortex (docs/nets.md). No atlas, DDS or simulator.
-petrel_add_library(robot_core
+# petrel_robot (petrel::robot): the Robot, composed once (robot.h): the world
+# model, the team's nets and their executor, the team's actions of the
+# commitment protocol, the body (atlas on a device set), the team's network
+# and the clock; the vocabulary the nets are checked against; the team's
+# network in one process (local_team_network.h). No DDS, no simulator.
+petrel_add_library(robot
   SOURCES
     src/event_relay.cpp
-    src/external_action.cpp
-    src/robot_core.cpp
-    src/robot_predicates.cpp
+    src/local_team_network.cpp
+    src/robot.cpp
     src/team_actions.cpp
-  PUBLIC_DEPS petrel::cortex petrel::wisdom)
+    src/vocabulary.cpp
+  PUBLIC_DEPS petrel::atlas petrel::cortex petrel::wisdom)
 
-# petrel_robot_body (petrel::robot_body): the seam to atlas, what the body's
-# primitive actions read of the decisions (TeamInputsOf).
-petrel_add_library(robot_body
-  SOURCES src/team_inputs.cpp
-  PUBLIC_DEPS petrel::robot_core petrel::atlas_dds)
+# What petrel-robot is made of besides the Robot: the robot file, the loop,
+# the real and simulated modes. Private to the executable and its tests.
+add_library(petrel_robot_service STATIC
+  service/real_mode.cpp service/robot_file.cpp service/robot_loop.cpp service/sim_mode.cpp)
+target_include_directories(petrel_robot_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(petrel_robot_service PUBLIC cxx_std_17)
+target_link_libraries(petrel_robot_service
+  PUBLIC petrel::robot petrel::atlas_dds petrel_services_common
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+petrel_set_warnings(petrel_robot_service)
 
-# petrel-robot: the bus-level robot of today (WorldInfo and the referee on the bus).
-# --sim: the whole robot (atlas body, the team's nets) in the simulated world.
-petrel_add_executable(petrel-robot SOURCES main.cpp sim_robot.cpp
-  DEPS petrel_services_common petrel::robot_body)
+petrel_add_executable(petrel-robot SOURCES main.cpp DEPS petrel_robot_service)
 target_compile_definitions(petrel-robot PRIVATE
   PETREL_TEAM_NETS_DIR="${PROJECT_SOURCE_DIR}/cortex/nets/team")
 
 if(PETREL_BUILD_TESTS)
-  foreach(unit IN ITEMS team_actions robot_core)
-    petrel_add_test(robot_${unit}_test SOURCES test/${unit}_test.cpp
-                    DEPS petrel::robot_core LABELS unit)
-  endforeach()
+  petrel_add_test(robot_team_actions_test SOURCES test/team_actions_test.cpp
+                  DEPS petrel::robot LABELS unit)
+  petrel_add_test(robot_file_test SOURCES test/robot_file_test.cpp
+                  DEPS petrel_robot_service LABELS unit)
 endif()

@@ -9,7 +9,7 @@ petrel_set_warnings(petrel_simworld_server)
 
 # The world and whole robots in one process, in lockstep (tests, benchmarks).
 add_library(petrel_simworld_harness STATIC lockstep_harness.cpp)
-target_link_libraries(petrel_simworld_harness PUBLIC petrel_simworld_server petrel::atlas_dds)
+target_link_libraries(petrel_simworld_harness PUBLIC petrel_simworld_server petrel::atlas_dds petrel::robot)
 petrel_set_warnings(petrel_simworld_harness)
 
 petrel_add_executable(simworld SOURCES main.cpp

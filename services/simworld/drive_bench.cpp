@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
   config.participant.domain_id = domain;
   config.participant.transport = comms::Transport::kLoopback;
   simworld::LockstepHarness h(config);
-  atlas::RobotRuntime& robot = h.robot(0);
+  robot::Robot& robot = h.robot(0);
+  const atlas::Body& body = robot.body();
 
   // A tour through both halves, turning as it goes.
   const std::vector<wisdom::Pose2D> tour = {{-2.0, 3.5, 1.5}, {3.0, -3.0, -1.0}, {6.0, 3.0, 3.0},
@@ -96,9 +97,8 @@ int main(int argc, char** argv) {
   double driven = 0.0, closest = 1e9;
   wisdom::Pose2D previous = h.TruePose(0);
   double last_place = -10.0;
-  robot.SetAction(
-      "Move2Pose",
-      {{"x", tour[0].x}, {"y", tour[0].y}, {"theta", tour[0].theta}, {"max_speed", 2.5}});
+  robot.Command("Move2Pose",
+                {{"x", tour[0].x}, {"y", tour[0].y}, {"theta", tour[0].theta}, {"max_speed", 2.5}});
   const double dt = 0.02;
   while (h.world().time() < seconds) {
     const double t = h.world().time();
@@ -115,14 +115,14 @@ int main(int argc, char** argv) {
     }
     h.Advance(dt);
     ++ticks;
-    if (robot.last_output().motion == atlas::MotionKind::kNavigate &&
-        wisdom::Distance(robot.pose().position(), tour[next].position()) < 0.3) {
+    if (body.last_command().motion == atlas::MotionKind::kNavigate &&
+        wisdom::Distance(body.pose().position(), tour[next].position()) < 0.3) {
       next = (next + 1) % tour.size();
       ++waypoints;
-      robot.SetAction("Move2Pose", {{"x", tour[next].x},
-                                    {"y", tour[next].y},
-                                    {"theta", tour[next].theta},
-                                    {"max_speed", 2.5}});
+      robot.Command("Move2Pose", {{"x", tour[next].x},
+                                  {"y", tour[next].y},
+                                  {"theta", tour[next].theta},
+                                  {"max_speed", 2.5}});
     }
     const wisdom::Pose2D truth = h.TruePose(0);
     driven += wisdom::Distance(truth.position(), previous.position());
@@ -132,10 +132,10 @@ int main(int argc, char** argv) {
       closest = std::min(closest, wisdom::Distance(a, b));
     }
     previous = truth;
-    const wisdom::Pose2D est = robot.pose();
+    const wisdom::Pose2D est = body.pose();
     pos.Add(wisdom::Distance(truth.position(), est.position()));
     heading.Add(std::abs(wisdom::WrapAngle(truth.theta - est.theta)));
-    const wisdom::BallEstimate b = robot.ball_filter().Estimate(wisdom::Seconds(h.world().time()));
+    const wisdom::BallEstimate b = body.ball_filter().Estimate(wisdom::Seconds(h.world().time()));
     if (b.visible && h.world().time() - last_place > 0.5) {
       ++ball_visible;
       ball.Add(wisdom::Distance(b.position, h.TrueBall(0)));
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
   j["waypoints_reached"] = waypoints;
   j["ball_visible_fraction"] = static_cast<double>(ball_visible) / ticks;
   j["odometry_only_final_error_m"] =
-      wisdom::Distance(robot.odometry().pose().position(), h.TruePose(0).position());
+      wisdom::Distance(body.odometry().pose().position(), h.TruePose(0).position());
   std::cout << j.dump() << std::endl;
   return 0;
 }

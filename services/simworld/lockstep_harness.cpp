@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "petrel/atlas/vision_detection_source.h"
+#include "petrel/wisdom/world_model.h"
 
 namespace petrel::simworld {
 namespace {
@@ -22,9 +23,9 @@ atlas::PanoramicCameraParams CameraParamsOf(const sim::CameraRigSpec& rig) {
   return p;
 }
 
-atlas::RobotConfig RobotConfigOf(const sim::WorldSpec& spec, const sim::RobotHandle& robot) {
+atlas::BodyConfig BodyConfigOf(const sim::WorldSpec& spec, const sim::RobotHandle& robot) {
   const sim::RobotSpec& r = spec.robot;
-  atlas::RobotConfig c;
+  atlas::BodyConfig c;
   c.team = robot.team;
   c.robot = robot.number;
   c.field = spec.field;
@@ -48,15 +49,16 @@ struct LockstepHarness::Robot {
   std::unique_ptr<atlas::DdsDevices> devices;
   std::unique_ptr<atlas::Vision> vision;
   std::unique_ptr<atlas::VisionDetectionSource> vision_source;
-  std::unique_ptr<atlas::RobotRuntime> runtime;
-  atlas::TeamInputs inputs;
+  std::unique_ptr<robot::Robot> robot;
 };
 
-LockstepHarness::LockstepHarness(const WorldServerConfig& config, double control_period)
-    : control_period_(control_period) {
-  atlas::RegisterPrimitiveActions(&library_);
+LockstepHarness::LockstepHarness(const WorldServerConfig& config, const LockstepOptions& options)
+    : options_(options) {
   world_ = std::make_unique<WorldServer>(config);
   const sim::Model& model = world_->model();
+  for (std::size_t t = 0; t < config.spec.teams.size(); ++t) {
+    networks_.push_back(std::make_unique<robot::LocalTeamNetwork>(options.network, &clock_));
+  }
   for (int i = 0; i < model.num_robots(); ++i) {
     const sim::RobotHandle& h = model.robot(i);
     auto r = std::make_unique<Robot>();
@@ -82,7 +84,25 @@ LockstepHarness::LockstepHarness(const WorldServerConfig& config, double control
     d.encoders = &r->devices->encoders;
     d.gyro = &r->devices->gyro;
     d.camera = camera;
-    r->runtime = std::make_unique<atlas::RobotRuntime>(RobotConfigOf(config.spec, h), d, library_);
+    robot::RobotSetup setup;
+    setup.body = BodyConfigOf(config.spec, h);
+    setup.world.team = h.team;
+    setup.world.robot = h.number;
+    setup.world.field = config.spec.field;
+    setup.world.goalkeeper = options.goalkeeper;
+    const auto& team = config.spec.teams[static_cast<std::size_t>(h.team_index)];
+    setup.world.team_size = static_cast<int>(team.start_poses.size());
+    for (std::size_t k = 0; k < team.start_poses.size(); ++k) {
+      setup.world.start_positions[static_cast<int>(k)] =
+          ToTeamFrame(team.start_poses[k], h.team_index);
+    }
+    if (!options.nets.empty()) {
+      setup.manifest =
+          options.nets + (h.number == options.goalkeeper ? "/keeper.yaml" : "/robot.yaml");
+    }
+    r->robot = std::make_unique<robot::Robot>(
+        std::move(setup), d, networks_[static_cast<std::size_t>(h.team_index)]->Endpoint(h.number),
+        &clock_);
     robots_.push_back(std::move(r));
   }
   // Discovery, both ways: a reader takes samples only from writers it matched.
@@ -105,15 +125,12 @@ LockstepHarness::LockstepHarness(const WorldServerConfig& config, double control
 
 LockstepHarness::~LockstepHarness() = default;
 
-atlas::RobotRuntime& LockstepHarness::robot(int index) {
-  return *robots_.at(static_cast<std::size_t>(index))->runtime;
+robot::Robot& LockstepHarness::robot(int index) {
+  return *robots_.at(static_cast<std::size_t>(index))->robot;
 }
 
-void LockstepHarness::SetInputs(int index, const atlas::TeamInputs& inputs) {
-  Robot& r = *robots_.at(static_cast<std::size_t>(index));
-  r.inputs = inputs;
-  // The role travels to the teammates in WorldInfo, as the robot service sends it.
-  r.runtime->world_info().role = atlas::RoleNetName(inputs.role);
+void LockstepHarness::Referee(const wisdom::RefereeCommand& command) {
+  for (auto& n : networks_) n->Referee(command);
 }
 
 int LockstepHarness::IndexOf(int team_index, int number) const {
@@ -136,7 +153,7 @@ wisdom::Vec2 LockstepHarness::TrueBall(int index) const {
 void LockstepHarness::PlaceRobot(int index, const wisdom::Pose2D& pose) {
   const int team = robots_.at(static_cast<std::size_t>(index))->team_index;
   sim::PlaceRobot(world_->model(), index, ToTeamFrame(pose, team), &world_->state());
-  robots_[static_cast<std::size_t>(index)]->runtime->ResetPose(pose);
+  robots_[static_cast<std::size_t>(index)]->robot->mutable_body()->ResetPose(pose);
 }
 
 void LockstepHarness::PlaceBall(const wisdom::Vec2& p, const wisdom::Vec2& v, int frame_of) {
@@ -151,19 +168,10 @@ void LockstepHarness::Advance(double seconds) {
   while (world_->time() + 1e-9 < end) {
     world_->Step();
     if (world_->time() + 1e-9 < next_control_) continue;
-    next_control_ += control_period_;
+    next_control_ += options_.control_period;
     const wisdom::Time now = wisdom::Seconds(world_->time());
-    for (std::size_t i = 0; i < robots_.size(); ++i) {
-      Robot& r = *robots_[i];
-      atlas::TeamInputs in = r.inputs;
-      in.teammates.clear();
-      for (std::size_t j = 0; j < robots_.size(); ++j) {
-        if (j != i && robots_[j]->team_index == r.team_index) {
-          in.teammates.push_back(robots_[j]->runtime->world_info());
-        }
-      }
-      r.runtime->Tick(now, in);
-    }
+    clock_.Set(now);
+    for (const auto& r : robots_) r->robot->Tick(now);
   }
 }
 
@@ -171,7 +179,7 @@ bool LockstepHarness::AdvanceUntil(const std::function<bool()>& done, double tim
   const double end = world_->time() + timeout;
   while (world_->time() < end) {
     if (done()) return true;
-    Advance(control_period_);
+    Advance(options_.control_period);
   }
   return done();
 }

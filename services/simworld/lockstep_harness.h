@@ -1,37 +1,50 @@
 #pragma once
 /// @file
-/// The world server and every robot's atlas runtime in one process, over real
-/// DDS on loopback, advanced in lockstep on the sim clock: deterministic runs
-/// of whole robots for tests and benchmarks. Each robot has its own
-/// participant and talks to the world only through its device topics, exactly
-/// as a robot process would.
+/// The world server and every simulated robot in one process, over real DDS
+/// on loopback, advanced in lockstep on the sim clock: deterministic runs of
+/// whole robots for tests and benchmarks. Each robot is a robot::Robot (the
+/// composition petrel-robot runs) with its own participant, talking to the
+/// world only through its device topics, exactly as a robot process would;
+/// teammates talk through a robot::LocalTeamNetwork per team. A robot runs the
+/// team's nets, or (commanded mode, the default) the action a test commands.
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "match_watch.h"
-#include "petrel/atlas/action_library.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/dds_devices.h"
-#include "petrel/atlas/robot_runtime.h"
 #include "petrel/atlas/vision.h"
+#include "petrel/robot/local_team_network.h"
+#include "petrel/robot/robot.h"
 #include "world_server.h"
 
 namespace petrel::simworld {
 
 /// The camera model atlas needs for the sim's rig.
 atlas::PanoramicCameraParams CameraParamsOf(const sim::CameraRigSpec& rig);
-/// A robot configuration matching the simulated robot of @p spec: base
-/// geometry, encoder resolution, hold distance, kicker speed, radius.
-atlas::RobotConfig RobotConfigOf(const sim::WorldSpec& spec, const sim::RobotHandle& robot);
+/// A body configuration matching the simulated robot of @p spec: base
+/// geometry, encoder resolution, hold distance, kicker speed, radius, start.
+atlas::BodyConfig BodyConfigOf(const sim::WorldSpec& spec, const sim::RobotHandle& robot);
+
+struct LockstepOptions {
+  double control_period = 0.02;  ///< [s] of sim time between control ticks
+  /// Run the team's nets (robot.yaml, keeper.yaml in this folder); empty: the
+  /// robots run what Robot::Command() says.
+  std::string nets;
+  int goalkeeper = -1;  ///< the keeper's number in every team (runs keeper.yaml); -1: none
+  robot::LocalNetworkParams network;  ///< each team's network
+};
 
 class LockstepHarness {
  public:
-  /// Builds the world of @p config and one runtime per robot of its spec, and
+  /// Builds the world of @p config and one Robot per robot of its spec, and
   /// waits (real time) for DDS discovery. @throws std::runtime_error if the
-  /// endpoints do not match within 10 s.
-  explicit LockstepHarness(const WorldServerConfig& config, double control_period = 0.02);
+  /// endpoints do not match within 10 s; cortex::LoadError for nets that do
+  /// not load.
+  explicit LockstepHarness(const WorldServerConfig& config, const LockstepOptions& options = {});
   ~LockstepHarness();
 
   /// Advances the sim by @p seconds, ticking every robot every control period.
@@ -41,10 +54,9 @@ class LockstepHarness {
 
   WorldServer& world() { return *world_; }
   int num_robots() const { return static_cast<int>(robots_.size()); }
-  atlas::RobotRuntime& robot(int index);
-  /// Role, set piece, partner and pass of robot @p index from now on
-  /// (teammates' WorldInfo is filled in every tick).
-  void SetInputs(int index, const atlas::TeamInputs& inputs);
+  robot::Robot& robot(int index);
+  /// The referee box: @p command reaches every robot of both teams at its next tick.
+  void Referee(const wisdom::RefereeCommand& command);
   /// True pose of robot @p index in its own team's field frame.
   wisdom::Pose2D TruePose(int index) const;
   /// True ball position in robot @p index's team frame.
@@ -59,10 +71,11 @@ class LockstepHarness {
 
  private:
   struct Robot;
+  LockstepOptions options_;
+  wisdom::ManualClock clock_;
   std::unique_ptr<WorldServer> world_;
-  atlas::ActionLibrary library_;
+  std::vector<std::unique_ptr<robot::LocalTeamNetwork>> networks_;  // per team
   std::vector<std::unique_ptr<Robot>> robots_;
-  double control_period_;
   double next_control_ = 0.0;
 };
 

@@ -16,7 +16,7 @@ add_test(NAME team_nets_generated
 set_tests_properties(team_nets_generated PROPERTIES LABELS unit)
 
 petrel_add_test(team_nets_test SOURCES team_nets_test.cpp
-                DEPS petrel::robot_core petrel::atlas LABELS unit TIMEOUT 300)
+                DEPS petrel::robot LABELS unit TIMEOUT 300)
 
 add_test(NAME team_nets_check
          COMMAND $<TARGET_FILE:pnet> check ${team_nets}/robot.yaml ${team_nets}/keeper.yaml)

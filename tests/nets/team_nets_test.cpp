@@ -12,16 +12,15 @@
 #include <unordered_map>
 #include <vector>
 
-#include "petrel/atlas/action_library.h"
+#include "petrel/atlas/action_host.h"
+#include "petrel/atlas/primitive_actions.h"
 #include "petrel/cortex/hierarchy.h"
 #include "petrel/cortex/hierarchy_manifest.h"
 #include "petrel/cortex/pnml.h"
 #include "petrel/cortex/reachability.h"
 #include "petrel/robot/event_relay.h"
-#include "petrel/robot/external_action.h"
-#include "petrel/robot/robot_core.h"
-#include "petrel/robot/robot_predicates.h"
 #include "petrel/robot/team_actions.h"
+#include "petrel/robot/vocabulary.h"
 #include "petrel/wisdom/clock.h"
 
 namespace petrel {
@@ -326,24 +325,19 @@ TEST(TeamNetsTest, TheCheckerFindsACycle) {
   EXPECT_NE(dut.Check().find("SeeBall=1"), std::string::npos);
 }
 
-// The real registries: every wisdom predicate, the team's actions, and atlas's
-// primitive actions as what the body runs.
+// The real registries, as a Robot has them (robot/vocabulary.h): every wisdom
+// predicate, the team's actions and atlas's primitive actions.
 struct RealRegistries {
   RealRegistries() : world(wisdom::WorldModelConfig{}, &clock) {
-    robot::RegisterWisdomPredicates(world, &memory, &predicates);
-    robot::RegisterTeamActions(robot::TeamActionEnvironment{&world, &relay, nullptr}, &actions);
-    atlas::ActionLibrary library;
-    atlas::RegisterPrimitiveActions(&library);
-    for (const auto& m : library.manifests()) atlas_names.push_back(m.name);
-    robot::RegisterExternalActions(atlas_names, &actions);
+    robot::RegisterVocabulary(robot::VocabularyBindings{&world, &memory, &host, &relay, nullptr},
+                              &vocabulary);
   }
   wisdom::ManualClock clock;
   wisdom::WorldModel world;
   wisdom::PredicateMemory memory;
+  atlas::ActionHost host;
   robot::EventRelay relay;
-  cortex::PredicateRegistry predicates;
-  cortex::ActionRegistry actions;
-  std::vector<std::string> atlas_names;
+  robot::Vocabulary vocabulary;
 };
 
 TEST(TeamNetsTest, BothManifestsLoadWithTheRealRegistriesAndNoWarning) {
@@ -351,14 +345,17 @@ TEST(TeamNetsTest, BothManifestsLoadWithTheRealRegistriesAndNoWarning) {
   for (const char* manifest : {"robot.yaml", "keeper.yaml"}) {
     SCOPED_TRACE(manifest);
     const cortex::Hierarchy h = cortex::HierarchyLoader::LoadManifest(
-        cortex::ReadHierarchyManifest((kNets / manifest).string()), &registries.predicates,
-        &registries.actions);
+        cortex::ReadHierarchyManifest((kNets / manifest).string()),
+        &registries.vocabulary.predicates, &registries.vocabulary.actions);
     EXPECT_TRUE(h.warnings().empty()) << h.warnings().front().message;
-    // Every external action is one atlas has; the rest are the team's.
-    for (const std::string& a : robot::RobotCore::ExternalActionsOf((kNets / manifest).string())) {
-      EXPECT_NE(std::find(registries.atlas_names.begin(), registries.atlas_names.end(), a),
-                registries.atlas_names.end())
-          << a;
+    // Every action is atlas's or the team's, never both.
+    const std::vector<std::string>& atlas_names = atlas::PrimitiveActionNames();
+    const std::vector<std::string>& team_names = robot::TeamActionNames();
+    for (const std::string& a : h.actions()) {
+      const bool is_atlas =
+          std::find(atlas_names.begin(), atlas_names.end(), a) != atlas_names.end();
+      const bool is_team = std::find(team_names.begin(), team_names.end(), a) != team_names.end();
+      EXPECT_NE(is_atlas, is_team) << a;
     }
   }
 }

@@ -1,14 +1,14 @@
 # tests/scenarios: whole-hierarchy scenarios in one process. Several robots
-# (RobotCore: wisdom, the team's nets, the team actions) on kinematic bodies run
-# by atlas's primitive actions, talking through an in-memory team channel with
-# seeded loss, under a scripted referee. Deterministic: a manual clock, a
-# seeded generator, no threads. DDS between processes is tests/comms'.
+# (robot::Robot, the composition petrel-robot runs) on kinematic bodies with
+# ideal devices, talking through the in-memory team network with seeded loss,
+# under a scripted referee. Deterministic: a manual clock, a seeded generator,
+# no threads. DDS between processes is tests/comms'.
 add_library(petrel_scenario_support STATIC
-  scenario_world.cpp team_channel.cpp scenario_match.cpp)
+  scenario_world.cpp scenario_match.cpp)
 target_include_directories(petrel_scenario_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(petrel_scenario_support PUBLIC cxx_std_17)
 target_compile_definitions(petrel_scenario_support PRIVATE PETREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(petrel_scenario_support PUBLIC petrel::robot_body petrel::atlas)
+target_link_libraries(petrel_scenario_support PUBLIC petrel::robot)
 petrel_set_warnings(petrel_scenario_support)
 
 petrel_add_test(team_scenarios_test SOURCES team_scenarios_test.cpp

@@ -4,8 +4,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "petrel/robot/team_inputs.h"
-
 namespace petrel::scenarios {
 
 using wisdom::Seconds;
@@ -19,56 +17,65 @@ std::string KeeperManifest() {
 
 struct ScenarioMatch::Robot {
   int number = 0;
-  std::unique_ptr<robot::RobotCore> core;
+  std::unique_ptr<robot::Robot> robot;
 };
 
 namespace {
 
-std::vector<int> Numbers(const MatchConfig& c) {
-  std::vector<int> n;
-  for (const RobotSpec& r : c.robots) n.push_back(r.robot);
-  return n;
+// The bodies' constants the world's robots have.
+atlas::BodyConfig BodyOf(const WorldParams& w) {
+  atlas::BodyConfig b;
+  b.base = w.base;
+  b.hold_distance = w.hold_distance;
+  b.kick_max_speed = w.kick_max_speed;
+  b.ball_deceleration = w.deceleration;
+  b.navigator.robot_radius = w.robot_radius;
+  return b;
 }
 
 }  // namespace
 
 ScenarioMatch::ScenarioMatch(MatchConfig config)
     : config_(std::move(config)),
-      world_(config_.world),
-      channel_(config_.channel, Numbers(config_)) {
+      world_(config_.world, &clock_),
+      network_(config_.channel, &clock_) {
   int keeper = -1;
   for (const RobotSpec& s : config_.robots) {
     if (s.keeper) keeper = s.robot;
   }
   for (const RobotSpec& s : config_.robots) {
-    robot::RobotCoreConfig c;
-    c.world.team = config_.team;
-    c.world.robot = s.robot;
-    c.world.team_size = static_cast<int>(config_.robots.size());
-    c.world.goalkeeper = keeper;
-    c.world.field = config_.world.field;
-    c.world.rules = config_.world.rules;
-    c.world.commitment = config_.timers;
-    c.world.we_want_long_pass = config_.we_want_long_pass;
-    for (const RobotSpec& o : config_.robots) c.world.start_positions[o.robot] = o.start;
-    c.manifest = s.keeper ? KeeperManifest() : FieldPlayerManifest();
-    c.external_actions = robot::RobotCore::ExternalActionsOf(c.manifest);
+    robot::RobotSetup setup;
+    wisdom::WorldModelConfig& c = setup.world;
+    c.team = config_.team;
+    c.robot = s.robot;
+    c.team_size = static_cast<int>(config_.robots.size());
+    c.goalkeeper = keeper;
+    c.field = config_.world.field;
+    c.rules = config_.world.rules;
+    c.commitment = config_.timers;
+    c.we_want_long_pass = config_.we_want_long_pass;
+    for (const RobotSpec& o : config_.robots) c.start_positions[o.robot] = o.start;
+    setup.body = BodyOf(config_.world);
+    setup.manifest = s.keeper ? KeeperManifest() : FieldPlayerManifest();
+    const Body& body = world_.AddRobot(s.robot, s.pose, s.start);
     auto r = std::make_unique<Robot>();
     r->number = s.robot;
-    r->core = std::make_unique<robot::RobotCore>(std::move(c), &clock_);
+    r->robot = std::make_unique<robot::Robot>(std::move(setup), body.devices,
+                                              network_.Endpoint(s.robot), &clock_);
+    // Placed by hand where it stands, not at its start position.
+    r->robot->mutable_body()->ResetPose(s.pose, 0.01, 0.01);
     robots_.push_back(std::move(r));
-    world_.AddRobot(s.robot, s.pose, s.start);
     samples_[s.robot];
   }
 }
 
 ScenarioMatch::~ScenarioMatch() = default;
 
-robot::RobotCore& ScenarioMatch::core(int robot) {
+robot::Robot& ScenarioMatch::robot(int number) {
   for (auto& r : robots_) {
-    if (r->number == robot) return *r->core;
+    if (r->number == number) return *r->robot;
   }
-  throw std::out_of_range("scenario: no robot " + std::to_string(robot));
+  throw std::out_of_range("scenario: no robot " + std::to_string(number));
 }
 
 void ScenarioMatch::Referee(wisdom::RefereeCommandKind kind, For target) {
@@ -77,41 +84,23 @@ void ScenarioMatch::Referee(wisdom::RefereeCommandKind kind, For target) {
   c.target_team = target == For::kUs ? config_.team : target == For::kThem ? "magenta" : "";
   c.sequence = ++referee_sequence_;
   c.stamp = clock_.Now();
-  for (auto& r : robots_) r->core->OnRefereeCommand(c);
+  network_.Referee(c);
 }
 
 void ScenarioMatch::TickRobot(Robot* r) {
   const wisdom::Time now = clock_.Now();
-  for (const Envelope& e : channel_.Take(r->number, now)) {
-    if (e.is_world_info) {
-      r->core->OnWorldInfo(e.world_info);
-    } else {
-      r->core->OnCommitmentMessage(e.commitment);
-    }
-  }
-  world_.Sense(r->number, now, r->core->mutable_own());
-  const robot::RobotTick tick = r->core->Tick();
-  channel_.Publish(tick.world_info, now);
-  for (const wisdom::CommitmentMessage& m : tick.messages) {
-    sent_.push_back({now, m});
-    channel_.Publish(m, now);
-  }
-  const std::string action = tick.external.empty() ? "" : tick.external.front();
-  if (tick.external.size() > 1) {
-    std::ostringstream s;
-    s << "t=" << wisdom::ToSeconds(now) << " robot " << r->number << ":";
-    for (const std::string& a : tick.external) s << " " << a;
-    conflicts_.push_back(s.str());
-  }
-  world_.Act(r->number, now, action, robot::TeamInputsOf(r->core->world(), tick), config_.dt);
+  const Body& body = world_.body(r->number);
+  r->robot->mutable_body()->set_running(body.running);
+  const robot::TickReport& tick = r->robot->Tick(now);
+  for (const wisdom::CommitmentMessage& m : r->robot->last_messages()) sent_.push_back({now, m});
 
   Sample sample;
   sample.t = now;
   sample.role = tick.role;
   sample.behavior = tick.behavior;
-  for (const robot::MarkedAction& a : tick.actions) sample.actions.push_back(a.name);
-  sample.body_action = action;
-  const wisdom::Commitment& c = r->core->world().commitment();
+  for (const robot::RunningAction& a : tick.actions) sample.actions.push_back(a.name);
+  sample.body_action = tick.commander.substr(tick.commander.rfind(':') + 1);
+  const wisdom::Commitment& c = r->robot->world().commitment();
   sample.commitment_role = c.role();
   sample.phase = c.phase();
   sample.partner = c.partner();
@@ -206,8 +195,18 @@ wisdom::Duration ScenarioMatch::LongestOneSidedCommitment() const {
 std::vector<std::string> ScenarioMatch::ActionFailures() const {
   std::vector<std::string> all;
   for (const auto& r : robots_) {
-    for (const std::string& f : r->core->action_failures()) {
+    for (const std::string& f : r->robot->action_failures()) {
       all.push_back("robot " + std::to_string(r->number) + ": " + f);
+    }
+  }
+  return all;
+}
+
+std::vector<std::string> ScenarioMatch::conflicts() const {
+  std::vector<std::string> all;
+  for (const auto& r : robots_) {
+    for (const std::string& c : r->robot->conflicts()) {
+      all.push_back("robot " + std::to_string(r->number) + ": " + c);
     }
   }
   return all;

@@ -1,16 +1,13 @@
 #pragma once
 /// @file
 /// ScenarioMatch: whole robots in one process, deterministically. Each robot is
-/// a RobotCore (wisdom, the team's nets, the team actions) whose external
-/// actions run on a ScenarioWorld body; the robots talk through a TeamChannel;
-/// a referee sends commands. One Step() is one control tick of every robot at
-/// the same instant of a ManualClock, in robot-number order:
-///
-///     deliver what the channel has for the robot -> sense -> RobotCore::Tick
-///     -> publish WorldInfo and commitment messages -> run the external action
-///
-/// then the world moves by dt. Every tick of every robot is recorded (role,
-/// behaviour, actions, commitment) for the tests to query.
+/// a robot::Robot (the same composition petrel-robot runs) on a ScenarioWorld
+/// body's devices; the robots talk through a robot::LocalTeamNetwork; a
+/// referee sends commands. One Step() is one control tick of every robot at
+/// the same instant of a ManualClock, in robot-number order (Robot::Tick:
+/// inputs, sensing, the nets, actuation, output), then the world moves by dt.
+/// Every tick of every robot is recorded (role, behaviour, actions,
+/// commitment) for the tests to query.
 
 #include <cstdint>
 #include <functional>
@@ -20,12 +17,12 @@
 #include <utility>
 #include <vector>
 
-#include "petrel/robot/robot_core.h"
+#include "petrel/robot/local_team_network.h"
+#include "petrel/robot/robot.h"
 #include "petrel/wisdom/clock.h"
 #include "petrel/wisdom/commitment.h"
 #include "petrel/wisdom/referee_command.h"
 #include "scenario_world.h"
-#include "team_channel.h"
 
 namespace petrel::scenarios {
 
@@ -43,7 +40,7 @@ struct RobotSpec {
 struct MatchConfig {
   std::string team = "cyan";
   std::vector<RobotSpec> robots;
-  ChannelParams channel;
+  robot::LocalNetworkParams channel;
   WorldParams world;
   wisdom::CommitmentTimers timers;
   /// The team strategy switch WeWantLongPass (thesis 3.3), in every robot's
@@ -58,7 +55,7 @@ struct Sample {
   std::string role;
   std::string behavior;
   std::vector<std::string> actions;  ///< every running primitive action
-  std::string body_action;           ///< the external action the body ran
+  std::string body_action;           ///< the action that commanded the body
   wisdom::CommitmentRole commitment_role = wisdom::CommitmentRole::kNone;
   wisdom::CommitmentPhase phase = wisdom::CommitmentPhase::kIdle;
   int partner = -1;
@@ -79,8 +76,8 @@ class ScenarioMatch {
   ~ScenarioMatch();
 
   ScenarioWorld& world() { return world_; }
-  TeamChannel& channel() { return channel_; }
-  robot::RobotCore& core(int robot);
+  robot::LocalTeamNetwork& channel() { return network_; }
+  robot::Robot& robot(int number);
   wisdom::Time now() const { return clock_.Now(); }
   double seconds() const { return wisdom::ToSeconds(clock_.Now()); }
 
@@ -113,11 +110,11 @@ class ScenarioMatch {
   /// The longest stretch during which one robot was committed while its
   /// partner was not committed with it in the same attempt.
   wisdom::Duration LongestOneSidedCommitment() const;
-  /// The failures of the team actions (RobotCore::action_failures) of every robot.
+  /// The failures of the actions (Robot::action_failures) of every robot.
   std::vector<std::string> ActionFailures() const;
-  /// Ticks at which a robot had more than one external action marked; the
-  /// body ran the first (should stay empty: behaviours mark one motion).
-  const std::vector<std::string>& conflicts() const { return conflicts_; }
+  /// Pairs of body actions marked in one tick (Robot::conflicts), of every
+  /// robot; should stay empty: behaviours mark one body action.
+  std::vector<std::string> conflicts() const;
   /// A readable trace of the robot's role, behaviour and actions as they changed.
   std::string Trace(int robot) const;
 
@@ -128,13 +125,12 @@ class ScenarioMatch {
   MatchConfig config_;
   wisdom::ManualClock clock_;
   ScenarioWorld world_;
-  TeamChannel channel_;
+  robot::LocalTeamNetwork network_;
   std::vector<std::unique_ptr<Robot>> robots_;
   std::map<int, std::vector<Sample>> samples_;
   std::vector<SentMessage> sent_;
   std::vector<std::pair<wisdom::Time, wisdom::Vec2>> ball_;
   std::map<int, std::vector<wisdom::Vec2>> positions_;  // per robot, per Step
-  std::vector<std::string> conflicts_;
   std::uint64_t referee_sequence_ = 0;
 };
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "petrel/atlas/odometry.h"
+
 namespace petrel::scenarios {
 
 using wisdom::Pose2D;
@@ -16,24 +18,96 @@ Vec2 Rotate(const Vec2& v, double theta) {
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
 
-double Clamp(double v, double limit) {
-  return std::clamp(v, -limit, limit);
-}
-
 }  // namespace
 
-ScenarioWorld::ScenarioWorld(WorldParams params) : params_(std::move(params)) {
-  atlas::RegisterPrimitiveActions(&library_);
-}
+// Ideal devices of one body: what atlas commands moves the body exactly, what
+// they report is the truth.
+class Body::Devices final : public atlas::WheelMotors,
+                            public atlas::Kicker,
+                            public atlas::BallHandler,
+                            public atlas::WheelEncoders,
+                            public atlas::Gyro,
+                            public atlas::DetectionSource {
+ public:
+  Devices(ScenarioWorld* world, Body* body) : world_(world), body_(body) { Sample(); }
+
+  void SetWheelVelocities(const std::array<double, 3>& w, wisdom::Time /*stamp*/) override {
+    body_->wheel_rad_s = w;
+    body_->twist = world_->kinematics_.TwistFromWheels({w[0], w[1], w[2]});
+  }
+  void Kick(double strength, double /*lob_angle_rad*/, wisdom::Time /*stamp*/) override {
+    ++body_->kicks;
+    if (body_->kicker_operational) world_->Kick(body_, std::clamp(strength, 0.0, 1.0));
+  }
+  void SetBallHandler(bool engaged, double drum_rad_s, wisdom::Time /*stamp*/) override {
+    body_->handler_engaged = engaged && drum_rad_s > 0.0;
+  }
+  std::size_t ReadEncoders(std::vector<atlas::EncoderSample>* out) override {
+    const std::size_t n = encoders_.size();
+    out->insert(out->end(), encoders_.begin(), encoders_.end());
+    encoders_.clear();
+    return n;
+  }
+  std::size_t ReadGyro(std::vector<atlas::GyroSample>* out) override {
+    const std::size_t n = gyro_.size();
+    out->insert(out->end(), gyro_.begin(), gyro_.end());
+    gyro_.clear();
+    return n;
+  }
+  // The camera: the ball and every other robot in view, from the true pose.
+  std::optional<wisdom::CameraDetections> Poll() override {
+    wisdom::CameraDetections seen;
+    seen.sequence = ++frames_;
+    seen.stamp = world_->clock_->Now();
+    const WorldParams& p = world_->params_;
+    auto add = [&](wisdom::DetectionKind kind, const Vec2& at, double range_limit) {
+      const Vec2 rel = Rotate(at - body_->pose.position(), -body_->pose.theta);
+      const double range = rel.norm();
+      if (range > range_limit) return;
+      seen.detections.push_back({kind, range, std::atan2(rel.y, rel.x), 1.0});
+    };
+    add(wisdom::DetectionKind::kBall, world_->ball_, p.view_range);
+    for (const auto& other : world_->bodies_) {
+      if (other.get() != body_) add(wisdom::DetectionKind::kObstacle, other->pose.position(), 1e9);
+    }
+    for (const Vec2& o : world_->opponents_) add(wisdom::DetectionKind::kObstacle, o, 1e9);
+    return seen;
+  }
+
+  // The encoders and the gyro latch what the wheels did up to now.
+  void Sample() {
+    const wisdom::Time now = world_->clock_->Now();
+    atlas::EncoderSample e;
+    e.stamp = now;
+    for (std::size_t i = 0; i < 3; ++i) {
+      e.ticks[i] = std::llround(body_->wheel_angle[i] * kTicksPerRad);
+    }
+    encoders_.push_back(e);
+    gyro_.push_back({now, body_->twist.wz});
+  }
+
+ private:
+  static inline const double kTicksPerRad = atlas::OdometryParams{}.ticks_per_wheel_rad;
+  ScenarioWorld* world_;
+  Body* body_;
+  std::vector<atlas::EncoderSample> encoders_;
+  std::vector<atlas::GyroSample> gyro_;
+  std::uint64_t frames_ = 0;
+};
+
+ScenarioWorld::ScenarioWorld(WorldParams params, const wisdom::Clock* clock)
+    : params_(std::move(params)), clock_(clock), kinematics_(params_.base) {}
+
+ScenarioWorld::~ScenarioWorld() = default;
 
 Body& ScenarioWorld::AddRobot(int robot, const Pose2D& pose, const Pose2D& start) {
   auto b = std::make_unique<Body>();
   b->robot = robot;
   b->pose = pose;
   b->start = start;
-  atlas::NavigatorParams np;
-  np.robot_radius = params_.robot_radius;
-  b->navigator = std::make_unique<atlas::Navigator>(params_.field, kinematics_, np);
+  b->impl_ = std::make_shared<Body::Devices>(this, b.get());
+  Body::Devices* d = b->impl_.get();
+  b->devices = atlas::RobotDevices{d, d, d, d, d, d};
   bodies_.push_back(std::move(b));
   return *bodies_.back();
 }
@@ -63,144 +137,7 @@ Vec2 ScenarioWorld::Mouth(const Body& b) const {
   return b.pose.position() + params_.hold_distance * wisdom::UnitVector(b.pose.theta);
 }
 
-void ScenarioWorld::Sense(int robot, wisdom::Time /*now*/, wisdom::WorldInfo* own) const {
-  const Body& b = body(robot);
-  own->pose = b.pose;
-  own->pose_covariance = {};
-  own->pose_covariance[0] = own->pose_covariance[4] = 1e-4;
-  own->pose_covariance[8] = 1e-4;
-  own->velocity = Rotate({b.twist.vx, b.twist.vy}, b.pose.theta);
-  own->angular_velocity = b.twist.wz;
-  own->motors_on = true;
-  own->running = b.running;
-  own->kicker_operational = b.kicker_operational;
-  own->has_ball = holder_ == robot;
-  const bool in_view = wisdom::Distance(ball_, b.pose.position()) <= params_.view_range;
-  own->ball = {};
-  if (in_view) {
-    own->ball.visible = true;
-    own->ball.position = ball_;
-    own->ball.velocity = ball_velocity_;
-    own->ball.confidence = 1.0;
-  }
-  own->obstacles.clear();
-  for (const auto& other : bodies_) {
-    if (other->robot == robot) continue;
-    wisdom::Obstacle o;
-    o.position = other->pose.position();
-    o.velocity = Rotate({other->twist.vx, other->twist.vy}, other->pose.theta);
-    o.radius = params_.robot_radius;
-    o.confidence = 1.0;
-    own->obstacles.push_back(o);
-  }
-  for (const Vec2& p : opponents_) {
-    wisdom::Obstacle o;
-    o.position = p;
-    o.radius = params_.robot_radius;
-    o.confidence = 1.0;
-    own->obstacles.push_back(o);
-  }
-}
-
-atlas::ActionContext ScenarioWorld::ContextOf(const Body& b, wisdom::Time now,
-                                              const atlas::TeamInputs& team) const {
-  atlas::ActionContext x;
-  x.now = now;
-  x.robot = b.robot;
-  atlas::ApplyTeamInputs(team, &x);
-  x.pose = b.pose;
-  x.velocity = Rotate({b.twist.vx, b.twist.vy}, b.pose.theta);
-  x.pose_sigma = 0.01;
-  x.has_ball = holder_ == b.robot;
-  x.kicker_operational = b.kicker_operational;
-  // The cooperative ball: our own view, else the freshest teammate's report.
-  const bool in_view = wisdom::Distance(ball_, b.pose.position()) <= params_.view_range;
-  x.ball_seen_by_self = in_view;
-  if (in_view) {
-    x.ball.visible = true;
-    x.ball.position = ball_;
-    x.ball.velocity = ball_velocity_;
-    x.ball.confidence = 1.0;
-  } else {
-    for (const wisdom::WorldInfo& w : team.teammates) {
-      if (w.ball.confidence > x.ball.confidence) {
-        x.ball = w.ball;
-        x.ball.visible = false;
-      }
-    }
-  }
-  for (const auto& other : bodies_) {
-    if (other->robot == b.robot) continue;
-    wisdom::Obstacle o;
-    o.position = other->pose.position();
-    o.radius = params_.robot_radius;
-    o.confidence = 1.0;
-    x.obstacles.push_back(o);
-  }
-  for (const Vec2& p : opponents_) {
-    wisdom::Obstacle o;
-    o.position = p;
-    o.radius = params_.robot_radius;
-    o.confidence = 1.0;
-    x.obstacles.push_back(o);
-  }
-  x.field = params_.field;
-  x.rules = params_.rules;
-  x.start_pose = b.start;
-  x.robot_radius = params_.robot_radius;
-  x.hold_distance = params_.hold_distance;
-  x.kick_max_speed = params_.kick_max_speed;
-  x.ball_deceleration = params_.deceleration;
-  return x;
-}
-
-void ScenarioWorld::Act(int robot, wisdom::Time now, const std::string& action,
-                        const atlas::TeamInputs& team, double dt) {
-  Body& b = body(robot);
-  const atlas::ActionContext context = ContextOf(b, now, team);
-  atlas::ActionOutput out;
-  if (action != b.action) {
-    if (b.instance) b.instance->Stop(context, &out);
-    b.instance = action.empty() ? nullptr : library_.Create(action);
-    b.action = action;
-    if (b.instance) b.instance->Start(context);
-    out = atlas::ActionOutput{};
-  }
-  wisdom::WorldInfo scratch;  // Send actions are the team's (RobotCore), not atlas's
-  out.world_info = &scratch;
-  b.status = b.instance ? b.instance->Step(context, &out) : atlas::ActionStatus::kSucceeded;
-  if (b.status == atlas::ActionStatus::kFailed) ++b.failed_steps;
-
-  atlas::BodyTwist want;
-  switch (out.motion) {
-    case atlas::MotionKind::kStop: b.navigator->Reset(); break;
-    case atlas::MotionKind::kTwist: want = kinematics_.Limit(out.twist); break;
-    case atlas::MotionKind::kNavigate: {
-      atlas::NavigationInput in;
-      in.pose = b.pose;
-      in.ball = context.ball.position;
-      in.ball_known = context.ball_known();
-      in.obstacles = context.obstacles;
-      want = b.navigator->Step(out.goal, in, dt);
-      break;
-    }
-  }
-  const double lin = params_.linear_accel * dt;
-  double dvx = want.vx - b.twist.vx, dvy = want.vy - b.twist.vy;
-  const double dv = std::hypot(dvx, dvy);
-  if (dv > lin) {
-    dvx *= lin / dv;
-    dvy *= lin / dv;
-  }
-  b.twist =
-      kinematics_.Limit({b.twist.vx + dvx, b.twist.vy + dvy,
-                         b.twist.wz + Clamp(want.wz - b.twist.wz, params_.angular_accel * dt)});
-  if (out.handler) b.handler_engaged = out.handler->engaged && out.handler->drum_rad_s > 0.0;
-  if (out.kick && b.kicker_operational) Kick(&b, std::clamp(out.kick->strength, 0.0, 1.0));
-}
-
 void ScenarioWorld::Kick(Body* b, double strength) {
-  ++b->kicks;
   const Vec2 rel = Rotate(ball_ - b->pose.position(), -b->pose.theta);
   const bool in_front =
       holder_ == b->robot ||
@@ -215,6 +152,7 @@ void ScenarioWorld::Kick(Body* b, double strength) {
 
 void ScenarioWorld::Integrate(double dt) {
   for (auto& b : bodies_) {
+    for (std::size_t i = 0; i < 3; ++i) b->wheel_angle[i] += b->wheel_rad_s[i] * dt;
     const Vec2 v = Rotate({b->twist.vx, b->twist.vy}, b->pose.theta);
     b->pose.x += v.x * dt;
     b->pose.y += v.y * dt;
@@ -223,6 +161,7 @@ void ScenarioWorld::Integrate(double dt) {
     const double hy = params_.field.half_width() + params_.field.run_off - params_.robot_radius;
     b->pose.x = std::clamp(b->pose.x, -hx, hx);
     b->pose.y = std::clamp(b->pose.y, -hy, hy);
+    b->impl_->Sample();
   }
   MoveBall(dt);
 }

@@ -1,28 +1,27 @@
 #pragma once
 /// @file
 /// ScenarioWorld: a small deterministic world for the whole-hierarchy
-/// scenarios. Robots are kinematic omni bases run by atlas's real primitive
-/// actions (the same ActionLibrary, Navigator and OmniKinematics the robot
-/// service uses); the ball rolls with constant deceleration, is trapped by an
-/// engaged drum, pushed by a robot body, kicked by the kicker. Sensing is
-/// perfect within a view range. No physics engine, no noise: the thesis'
-/// action models (2.6) abstract the body the same way. MuJoCo-backed robots are
-/// the sim tests' business (tests/sim).
+/// scenarios. Robots are kinematic omni bases with ideal devices: motors that
+/// turn exactly as commanded, encoders and a gyro that report that, a kicker,
+/// a drum, and a camera that reports the ball and every other robot within
+/// its view range as range and bearing, without noise. The robots' bodies are
+/// atlas's (odometry, ball filter, possession, the actions) on these devices,
+/// as on simworld's or a real robot's. The ball rolls with constant
+/// deceleration, is trapped by an engaged drum, pushed by a robot body, kicked
+/// by the kicker. No physics engine: the thesis' action models (2.6) abstract
+/// the body the same way. MuJoCo-backed robots are the sim tests' business
+/// (tests/sim).
 
+#include <array>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "petrel/atlas/action.h"
-#include "petrel/atlas/action_library.h"
-#include "petrel/atlas/navigator.h"
+#include "petrel/atlas/body.h"
 #include "petrel/atlas/omni_kinematics.h"
-#include "petrel/atlas/robot_runtime.h"
 #include "petrel/wisdom/clock.h"
 #include "petrel/wisdom/field_geometry.h"
 #include "petrel/wisdom/geometry.h"
-#include "petrel/wisdom/world_info.h"
 
 namespace petrel::scenarios {
 
@@ -38,31 +37,38 @@ struct WorldParams {
   double trap_speed = 2.0;        ///< [m/s] relative speed above which the drum cannot trap
   double kick_max_speed = 8.0;    ///< [m/s] full-strength kick
   double deceleration = 0.37;     ///< [m/s^2] rolling ball
-  double linear_accel = 3.0;      ///< [m/s^2] base slew limit
-  double angular_accel = 20.0;    ///< [rad/s^2]
   double wall_restitution = 0.5;  ///< a ball hitting the wall keeps this much speed
+  atlas::BaseGeometry base;       ///< the robots' wheels (the same as their bodies')
 };
 
-/// One robot's body and the action running on it.
+class ScenarioWorld;
+
+/// One robot's body in the world, and its devices.
 struct Body {
   int robot = 0;
   wisdom::Pose2D pose;
-  atlas::BodyTwist twist;  ///< body frame, applied until the next Act
-  wisdom::Pose2D start;    ///< where BehaviorFoulDefend & co. send it (its WorldInfo config)
+  atlas::BodyTwist twist;  ///< body frame, from the commanded wheel speeds
+  wisdom::Pose2D start;    ///< where BehaviorFoulDefend & co. send it (its configuration)
   bool handler_engaged = false;
   bool kicker_operational = true;
   bool running = true;  ///< switched on and not stopped by a human (WorldInfo::running)
-  std::string action;   ///< the atlas action running ("" for none)
-  std::unique_ptr<atlas::Action> instance;
-  atlas::ActionStatus status = atlas::ActionStatus::kSucceeded;
-  std::unique_ptr<atlas::Navigator> navigator;
-  int kicks = 0;
-  int failed_steps = 0;  ///< steps an action answered kFailed
+  int kicks = 0;        ///< kick commands the kicker got
+  std::array<double, 3> wheel_rad_s{};
+  std::array<double, 3> wheel_angle{};  ///< integrated, for the encoders [rad]
+  /// The devices atlas drives; valid as long as the world.
+  atlas::RobotDevices devices;
+
+ private:
+  friend class ScenarioWorld;
+  class Devices;
+  std::shared_ptr<Devices> impl_;
 };
 
 class ScenarioWorld {
  public:
-  explicit ScenarioWorld(WorldParams params = {});
+  /// @param clock stamps the devices' samples; must outlive the world.
+  ScenarioWorld(WorldParams params, const wisdom::Clock* clock);
+  ~ScenarioWorld();
 
   const WorldParams& params() const { return params_; }
   /// Adds robot @p robot at @p pose; @p start is its start position.
@@ -72,9 +78,9 @@ class ScenarioWorld {
   const Body& body(int robot) const;
   const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
 
-  /// Adds an opponent robot standing still at @p position: every robot senses
-  /// it as an obstacle (robot_radius) and the ball bounces off it. Opponents
-  /// make no decisions; they are there to block lanes and ways to the goal.
+  /// Adds an opponent robot standing still at @p position: every robot's
+  /// camera sees it as an obstacle (robot_radius) and the ball bounces off it.
+  /// Opponents make no decisions; they block lanes and ways to the goal.
   void AddOpponent(const wisdom::Vec2& position);
   const std::vector<wisdom::Vec2>& opponents() const { return opponents_; }
 
@@ -84,32 +90,19 @@ class ScenarioWorld {
   /// The robot whose drum holds the ball, or -1.
   int holder() const { return holder_; }
 
-  /// What the robot's sensors and fusion would say, written into @p own:
-  /// pose, velocity, has_ball, motors, kicker, the ball when in view, the
-  /// other robots as obstacles.
-  void Sense(int robot, wisdom::Time now, wisdom::WorldInfo* own) const;
-
-  /// Runs @p action (an atlas action name; "" to stand still) on the robot for
-  /// this tick: a new name stops the old instance and starts a new one; the
-  /// step's output becomes the robot's twist, drum and kick. @p team is what
-  /// the decisions tell the body (robot::TeamInputsOf).
-  /// @throws std::out_of_range if atlas has no such action.
-  void Act(int robot, wisdom::Time now, const std::string& action, const atlas::TeamInputs& team,
-           double dt);
-
   /// Moves every body by its twist and the ball (held, rolling, trapped,
-  /// pushed) by @p dt seconds. Call once per tick after every robot acted.
+  /// pushed) by @p dt seconds, and samples the encoders and gyros. Call once
+  /// per tick after every robot ticked.
   void Integrate(double dt);
 
  private:
-  atlas::ActionContext ContextOf(const Body& body, wisdom::Time now,
-                                 const atlas::TeamInputs& team) const;
+  friend class Body::Devices;
   wisdom::Vec2 Mouth(const Body& body) const;
   void Kick(Body* body, double strength);
   void MoveBall(double dt);
 
   WorldParams params_;
-  atlas::ActionLibrary library_;
+  const wisdom::Clock* clock_;
   atlas::OmniKinematics kinematics_;
   std::vector<std::unique_ptr<Body>> bodies_;
   std::vector<wisdom::Vec2> opponents_;

@@ -1,7 +1,8 @@
-// Whole-hierarchy scenarios: robots' cortexes (RobotCore: wisdom, the team's
-// nets, the team actions) exchanging commitment messages and WorldInfo through
-// an in-memory channel with seeded loss, on kinematic bodies run by atlas's
-// actions, under a scripted referee (tests/scenarios/scenario_match.h).
+// Whole-hierarchy scenarios: whole robots (robot::Robot: wisdom, the team's
+// nets, the team actions, atlas's body) exchanging commitment messages and
+// WorldInfo through the in-memory team network with seeded loss, on kinematic
+// bodies with ideal devices, under a scripted referee
+// (tests/scenarios/scenario_match.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -198,7 +199,7 @@ TEST(StaticPass, FailsCleanlyWhenThePartnerNeverAnswersAndTheTakerGoesAlone) {
   ScenarioMatch m(Team());
   // Nothing a teammate says about commitments reaches the taker.
   m.channel().set_filter(
-      [](const Envelope& e) { return !e.is_world_info && e.receiver == kTaker; });
+      [](const robot::Delivery& e) { return !e.is_world_info && e.receiver == kTaker; });
   PlayOurFreeKick(&m);
 
   EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kRequest), 1);
@@ -229,7 +230,7 @@ TEST(StaticPass, FailsCleanlyWhenThePartnerNeverAnswersAndTheTakerGoesAlone) {
 TEST(StaticPass, ALostConfirmEndsTheAttemptOnBothSides) {
   MatchConfig c = Team();
   ScenarioMatch m(c);
-  m.channel().set_filter([](const Envelope& e) {
+  m.channel().set_filter([](const robot::Delivery& e) {
     return !e.is_world_info && e.commitment.kind == CommitmentKind::kConfirm;
   });
   PlayOurFreeKick(&m);
@@ -263,7 +264,7 @@ TEST(StaticPass, APartnerSwitchedOffAfterCommittingIsLeftWithinTheBound) {
     MatchConfig c = Team();
     ScenarioMatch m(c);
     bool off = false;
-    m.channel().set_filter([&](const Envelope& e) {
+    m.channel().set_filter([&](const robot::Delivery& e) {
       return stopped_lost && off && !e.is_world_info && e.sender == kReceiver;
     });
     m.world().PlaceBall({2.0, -3.0});

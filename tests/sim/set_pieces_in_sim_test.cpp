@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "sim_fixture.h"
 
@@ -10,7 +11,6 @@ namespace petrel::simworld {
 namespace {
 
 using atlas::ActionStatus;
-using atlas::Role;
 using testing::Holds;
 using testing::World;
 using wisdom::Pose2D;
@@ -19,24 +19,39 @@ using wisdom::Vec2;
 const wisdom::FieldGeometry kField;
 const double kRule = wisdom::RuleDistances{}.set_piece_opponent_distance;
 
+// The roles a robot plays at a set piece; the keeper has none of wisdom's.
+enum class Role { kAttacker, kSupporter, kDefender, kGoalkeeper };
+
+// What the team says to a robot of @p role at a set piece of @p piece.
+void Pose(robot::Robot& r, Role role, wisdom::SetPieceType piece, wisdom::Side side,
+          std::optional<int> partner = std::nullopt) {
+  r.PinTeamSituation([=](atlas::TeamSituation* s) {
+    s->goalkeeper = role == Role::kGoalkeeper;
+    s->role = role == Role::kAttacker    ? wisdom::Role::kAttacker
+              : role == Role::kSupporter ? wisdom::Role::kSupporter
+              : role == Role::kDefender  ? wisdom::Role::kDefender
+                                         : wisdom::Role::kNone;
+    s->set_piece = piece;
+    s->set_piece_side = side;
+    s->partner = partner;
+  });
+}
+
 // Runs @p action on every robot with @p roles during an opponent set piece and
 // checks where they end up.
-void DefendAndCheck(LockstepHarness& h, const std::vector<Role>& roles, atlas::SetPiece piece,
+void DefendAndCheck(LockstepHarness& h, const std::vector<Role>& roles, wisdom::SetPieceType piece,
                     const std::string& action, double seconds) {
   for (int i = 0; i < h.num_robots(); ++i) {
-    atlas::TeamInputs in;
-    in.role = roles[static_cast<std::size_t>(i)];
-    in.set_piece = piece;
-    in.set_piece_ours = false;
-    h.SetInputs(i, in);
-    h.robot(i).SetAction(action);
+    Pose(h.robot(i), roles[static_cast<std::size_t>(i)], piece, wisdom::Side::kTheirs);
   }
+  h.Advance(0.2);  // the robots hear each other before the set piece (the rank is latched)
+  for (int i = 0; i < h.num_robots(); ++i) h.robot(i).Command(action);
   h.Advance(seconds);
   const Vec2 ball = h.TrueBall(0);
   for (int i = 0; i < h.num_robots(); ++i) {
     const Pose2D p = h.TruePose(i);
     SCOPED_TRACE(::testing::Message() << "robot " << i << " at (" << p.x << ", " << p.y << ")");
-    EXPECT_EQ(h.robot(i).last_status(), ActionStatus::kSucceeded);
+    EXPECT_EQ(h.robot(i).last_tick().commander_status, ActionStatus::kSucceeded);
     EXPECT_GE(wisdom::Distance(p.position(), ball), kRule);
     if (roles[static_cast<std::size_t>(i)] != Role::kGoalkeeper) {
       EXPECT_FALSE(kField.InOwnGoalArea(p.position()));
@@ -53,7 +68,7 @@ TEST(SetPiecesInSimTest, FreeKickDefenceKeepsTheRuleDistance) {
   LockstepHarness h(
       World(115, {{-4.0, 0.0, 0.0}, {-3.0, 2.5, 0.0}, {-7.0, -2.0, 0.0}}, {-4.75, 1.0}));
   DefendAndCheck(h, {Role::kAttacker, Role::kSupporter, Role::kDefender},
-                 atlas::SetPiece::kFreeKick, "Move2FreeKickDefendPosition", 12.0);
+                 wisdom::SetPieceType::kFreeKick, "Move2FreeKickDefendPosition", 12.0);
   // Only the attacker stands inside the penalty area.
   EXPECT_TRUE(kField.InOwnPenaltyArea(h.TruePose(0).position()));
   EXPECT_FALSE(kField.InOwnPenaltyArea(h.TruePose(1).position(), 0.2));
@@ -64,14 +79,14 @@ TEST(SetPiecesInSimTest, CornerDefenceKeepsTheRuleDistance) {
   LockstepHarness h(World(
       116, {{-6.0, 3.0, 0.0}, {-4.0, -1.0, 0.0}, {-7.5, 0.0, 0.0}, {-8.6, 0.0, 0.0}}, {-8.9, 5.9}));
   DefendAndCheck(h, {Role::kAttacker, Role::kSupporter, Role::kDefender, Role::kGoalkeeper},
-                 atlas::SetPiece::kCornerKick, "Move2CornerKickDefendPosition", 12.0);
+                 wisdom::SetPieceType::kCorner, "Move2CornerKickDefendPosition", 12.0);
 }
 
 TEST(SetPiecesInSimTest, ThrowInDefenceSendsTheTwoClosest) {
   LockstepHarness h(
       World(117, {{-2.0, 4.0, 0.0}, {-1.0, 1.5, 0.0}, {-6.0, -3.0, 0.0}}, {-2.0, 5.95}));
-  DefendAndCheck(h, {Role::kAttacker, Role::kSupporter, Role::kDefender}, atlas::SetPiece::kThrowIn,
-                 "Move2ThrowInDefendPosition", 12.0);
+  DefendAndCheck(h, {Role::kAttacker, Role::kSupporter, Role::kDefender},
+                 wisdom::SetPieceType::kThrowIn, "Move2ThrowInDefendPosition", 12.0);
   // The third robot went to its start position.
   EXPECT_LT(wisdom::Distance(h.TruePose(2).position(), {-6.0, -3.0}), 0.15);
 }
@@ -80,41 +95,37 @@ TEST(SetPiecesInSimTest, ThrowInDefenceSendsTheTwoClosest) {
 // synchronism points through WorldInfo flags, the pass and the catch.
 TEST(SetPiecesInSimTest, StaticPassWithSynchronismFlags) {
   LockstepHarness h(World(118, {{0.0, -4.5, 0.0}, {-1.0, 0.0, 0.0}}, {2.0, -5.9}));
-  atlas::RobotRuntime& taker = h.robot(0);
-  atlas::RobotRuntime& receiver = h.robot(1);
-  for (int i = 0; i < 2; ++i) {
-    atlas::TeamInputs in;
-    in.role = i == 0 ? Role::kAttacker : Role::kSupporter;
-    in.set_piece = atlas::SetPiece::kThrowIn;
-    in.set_piece_ours = true;
-    in.partner = 1 - i;
-    h.SetInputs(i, in);
-  }
-  taker.SetAction("Move2TakeFoulPosition");
-  receiver.SetAction("Move2ReceiveFoulPosition");
-  ASSERT_TRUE(
-      h.AdvanceUntil([&] { return receiver.last_status() == ActionStatus::kSucceeded; }, 15.0));
+  robot::Robot& taker = h.robot(0);
+  robot::Robot& receiver = h.robot(1);
+  Pose(taker, Role::kAttacker, wisdom::SetPieceType::kThrowIn, wisdom::Side::kOurs, 1);
+  Pose(receiver, Role::kSupporter, wisdom::SetPieceType::kThrowIn, wisdom::Side::kOurs, 0);
+  taker.Command("Move2TakeFoulPosition");
+  receiver.Command("Move2ReceiveFoulPosition");
+  ASSERT_TRUE(h.AdvanceUntil(
+      [&] { return receiver.last_tick().commander_status == ActionStatus::kSucceeded; }, 15.0));
   const Pose2D at = h.TruePose(1);
   EXPECT_NEAR(wisdom::Distance(at.position(), h.TrueBall(1)),
               wisdom::PredicateThresholds{}.receive_foul_distance, 0.15);
-  receiver.SetAction("SendReady2Receive");
+  receiver.Command("SendReady2Receive");
   h.Advance(0.1);
-  ASSERT_TRUE(receiver.world_info().sync.test(wisdom::SyncFlag::kReady2Receive));
-  receiver.SetAction("Stop");
-  ASSERT_TRUE(
-      h.AdvanceUntil([&] { return taker.last_status() == ActionStatus::kSucceeded; }, 15.0));
+  ASSERT_TRUE(receiver.last_published().sync.test(wisdom::SyncFlag::kReady2Receive));
+  receiver.Command("Stop");
+  ASSERT_TRUE(h.AdvanceUntil(
+      [&] { return taker.last_tick().commander_status == ActionStatus::kSucceeded; }, 15.0));
   // The taker waits for Ready2ReceiveFoul (the partner's flag in its WorldInfo).
-  ASSERT_TRUE(taker.context().FindTeammate(1) != nullptr);
-  taker.SetAction("CatchBall");
-  ASSERT_TRUE(h.AdvanceUntil([&] { return taker.has_ball(); }, 8.0));
-  taker.SetAction("Kick2Foul");
+  const wisdom::WorldInfo* partner = taker.body().context().team.Teammate(1);
+  ASSERT_TRUE(partner != nullptr);
+  EXPECT_TRUE(partner->sync.test(wisdom::SyncFlag::kReady2Receive));
+  taker.Command("CatchBall");
+  ASSERT_TRUE(h.AdvanceUntil([&] { return taker.body().has_ball(); }, 8.0));
+  taker.Command("Kick2Foul");
   ASSERT_TRUE(h.AdvanceUntil([&] { return testing::Kicked(h, 0); }, 8.0));
-  taker.SetAction("SendFoulTaken");
+  taker.Command("SendFoulTaken");
   h.Advance(0.1);
-  EXPECT_TRUE(taker.world_info().sync.test(wisdom::SyncFlag::kFoulTaken));
+  EXPECT_TRUE(taker.last_published().sync.test(wisdom::SyncFlag::kFoulTaken));
   // OurFoulTaken: the receiver moves to the ball and catches it.
-  receiver.SetAction("InterceptBall");
-  ASSERT_TRUE(h.AdvanceUntil([&] { return Holds(h, 1) && receiver.has_ball(); }, 10.0))
+  receiver.Command("InterceptBall");
+  ASSERT_TRUE(h.AdvanceUntil([&] { return Holds(h, 1) && receiver.body().has_ball(); }, 10.0))
       << "ball at " << h.TrueBall(1).x << ", " << h.TrueBall(1).y;
 }
 

@@ -167,8 +167,9 @@ TEST(VisionTest, DetectsRobotsInRenderedFrames) {
 
 TEST(VisionTest, RobotLocalizesAndTracksTheBallWithTheRenderedCamera) {
   LockstepHarness h(World(119, {{-5.0, -2.0, 0.0}}, {-3.0, -1.0}, CameraMode::kRendered));
-  atlas::RobotRuntime& r = h.robot(0);
-  r.SetAction("Move2Pose", {{"x", -1.0}, {"y", 1.5}, {"theta", 1.0}, {"max_speed", 2.0}});
+  robot::Robot& robot = h.robot(0);
+  const atlas::Body& r = robot.body();
+  robot.Command("Move2Pose", {{"x", -1.0}, {"y", 1.5}, {"theta", 1.0}, {"max_speed", 2.0}});
   double worst = 0.0;
   int corrected = 0;
   for (int i = 0; i < 400; ++i) {  // 8 s

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "petrel/wisdom/roles.h"
 #include "petrel/wisdom/world_model.h"
 
 namespace petrel::wisdom {
@@ -75,6 +76,17 @@ std::optional<Pose2D> DynamicPassReceivePosition(const WorldModel& world) {
   }
   const Vec2 me = world.own().pose.position();
   return Pose2D{me.x, me.y, Heading(q - me)};
+}
+
+Postures PosturesOf(const WorldModel& world, PredicateMemory* memory) {
+  Postures p;
+  p.dribble = DribblePosition(world);
+  p.take_foul = TakeFoulPosition(world);
+  p.receive_foul = ReceiveFoulPosition(world);
+  const int rank = FixedRoles(world, memory).goal_rank;
+  p.defender = DefenderPosition(world, rank < 0 ? 0 : rank);
+  p.dynamic_pass_receive = DynamicPassReceivePosition(world);
+  return p;
 }
 
 }  // namespace petrel::wisdom

@@ -22,6 +22,13 @@ const char* RoleName(Role role) {
   return "?";
 }
 
+Role RoleOfNet(std::string_view net_name) {
+  for (Role r : {Role::kAttacker, Role::kDefender, Role::kSupporter}) {
+    if (net_name == RoleName(r)) return r;
+  }
+  return Role::kNone;
+}
+
 namespace {
 
 struct Candidate {

@@ -39,7 +39,7 @@ Vec2 BehindBallApproach(const ActionContext& c, const Vec2& ball, const Vec2& u,
 bool ShootingOpportunity(const ActionContext& c) {
   // wisdom's ShootingOpportunity (entry side of its hysteresis): in range of the
   // goal, the heading ray inside the posts by goal_post_margin_on, a clear lane.
-  const wisdom::PredicateThresholds& t = c.thresholds;
+  const wisdom::PredicateThresholds& t = c.team.thresholds;
   const Vec2 pos = c.pose.position();
   if (wisdom::Distance(pos, c.field.opponent_goal()) > t.shoot_range_on) return false;
   const double gx = c.field.half_length();

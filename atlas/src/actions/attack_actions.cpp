@@ -19,13 +19,13 @@ ActionStatus LostBall(ActionOutput* out) {
 
 class Move2DribblePosition final : public Action {
  public:
-  explicit Move2DribblePosition(const ArgValues&) {}
+  explicit Move2DribblePosition(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes behind the ball on its line to the opponent goal, facing the goal "
            "(IsAtDribblePosition), driving around the ball.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) {
       out->note = "no ball";
@@ -34,10 +34,10 @@ class Move2DribblePosition final : public Action {
     // wisdom's DribblePosition: dribble_distance behind the ball, facing the goal.
     const Vec2 ball = c.ball.position + 0.2 * c.ball.velocity;
     Vec2 u = Unit(c.field.opponent_goal() - ball);
-    double behind = c.thresholds.dribble_distance;
-    if (c.targets.dribble) {
-      u = wisdom::UnitVector(c.targets.dribble->theta);
-      behind = wisdom::Distance(c.targets.dribble->position(), ball);
+    double behind = c.team.thresholds.dribble_distance;
+    if (c.team.postures.dribble) {
+      u = wisdom::UnitVector(c.team.postures.dribble->theta);
+      behind = wisdom::Distance(c.team.postures.dribble->position(), ball);
     }
     const Vec2 p = ball - behind * u;
     NavigationGoal& g = Navigate(out, {p.x, p.y, AngleOf(u)});
@@ -50,13 +50,13 @@ class Move2DribblePosition final : public Action {
 
 class Dribble2Goal final : public Action {
  public:
-  explicit Dribble2Goal(const ArgValues&) {}
+  explicit Dribble2Goal(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Dribbles towards the opponent goal around obstacles, at dribbling speed, until inside "
            "the opponent penalty area (never its goal area).";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     if (!c.has_ball) return LostBall(out);
     HoldBall(out);
     const double hl = c.field.half_length();
@@ -73,13 +73,13 @@ class Dribble2Goal final : public Action {
 
 class Dribble2Score final : public Action {
  public:
-  explicit Dribble2Score(const ArgValues&) {}
+  explicit Dribble2Score(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Dribbles to a shooting spot in front of the goal, away from obstacles, and aligns "
            "with the freest part of the goal (ShootingOpportunity).";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     if (!c.has_ball) return LostBall(out);
     HoldBall(out);
     const double hl = c.field.half_length();
@@ -97,14 +97,14 @@ class Dribble2Score final : public Action {
 
 class Aim2Score final : public Action {
  public:
-  explicit Aim2Score(const ArgValues&) {}
+  explicit Aim2Score(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Dribbles along a diagonal in front of the goal, facing the freest aim point, until a "
            "shot is open (ShootingOpportunity).";
   }
-  void Start(const ActionContext& c) override { side_ = c.pose.y >= 0 ? 1.0 : -1.0; }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  void OnStart(const ActionContext& c) override { side_ = c.pose.y >= 0 ? 1.0 : -1.0; }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     if (!c.has_ball) return LostBall(out);
     HoldBall(out);
     const double hl = c.field.half_length();
@@ -124,13 +124,13 @@ class Aim2Score final : public Action {
 
 class Move2OppPenaltyArea final : public Action {
  public:
-  explicit Move2OppPenaltyArea(const ArgValues&) {}
+  explicit Move2OppPenaltyArea(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes 0.4 m into the opponent penalty area facing the goal; succeeds there or "
            "once its own camera sees the ball.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     // Inside the area (IsAtOppPenaltyArea), well clear of its goal area.
     const Pose2D p{c.field.half_length() - c.field.penalty_area_depth + 0.4, 0.0, 0.0};
@@ -141,12 +141,12 @@ class Move2OppPenaltyArea final : public Action {
 
 class Move2Midfield final : public Action {
  public:
-  explicit Move2Midfield(const ArgValues&) {}
+  explicit Move2Midfield(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes just inside our half at the centre spot, facing the opponent goal.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     // wisdom's MidfieldPosition: just inside our half at the centre spot.
     const Pose2D p{-(c.robot_radius + 0.3), 0.0, 0.0};
@@ -188,13 +188,14 @@ Vec2 ChoosePassPosition(const ActionContext& c, const Vec2& previous, bool have_
 
 class FindPassPosition final : public Action {
  public:
-  explicit FindPassPosition(const ArgValues&) {}
+  explicit FindPassPosition(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes to a spot ahead of the ball with free lines from the ball and to the opponent "
            "goal, facing the ball (for a long pass).";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  void OnStart(const ActionContext& /*c*/) override { have_ = false; }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) return ActionStatus::kRunning;
     target_ = ChoosePassPosition(c, target_, have_);
@@ -213,8 +214,7 @@ class FindPassPosition final : public Action {
 
 class Move2DynamicPassReceivePosition final : public Action {
  public:
-  explicit Move2DynamicPassReceivePosition(const ArgValues& a)
-      : pass_(ArgString(a, "pass", "auto")) {}
+  explicit Move2DynamicPassReceivePosition(const ActionArgs& a) : pass_(a.String("pass")) {}
   static ArgList ProvidedArgs() {
     return {InputArg<std::string>("pass", "auto",
                                   "\"short\", \"long\" or \"auto\" (the partner's "
@@ -224,10 +224,13 @@ class Move2DynamicPassReceivePosition final : public Action {
     return "Short pass: stands short_pass_receive_distance in front of the partner (the ball "
            "between them), facing it. Long pass: holds its pass position facing the partner.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  void OnStart(const ActionContext& /*c*/) override { have_ = false; }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) return ActionStatus::kRunning;
-    const bool is_short = pass_ == "short" || (pass_ == "auto" && c.pass == PassKind::kShort);
+    const bool is_short =
+        pass_ == "short" ||
+        (pass_ == "auto" && c.team.pass == wisdom::RelationalBehavior::kShortPass);
     const Vec2 ball = c.ball.position;
     if (!have_) {
       here_ = c.pose.position();
@@ -235,11 +238,11 @@ class Move2DynamicPassReceivePosition final : public Action {
     }
     // wisdom's DynamicPassReceivePosition (or the world model's own target).
     Pose2D p = Facing(here_, ball);
-    if (c.targets.dynamic_pass_receive) {
-      p = *c.targets.dynamic_pass_receive;
-    } else if (const auto partner = c.PartnerPose()) {
+    if (c.team.postures.dynamic_pass_receive) {
+      p = *c.team.postures.dynamic_pass_receive;
+    } else if (const auto partner = c.team.PartnerPose()) {
       const Vec2 q = partner->position();
-      const Vec2 at = is_short ? q + c.thresholds.short_pass_receive_distance *
+      const Vec2 at = is_short ? q + c.team.thresholds.short_pass_receive_distance *
                                          wisdom::UnitVector(partner->theta)
                                : here_;
       p = Facing(at, q);
@@ -258,15 +261,15 @@ class Move2DynamicPassReceivePosition final : public Action {
 
 }  // namespace
 
-void RegisterAttackActions(ActionLibrary* l) {
-  l->Register<Move2DribblePosition>("Move2DribblePosition");
-  l->Register<Dribble2Goal>("Dribble2Goal");
-  l->Register<Dribble2Score>("Dribble2Score");
-  l->Register<Aim2Score>("Aim2Score");
-  l->Register<Move2OppPenaltyArea>("Move2OppPenaltyArea");
-  l->Register<Move2Midfield>("Move2Midfield");
-  l->Register<FindPassPosition>("FindPassPosition");
-  l->Register<Move2DynamicPassReceivePosition>("Move2DynamicPassReceivePosition");
+void RegisterAttackActions(const Registrar& r) {
+  r.Add<Move2DribblePosition>("Move2DribblePosition");
+  r.Add<Dribble2Goal>("Dribble2Goal");
+  r.Add<Dribble2Score>("Dribble2Score");
+  r.Add<Aim2Score>("Aim2Score");
+  r.Add<Move2OppPenaltyArea>("Move2OppPenaltyArea");
+  r.Add<Move2Midfield>("Move2Midfield");
+  r.Add<FindPassPosition>("FindPassPosition");
+  r.Add<Move2DynamicPassReceivePosition>("Move2DynamicPassReceivePosition");
 }
 
 }  // namespace petrel::atlas::internal

@@ -87,10 +87,10 @@ namespace {
 
 class Stop final : public Action {
  public:
-  explicit Stop(const ArgValues&) {}
+  explicit Stop(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() { return "Stands still; keeps a held ball in the drum."; }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     out->motion = MotionKind::kStop;
     if (c.has_ball) HoldBall(out);
     return ActionStatus::kSucceeded;
@@ -99,16 +99,16 @@ class Stop final : public Action {
 
 class Move2Pose final : public Action {
  public:
-  explicit Move2Pose(const ArgValues& a)
-      : target_{ArgDouble(a, "x", 0), ArgDouble(a, "y", 0), ArgDouble(a, "theta", 0)},
-        max_speed_(ArgDouble(a, "max_speed", 3.5)) {}
+  explicit Move2Pose(const ActionArgs& a)
+      : target_{a.Number("x"), a.Number("y"), a.Number("theta")},
+        max_speed_(a.Number("max_speed")) {}
   static ArgList ProvidedArgs() {
     return {InputArg<double>("x", 0.0, "target x [m]"), InputArg<double>("y", 0.0, "target y [m]"),
             InputArg<double>("theta", 0.0, "target heading [rad]"),
             InputArg<double>("max_speed", 3.5, "[m/s]")};
   }
   static const char* Doc() { return "Goes to the pose (x, y, theta) around obstacles."; }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     Navigate(out, target_, max_speed_).ball_is_obstacle = true;
     if (c.has_ball) HoldBall(out);
     return AtPose(c, target_, 0.05, 0.05) ? ActionStatus::kSucceeded : ActionStatus::kRunning;
@@ -121,12 +121,12 @@ class Move2Pose final : public Action {
 
 class Move2Ball final : public Action {
  public:
-  explicit Move2Ball(const ArgValues&) {}
+  explicit Move2Ball(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes close to the ball (inside close_to_ball_on), facing it (CloseToBall).";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) {
       out->note = "no ball";
@@ -134,10 +134,10 @@ class Move2Ball final : public Action {
     }
     const Vec2 lead = c.ball.position + 0.3 * c.ball.velocity;
     // A little inside CloseToBall's distance (wisdom's close_to_ball_on).
-    const double stop = std::max(c.hold_distance + 0.03, c.thresholds.close_to_ball_on - 0.08);
+    const double stop = std::max(c.hold_distance + 0.03, c.team.thresholds.close_to_ball_on - 0.08);
     const Vec2 p = lead - stop * Unit(lead - c.pose.position());
     Navigate(out, Facing(p, lead));
-    const bool close = BallDistance(c) < c.thresholds.close_to_ball_on &&
+    const bool close = BallDistance(c) < c.team.thresholds.close_to_ball_on &&
                        std::abs(HeadingErrorTo(c, c.ball.position)) < 0.25;
     return close ? ActionStatus::kSucceeded : ActionStatus::kRunning;
   }
@@ -145,25 +145,25 @@ class Move2Ball final : public Action {
 
 class CatchBall final : public Action {
  public:
-  explicit CatchBall(const ArgValues&) {}
+  explicit CatchBall(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Lowers the drum and drives the mouth onto the ball, matching its speed, until HasBall.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     return CatchSkill(c, out);
   }
 };
 
 class InterceptBall final : public Action {
  public:
-  explicit InterceptBall(const ArgValues&) {}
+  explicit InterceptBall(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes to the earliest point of the rolling ball's path it can reach first, facing the "
            "ball, and traps it.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     const double speed = c.ball.velocity.norm();
     if (c.has_ball || !c.ball_known() || speed < 0.3 || BallDistance(c) < 1.2) {
       return CatchSkill(c, out);
@@ -190,9 +190,9 @@ class InterceptBall final : public Action {
 
 class Kick final : public Action {
  public:
-  explicit Kick(const ArgValues& a)
-      : strength_(std::clamp(ArgDouble(a, "strength", 1.0), 0.0, 1.0)),
-        lob_(std::max(0.0, ArgDouble(a, "lob_angle", 0.0))) {}
+  explicit Kick(const ActionArgs& a)
+      : strength_(std::clamp(a.Number("strength"), 0.0, 1.0)),
+        lob_(std::max(0.0, a.Number("lob_angle"))) {}
   static ArgList ProvidedArgs() {
     return {InputArg<double>("strength", 1.0, "fraction of the full impulse, [0, 1]"),
             InputArg<double>("lob_angle", 0.0, "elevation [rad]; 0 for a flat kick")};
@@ -203,8 +203,11 @@ class Kick final : public Action {
            "else with strength; without a working kicker (KickerOn false) pushes it "
            "forward instead.";
   }
-  void Start(const ActionContext& c) override { started_ = c.now; }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  void OnStart(const ActionContext& c) override {
+    started_ = c.now;
+    done_ = false;
+  }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     if (done_) {
       ReleaseBall(out);
       return ActionStatus::kSucceeded;
@@ -225,8 +228,8 @@ class Kick final : public Action {
       // A long pass (BehaviorDynamicPassTaker) is a pass, not a shot: a ball
       // arriving at full speed could not be caught by the partner's drum.
       double strength = strength_;
-      const std::optional<Pose2D> partner = c.PartnerPose();
-      if (c.pass == PassKind::kLong && partner) {
+      const std::optional<Pose2D> partner = c.team.PartnerPose();
+      if (c.team.pass == wisdom::RelationalBehavior::kLongPass && partner) {
         const double d =
             wisdom::Distance(partner->position(), c.pose.position()) - c.hold_distance - 0.3;
         strength = PassStrength(c, std::max(0.5, d));
@@ -248,7 +251,7 @@ class Kick final : public Action {
 
 class Kick2Foul final : public Action {
  public:
-  explicit Kick2Foul(const ArgValues& a) : arrive_(ArgDouble(a, "arrive_speed", 0.8)) {}
+  explicit Kick2Foul(const ActionArgs& a) : arrive_(a.Number("arrive_speed")) {}
   static ArgList ProvidedArgs() {
     return {InputArg<double>("arrive_speed", 0.8, "ball speed wanted at the receiver [m/s]")};
   }
@@ -256,13 +259,14 @@ class Kick2Foul final : public Action {
     return "Passes to the partner (else towards the field's centre): catches the ball, turns to "
            "the receiver, kicks with the strength that makes the ball arrive at arrive_speed.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  void OnStart(const ActionContext& /*c*/) override { kicked_ = false; }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     if (kicked_) {
       ReleaseBall(out);
       return ActionStatus::kSucceeded;
     }
     Vec2 aim{0.0, 0.0};
-    if (const auto p = c.PartnerPose()) aim = p->position();
+    if (const auto p = c.team.PartnerPose()) aim = p->position();
     if (!c.has_ball) {
       CatchSkill(c, out);
       return ActionStatus::kRunning;
@@ -282,14 +286,15 @@ class Kick2Foul final : public Action {
 
 class MoveAwayFromBall final : public Action {
  public:
-  explicit MoveAwayFromBall(const ArgValues& a) : distance_(ArgDouble(a, "distance", 1.2)) {}
+  explicit MoveAwayFromBall(const ActionArgs& a) : distance_(a.Number("distance")) {}
   static ArgList ProvidedArgs() {
     return {InputArg<double>("distance", 1.2, "how far from the ball to go [m]")};
   }
   static const char* Doc() {
     return "Lets the ball go and backs away from it, sideways, leaving it for a teammate.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  void OnStart(const ActionContext& /*c*/) override { have_target_ = false; }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) return ActionStatus::kRunning;
     const Vec2 ball = c.ball.position;
@@ -312,44 +317,44 @@ class MoveAwayFromBall final : public Action {
 
 class TurnAroundBallToOppGoal final : public Action {
  public:
-  explicit TurnAroundBallToOppGoal(const ArgValues&) {}
+  explicit TurnAroundBallToOppGoal(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Turns around the ball (or, holding it, on the spot) until ball and opponent goal are "
            "straight ahead.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     return TurnWithBallSkill(c, c.field.opponent_goal(), out);
   }
 };
 
 class TurnAroundBallToPartner final : public Action {
  public:
-  explicit TurnAroundBallToPartner(const ArgValues&) {}
+  explicit TurnAroundBallToPartner(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Turns around the ball (or, holding it, on the spot) until ball and partner are "
            "straight ahead; towards the field's centre without a partner.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
-    const auto p = c.PartnerPose();
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
+    const auto p = c.team.PartnerPose();
     return TurnWithBallSkill(c, p ? p->position() : Vec2{0.0, 0.0}, out);
   }
 };
 
 }  // namespace
 
-void RegisterBallActions(ActionLibrary* l) {
-  l->Register<Stop>("Stop");
-  l->Register<Move2Pose>("Move2Pose");
-  l->Register<Move2Ball>("Move2Ball");
-  l->Register<CatchBall>("CatchBall");
-  l->Register<InterceptBall>("InterceptBall");
-  l->Register<Kick>("Kick");
-  l->Register<Kick2Foul>("Kick2Foul");
-  l->Register<MoveAwayFromBall>("MoveAwayFromBall");
-  l->Register<TurnAroundBallToOppGoal>("TurnAroundBallToOppGoal");
-  l->Register<TurnAroundBallToPartner>("TurnAroundBallToPartner");
+void RegisterBallActions(const Registrar& r) {
+  r.Add<Stop>("Stop");
+  r.Add<Move2Pose>("Move2Pose");
+  r.Add<Move2Ball>("Move2Ball");
+  r.Add<CatchBall>("CatchBall");
+  r.Add<InterceptBall>("InterceptBall");
+  r.Add<Kick>("Kick");
+  r.Add<Kick2Foul>("Kick2Foul");
+  r.Add<MoveAwayFromBall>("MoveAwayFromBall");
+  r.Add<TurnAroundBallToOppGoal>("TurnAroundBallToOppGoal");
+  r.Add<TurnAroundBallToPartner>("TurnAroundBallToPartner");
 }
 
 }  // namespace petrel::atlas::internal

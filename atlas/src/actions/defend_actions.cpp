@@ -15,7 +15,7 @@ namespace {
 
 // Keeps a field player's target out of our goal area (the keeper's place).
 Vec2 OutOfOwnGoalArea(const ActionContext& c, Vec2 p) {
-  if (c.role == Role::kGoalkeeper) return p;
+  if (c.team.goalkeeper) return p;
   const double edge = -c.field.half_length() + c.field.goal_area_depth + c.robot_radius + 0.1;
   if (c.field.InOwnGoalArea(p, c.robot_radius)) p.x = edge;
   return p;
@@ -24,19 +24,19 @@ Vec2 OutOfOwnGoalArea(const ActionContext& c, Vec2 p) {
 // The defender's home: the world model's DefenderPosition, else 2 m in front of
 // our goal (wisdom's default), facing the field.
 Pose2D DefenderHome(const ActionContext& c) {
-  if (c.targets.defender) return *c.targets.defender;
+  if (c.team.postures.defender) return *c.team.postures.defender;
   return {c.field.own_goal().x + 2.0, 0.0, 0.0};
 }
 
 class Move2DefenderPosition final : public Action {
  public:
-  explicit Move2DefenderPosition(const ArgValues&) {}
+  explicit Move2DefenderPosition(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes to the defender's position (the world model's, else 2 m in front of our goal), "
            "facing the field.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     const Pose2D p = DefenderHome(c);
     Navigate(out, p).ball_is_obstacle = true;
@@ -46,13 +46,13 @@ class Move2DefenderPosition final : public Action {
 
 class CoverGoal final : public Action {
  public:
-  explicit CoverGoal(const ArgValues&) {}
+  explicit CoverGoal(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Stands on the line from the ball to the centre of our goal, between 1.2 and 2.6 m "
            "from it, facing the ball: the smallest open angle for a shot.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) {
       Navigate(out, DefenderHome(c));
@@ -70,14 +70,14 @@ class CoverGoal final : public Action {
 
 class CoverGoalFollowingBall final : public Action {
  public:
-  explicit CoverGoalFollowingBall(const ArgValues& a) : distance_(ArgDouble(a, "distance", 2.0)) {}
+  explicit CoverGoalFollowingBall(const ActionArgs& a) : distance_(a.Number("distance")) {}
   static ArgList ProvidedArgs() {
     return {InputArg<double>("distance", 2.0, "distance kept from the ball [m]")};
   }
   static const char* Doc() {
     return "Covers our goal on the ball's line to it while keeping `distance` from the ball.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) return ActionStatus::kRunning;
     const Vec2 goal = c.field.own_goal();
@@ -97,7 +97,7 @@ class CoverGoalFollowingBall final : public Action {
 
 class FollowBallOnDistance final : public Action {
  public:
-  explicit FollowBallOnDistance(const ArgValues& a) : distance_(ArgDouble(a, "distance", 2.0)) {}
+  explicit FollowBallOnDistance(const ActionArgs& a) : distance_(a.Number("distance")) {}
   static ArgList ProvidedArgs() {
     return {InputArg<double>("distance", 2.0, "distance kept from the ball [m]")};
   }
@@ -105,7 +105,7 @@ class FollowBallOnDistance final : public Action {
     return "Follows the ball at `distance`, 30 degrees off its line to our goal on the side of "
            "the field's centre, ready to take over if the attacker loses it.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (!c.ball_known()) return ActionStatus::kRunning;
     const Vec2 ball = c.ball.position;
@@ -125,10 +125,10 @@ class FollowBallOnDistance final : public Action {
 
 class Move2OwnPenaltyArea final : public Action {
  public:
-  explicit Move2OwnPenaltyArea(const ArgValues&) {}
+  explicit Move2OwnPenaltyArea(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() { return "Goes 0.4 m into our penalty area facing the field."; }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     // Inside our penalty area (IsAtOwnPenaltyArea), outside the goal area.
     const Pose2D p{-c.field.half_length() + c.field.penalty_area_depth - 0.4, 0.0, 0.0};
@@ -141,7 +141,8 @@ class Move2OwnPenaltyArea final : public Action {
 // once the robot's own camera sees the ball.
 class WaypointSearch : public Action {
  public:
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  void OnStart(const ActionContext& /*c*/) override { started_ = false; }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     if (waypoints_.empty()) waypoints_ = Waypoints(c);
     if (!started_) {
@@ -186,7 +187,7 @@ class WaypointSearch : public Action {
 
 class SearchBallAllOver final : public WaypointSearch {
  public:
-  explicit SearchBallAllOver(const ArgValues&) {}
+  explicit SearchBallAllOver(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Tours the whole field (six waypoints) turning to look around, until its own camera "
@@ -202,7 +203,7 @@ class SearchBallAllOver final : public WaypointSearch {
 
 class SearchBallDefend final : public WaypointSearch {
  public:
-  explicit SearchBallDefend(const ArgValues&) { speed_ = 1.2; }
+  explicit SearchBallDefend(const ActionArgs&) { speed_ = 1.2; }
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Describes a trapeze in front of our goal, facing the field, until its own camera "
@@ -230,8 +231,8 @@ class SearchBallDefend final : public WaypointSearch {
 
 class SearchBallRandomly final : public WaypointSearch {
  public:
-  explicit SearchBallRandomly(const ArgValues& a)
-      : seed_(static_cast<std::uint64_t>(ArgDouble(a, "seed", 0.0))) {}
+  explicit SearchBallRandomly(const ActionArgs& a)
+      : seed_(static_cast<std::uint64_t>(a.Number("seed"))) {}
   static ArgList ProvidedArgs() {
     return {InputArg<double>("seed", 0.0, "added to the robot number to seed the waypoints")};
   }
@@ -260,7 +261,7 @@ class SearchBallRandomly final : public WaypointSearch {
 class CornerSearch final : public Action {
  public:
   CornerSearch(double sx, double sy) : sx_(sx), sy_(sy) {}
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     const Vec2 corner{sx_ * c.field.half_length(), sy_ * c.field.half_width()};
     // wisdom's CornerSearchPosition: 2 m inside the corner along both lines.
@@ -281,15 +282,13 @@ class CornerSearch final : public Action {
 template <int kSx, int kSy>
 class CornerSearchOf final : public Action {
  public:
-  explicit CornerSearchOf(const ArgValues&) : impl_(kSx, kSy) {}
+  explicit CornerSearchOf(const ActionArgs&) : impl_(kSx, kSy) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() {
     return "Goes 2 m inside the corner (left: +y, seen from our goal) and sweeps its look over "
            "it until its own camera sees the ball.";
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
-    return impl_.Step(c, out);
-  }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override { return impl_.Act(c, out); }
 
  private:
   CornerSearch impl_;
@@ -297,19 +296,19 @@ class CornerSearchOf final : public Action {
 
 }  // namespace
 
-void RegisterDefendActions(ActionLibrary* l) {
-  l->Register<Move2DefenderPosition>("Move2DefenderPosition");
-  l->Register<CoverGoal>("CoverGoal");
-  l->Register<CoverGoalFollowingBall>("CoverGoalFollowingBall");
-  l->Register<FollowBallOnDistance>("FollowBallOnDistance");
-  l->Register<Move2OwnPenaltyArea>("Move2OwnPenaltyArea");
-  l->Register<SearchBallAllOver>("SearchBallAllOver");
-  l->Register<SearchBallDefend>("SearchBallDefend");
-  l->Register<SearchBallRandomly>("SearchBallRandomly");
-  l->Register<CornerSearchOf<1, 1>>("SearchOppLeftCorner");
-  l->Register<CornerSearchOf<1, -1>>("SearchOppRightCorner");
-  l->Register<CornerSearchOf<-1, 1>>("SearchOwnLeftCorner");
-  l->Register<CornerSearchOf<-1, -1>>("SearchOwnRightCorner");
+void RegisterDefendActions(const Registrar& r) {
+  r.Add<Move2DefenderPosition>("Move2DefenderPosition");
+  r.Add<CoverGoal>("CoverGoal");
+  r.Add<CoverGoalFollowingBall>("CoverGoalFollowingBall");
+  r.Add<FollowBallOnDistance>("FollowBallOnDistance");
+  r.Add<Move2OwnPenaltyArea>("Move2OwnPenaltyArea");
+  r.Add<SearchBallAllOver>("SearchBallAllOver");
+  r.Add<SearchBallDefend>("SearchBallDefend");
+  r.Add<SearchBallRandomly>("SearchBallRandomly");
+  r.Add<CornerSearchOf<1, 1>>("SearchOppLeftCorner");
+  r.Add<CornerSearchOf<1, -1>>("SearchOppRightCorner");
+  r.Add<CornerSearchOf<-1, 1>>("SearchOwnLeftCorner");
+  r.Add<CornerSearchOf<-1, -1>>("SearchOwnRightCorner");
 }
 
 }  // namespace petrel::atlas::internal

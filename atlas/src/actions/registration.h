@@ -1,14 +1,25 @@
 #pragma once
 // Each source file of actions registers its own.
 
-#include "petrel/atlas/action_library.h"
+#include <string>
+
+#include "petrel/atlas/primitive_actions.h"
 
 namespace petrel::atlas::internal {
 
-void RegisterBallActions(ActionLibrary* library);      // ball_actions.cpp
-void RegisterAttackActions(ActionLibrary* library);    // attack_actions.cpp
-void RegisterDefendActions(ActionLibrary* library);    // defend_actions.cpp
-void RegisterSetPieceActions(ActionLibrary* library);  // set_piece_actions.cpp
-void RegisterSendActions(ActionLibrary* library);      // send_actions.cpp
+// Where the actions of one robot go: its host and its registry.
+struct Registrar {
+  ActionHost* host;
+  cortex::ActionRegistry* registry;
+  template <typename T>
+  void Add(const std::string& name) const {
+    RegisterAction<T>(name, host, registry);
+  }
+};
+
+void RegisterBallActions(const Registrar& r);      // ball_actions.cpp
+void RegisterAttackActions(const Registrar& r);    // attack_actions.cpp
+void RegisterDefendActions(const Registrar& r);    // defend_actions.cpp
+void RegisterSetPieceActions(const Registrar& r);  // set_piece_actions.cpp
 
 }  // namespace petrel::atlas::internal

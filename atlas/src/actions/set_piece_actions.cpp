@@ -36,7 +36,7 @@ ActionStatus GoToSetPiecePosition(const ActionContext& c, PositionFn fn, ActionO
     g.ball_is_obstacle = true;
     g.ball_clearance = 0.6;
   }
-  if (!c.set_piece_ours) {
+  if (!c.team.set_piece_ours()) {
     // The body keeps out of the rule circle while getting there (centre at >= D - 5 cm,
     // or as close as the position itself where our goal area cuts the circle).
     const double d = std::min(c.rules.set_piece_opponent_distance,
@@ -49,13 +49,13 @@ ActionStatus GoToSetPiecePosition(const ActionContext& c, PositionFn fn, ActionO
 template <PositionFn kFn>
 class SetPieceMove final : public Action {
  public:
-  explicit SetPieceMove(const ArgValues&) {}
+  explicit SetPieceMove(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc();
-  void Start(const ActionContext& c) override {
-    if (c.ball_known()) rank_ = RankByBallDistance(c);
+  void OnStart(const ActionContext& c) override {
+    rank_ = c.ball_known() ? RankByBallDistance(c) : -1;
   }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ActionContext latched = c;
     latched.set_piece_rank = rank_;
     return GoToSetPiecePosition(latched, kFn, out);
@@ -91,10 +91,10 @@ const char* SetPieceMove<TakeFoulPosition>::Doc() {
 
 class Move2StartPosition final : public Action {
  public:
-  explicit Move2StartPosition(const ArgValues&) {}
+  explicit Move2StartPosition(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
   static const char* Doc() { return "Goes to the robot's start position (from its WorldInfo)."; }
-  ActionStatus Step(const ActionContext& c, ActionOutput* out) override {
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
     NavigationGoal& g = Navigate(out, c.start_pose);
     g.ball_is_obstacle = true;
@@ -105,13 +105,13 @@ class Move2StartPosition final : public Action {
 
 }  // namespace
 
-void RegisterSetPieceActions(ActionLibrary* l) {
-  l->Register<SetPieceMove<FreeKickDefendPosition>>("Move2FreeKickDefendPosition");
-  l->Register<SetPieceMove<CornerKickDefendPosition>>("Move2CornerKickDefendPosition");
-  l->Register<SetPieceMove<ThrowInDefendPosition>>("Move2ThrowInDefendPosition");
-  l->Register<Move2StartPosition>("Move2StartPosition");
-  l->Register<SetPieceMove<ReceiveFoulPosition>>("Move2ReceiveFoulPosition");
-  l->Register<SetPieceMove<TakeFoulPosition>>("Move2TakeFoulPosition");
+void RegisterSetPieceActions(const Registrar& r) {
+  r.Add<SetPieceMove<FreeKickDefendPosition>>("Move2FreeKickDefendPosition");
+  r.Add<SetPieceMove<CornerKickDefendPosition>>("Move2CornerKickDefendPosition");
+  r.Add<SetPieceMove<ThrowInDefendPosition>>("Move2ThrowInDefendPosition");
+  r.Add<Move2StartPosition>("Move2StartPosition");
+  r.Add<SetPieceMove<ReceiveFoulPosition>>("Move2ReceiveFoulPosition");
+  r.Add<SetPieceMove<TakeFoulPosition>>("Move2TakeFoulPosition");
 }
 
 }  // namespace petrel::atlas::internal

@@ -234,18 +234,10 @@ TEST(BoardEmulatorProcessTest, HostOdometryFollowsTheEmulatedBody) {
   Drive(&host, &emulator, {0.0, 0.0, 0.0}, 0.3, &r);  // stop, and read what follows
   ASSERT_GT(sent, 50);
 
-  // Frames read together carry one host stamp, and atlas::Odometry drops the
-  // motion between equal stamps (see DISABLED_HostOdometryAtTheControlRate...
-  // below); the counts are cumulative, so the last of each batch loses nothing.
-  std::vector<EncoderSample> distinct;
-  for (const EncoderSample& e : r.encoders) {
-    if (!distinct.empty() && distinct.back().stamp == e.stamp) distinct.pop_back();
-    distinct.push_back(e);
-  }
   Odometry odometry;
   odometry.SetPose({-3.0, 1.0, 0.0});
   std::vector<OdometryIncrement> increments;
-  odometry.Update(r.gyro, distinct, &increments);
+  odometry.Update(r.gyro, r.encoders, &increments);
   // --quiet-wheels: the start and the stop only; the stop's line has the final pose.
   const auto lines = emulator.Of("wheels");
   ASSERT_EQ(lines.size(), 2u);
@@ -428,13 +420,11 @@ TEST(BoardEmulatorProcessTest, LinksNameThePortsAndSigtermEndsCleanly) {
   EXPECT_NE(lstat(dir.c_str(), &st), 0) << "the emulator made the directory: it removes it too";
 }
 
-// Known host issue (atlas, not the emulator): SerialMotorBoard stamps every
-// frame of one read with the same host time, and atlas::Odometry treats a
-// sample whose stamp is not later than the last one as a restart, dropping the
-// wheel motion in between. A control loop reading once per 20 ms gets two
-// ODOMETRY frames (100 Hz) per read, so its odometry sees half the distance:
-// 0.59 m of the 1.18 m driven. Enable once fixed in atlas.
-TEST(BoardEmulatorProcessTest, DISABLED_HostOdometryAtTheControlRateFollowsTheBody) {
+// A control loop reading once per 20 ms gets two ODOMETRY frames (100 Hz) per
+// read; both count (SerialMotorBoard stamps each from the board's time, and
+// Odometry loses no motion at an equal stamp). Found by this test: the host's
+// odometry saw half the distance, 0.59 m of the 1.18 m driven.
+TEST(BoardEmulatorProcessTest, HostOdometryAtTheControlRateFollowsTheBody) {
   Emulator emulator({"--quiet-wheels", "--for", "60"});
   const wisdom::Clock& clock = wisdom::SteadyClock::Instance();
   SerialMotorBoard host(emulator.motor(), 115200, clock);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "petrel/atlas/ball_handler.h"
@@ -20,7 +21,10 @@
 namespace petrel::atlas {
 
 /// The motor board: takes wheel set points, streams ODOMETRY frames (encoder
-/// counters and the gyro). Samples are stamped with the host clock when read.
+/// counters and the gyro). Samples are stamped on the host clock from the
+/// board's own time: the board time plus the smallest host-minus-board offset
+/// seen (the transfer only ever adds delay), so frames read together keep the
+/// spacing the board sampled them with.
 class SerialMotorBoard final : public WheelMotors, public WheelEncoders, public Gyro {
  public:
   /// Opens @p device. @throws std::runtime_error as SerialPort does.
@@ -41,14 +45,24 @@ class SerialMotorBoard final : public WheelMotors, public WheelEncoders, public 
   std::vector<serial::Ack> TakeAcks();
   /// Protocol errors and board ERROR frames, oldest first.
   const std::vector<std::string>& errors() const { return errors_; }
+  /// errors(), emptied (a long-running robot reports each once).
+  std::vector<std::string> TakeErrors() { return std::exchange(errors_, {}); }
 
  private:
   SerialPort port_;
   const wisdom::Clock& clock_;
   serial::FrameParser parser_;
   std::uint16_t sequence_ = 0;
+  wisdom::Time StampOf(std::uint32_t board_time_us, wisdom::Time received);
+
   bool have_ticks_ = false;
   std::array<std::int32_t, 3> last_raw_{};
+  // The board's clock, unwrapped, and its offset to the host's.
+  bool have_board_time_ = false;
+  std::uint32_t last_board_raw_ = 0;
+  std::int64_t board_us_ = 0;
+  wisdom::Duration offset_{0};
+  wisdom::Time last_stamp_{0};
   std::array<std::int64_t, 3> ticks_{};  // unwrapped cumulative counters
   std::vector<EncoderSample> encoder_queue_;
   std::vector<GyroSample> gyro_queue_;
@@ -70,6 +84,8 @@ class SerialKickerBoard final : public Kicker, public BallHandler {
   bool WaitAndPoll(std::chrono::milliseconds timeout);
   std::vector<serial::Ack> TakeAcks();
   const std::vector<std::string>& errors() const { return errors_; }
+  /// errors(), emptied (a long-running robot reports each once).
+  std::vector<std::string> TakeErrors() { return std::exchange(errors_, {}); }
 
  private:
   SerialPort port_;

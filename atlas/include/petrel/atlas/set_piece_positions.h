@@ -42,13 +42,13 @@ wisdom::Pose2D ThrowInDefendPosition(const ActionContext& c);
 
 /// Receiver of a static pass (3.4.1): thresholds.receive_foul_distance from the
 /// ball towards the centre of the field (wisdom::FoulPassDirection), facing the
-/// ball; c.targets.receive_foul if the world model gave it. Same posture as
+/// ball; c.team.postures.receive_foul if the world model gave it. Same posture as
 /// wisdom::ReceiveFoulPosition, which IsAtReceiveFoulPosition tests.
 wisdom::Pose2D ReceiveFoulPosition(const ActionContext& c);
 
 /// Taker of a static pass (3.4.1): thresholds.take_foul_distance behind the
 /// ball on the side away from the receiver, facing the centre of the field
-/// (where the receiver stands); c.targets.take_foul if given. Same posture as
+/// (where the receiver stands); c.team.postures.take_foul if given. Same posture as
 /// wisdom::TakeFoulPosition.
 wisdom::Pose2D TakeFoulPosition(const ActionContext& c);
 

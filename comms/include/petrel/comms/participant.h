@@ -42,7 +42,9 @@ struct ParticipantConfig {
   Transport transport = Transport::kLoopback;
   Discovery discovery = Discovery::kSimple;
   /// Discovery servers for Discovery::kServer, "host:port[;host:port...]" as in
-  /// ROS_DISCOVERY_SERVER; empty means read ROS_DISCOVERY_SERVER.
+  /// ROS_DISCOVERY_SERVER; a host is a dotted IPv4 address or a name resolved
+  /// to one when the participant is created. Empty means read
+  /// ROS_DISCOVERY_SERVER.
   std::string discovery_servers;
   FaultInjection faults;  ///< loss and delay on received samples
   /// Clock for delay injection; nullptr means the steady clock. Nullable.

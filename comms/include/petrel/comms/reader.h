@@ -12,6 +12,8 @@
 
 namespace petrel::comms {
 
+class Wakeup;
+
 /// What a reader has seen, for tests and diagnostics.
 struct ReaderStats {
   std::uint64_t received = 0;         ///< samples DDS delivered
@@ -42,6 +44,8 @@ class Reader {
   std::size_t Take(std::vector<T>* out);
   /// The newest due sample, discarding older due ones; nullopt if none.
   std::optional<T> TakeLatest();
+  /// Samples due now (queued, injected delay passed), not taken yet.
+  std::size_t Pending() const;
   /// Blocks until a sample is due or @p timeout passes (real time). True if due.
   bool WaitForData(std::chrono::milliseconds timeout);
   /// Blocks until DDS has delivered at least @p count samples in all (counted
@@ -51,6 +55,10 @@ class Reader {
   /// injection, instead of queueing it. Pass nullptr to go back to queueing.
   /// @throws std::logic_error if the topic has an injected delay.
   void SetListener(std::function<void(const T&)> listener);
+  /// Raises @p wakeup whenever samples arrive (after they are queued; a
+  /// sample with an injected delay is queued, not yet due, when it rings).
+  /// Nullable: nullptr stops it. @pre @p wakeup outlives its use here.
+  void SetWakeup(Wakeup* wakeup);
   /// Number of writers currently matched.
   int matched_writers() const;
   /// Blocks until at least @p count writers are matched or @p timeout passes.

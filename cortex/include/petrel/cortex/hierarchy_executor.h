@@ -78,6 +78,15 @@ class HierarchyExecutor {
   NetStatus status(int node) const;
   /// The primitive actions running now, as "net path:action name", in tree order.
   std::vector<std::string> RunningActions() const;
+  /// One running primitive action; the views stay valid as long as the executor.
+  struct ActionRef {
+    int node;                   ///< the behaviour net instance running it
+    std::string_view net_path;  ///< its path
+    std::string_view name;      ///< the action's registered name
+  };
+  /// The running primitive actions, in tree order, into @p out (cleared first;
+  /// no allocation once @p out has grown).
+  void CollectRunningActions(std::vector<ActionRef>* out) const;
 
   /// Observes every net of the hierarchy. @pre @p observer outlives the handle.
   [[nodiscard]] Subscription Subscribe(NetObserver& observer);

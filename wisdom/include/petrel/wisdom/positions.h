@@ -12,6 +12,7 @@
 namespace petrel::wisdom {
 
 class WorldModel;
+struct PredicateMemory;
 
 /// The four corners of the field, "left" as seen from our goal (+y).
 enum class Corner : int { kOppLeft = 0, kOppRight = 1, kOwnLeft = 2, kOwnRight = 3 };
@@ -44,5 +45,21 @@ Pose2D CornerSearchPosition(const WorldModel& world, Corner corner);
 /// in front of the partner (the attacker) facing it; long pass, where this
 /// robot stands, facing the partner. nullopt without a fresh partner.
 std::optional<Pose2D> DynamicPassReceivePosition(const WorldModel& world);
+
+/// The postures of the situation, computed once per tick for the primitive
+/// actions (atlas's TeamSituation): each is what the matching IsAt...
+/// predicate tests, unset when it cannot be computed (e.g. nobody knows the ball).
+struct Postures {
+  std::optional<Pose2D> dribble;               ///< DribblePosition
+  std::optional<Pose2D> take_foul;             ///< TakeFoulPosition
+  std::optional<Pose2D> receive_foul;          ///< ReceiveFoulPosition
+  std::optional<Pose2D> defender;              ///< DefenderPosition of the fixed goal rank
+  std::optional<Pose2D> dynamic_pass_receive;  ///< DynamicPassReceivePosition
+};
+
+/// Every posture of Postures for @p world now; the defender's for the goal rank
+/// of the fixed role decision (FixedRoles), the first one for the goalkeeper.
+/// @param[in,out] memory the predicates' memory (the fixed roles).
+Postures PosturesOf(const WorldModel& world, PredicateMemory* memory);
 
 }  // namespace petrel::wisdom

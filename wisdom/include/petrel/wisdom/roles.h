@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <string_view>
 
 namespace petrel::wisdom {
 
@@ -19,6 +20,9 @@ struct PredicateMemory;
 enum class Role : std::uint8_t { kNone, kAttacker, kDefender, kSupporter };
 /// The role net's name, e.g. "RoleAttacker"; "None" for kNone.
 const char* RoleName(Role role);
+/// The role whose net is named @p net_name ("RoleAttacker", ...); kNone for
+/// any other name (RoleStop, RoleKeeper, "").
+Role RoleOfNet(std::string_view net_name);
 
 /// One evaluation of the role predicates.
 struct RoleDecision {

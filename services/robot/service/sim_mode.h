@@ -1,9 +1,8 @@
 #pragma once
 // petrel-robot --sim: a whole robot in the simulated world. Its body is atlas
-// (self-localization, ball tracking, navigation, the primitive actions) on the
-// simulated devices that simworld serves over DDS; its decisions are the
-// team's nets (RobotCore); its team talks over the team bus. Time is the
-// simulator's clock, so a match runs the same at any real-time factor.
+// on the simulated devices that simworld serves over DDS; its decisions are
+// the team's nets; its team talks over the team bus. Time is the simulator's
+// clock, so a match runs the same at any real-time factor.
 
 #include <string>
 
@@ -13,7 +12,7 @@
 
 namespace petrel::services {
 
-struct SimRobotOptions {
+struct SimModeOptions {
   BusOptions bus;
   /// Where the robot stands at the start, in its team's field frame (own goal
   /// at -x): the operator's placement, where self-localization starts.
@@ -31,6 +30,6 @@ struct SimRobotOptions {
 /// seconds pass, the world's clock stops for 5 s or @p shutdown. Prints JSON
 /// lines: status reports and a summary. Returns the process exit code.
 /// @throws on bad configuration (nets that do not load, DDS errors).
-int RunSimRobot(const SimRobotOptions& options, ShutdownSignal* shutdown);
+int RunSimMode(const SimModeOptions& options, ShutdownSignal* shutdown);
 
 }  // namespace petrel::services

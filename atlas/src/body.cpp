@@ -1,4 +1,4 @@
-#include "petrel/atlas/robot_runtime.h"
+#include "petrel/atlas/body.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +13,9 @@ double Clamp(double v, double limit) {
 
 }  // namespace
 
-RobotRuntime::RobotRuntime(const RobotConfig& config, const RobotDevices& devices,
-                           const ActionLibrary& library)
+Body::Body(const BodyConfig& config, const RobotDevices& devices)
     : config_(config),
       devices_(devices),
-      library_(library),
       kinematics_(config.base),
       odometry_([&] {
         OdometryParams p = config.odometry;
@@ -30,31 +28,22 @@ RobotRuntime::RobotRuntime(const RobotConfig& config, const RobotDevices& device
       navigator_(config.field, kinematics_, config.navigator) {
   if (!devices.motors || !devices.kicker || !devices.ball_handler || !devices.encoders ||
       !devices.gyro || !devices.camera) {
-    throw std::invalid_argument("RobotRuntime: every device must be given");
+    throw std::invalid_argument("Body: every device must be given");
   }
   localization_.Reset(config.start_pose);
   odometry_.SetPose(config.start_pose);  // dead reckoning alongside, for comparison
-  world_info_.team = config.team;
-  world_info_.robot = config.robot;
+  own_.team = config.team;
+  own_.robot = config.robot;
 }
 
-void RobotRuntime::SetAction(const std::string& name, const ArgValues& args) {
-  library_.Check(name, args);
-  pending_ = std::make_pair(name, args);
-  status_ = ActionStatus::kRunning;  // until the new action has stepped
+void Body::Halt(wisdom::Time now) {
+  twist_ = {};
+  wheels_ = {0.0, 0.0, 0.0};
+  navigator_.Reset();
+  devices_.motors->SetWheelVelocities(wheels_, now);
 }
 
-void RobotRuntime::ClearAction() {
-  pending_.reset();
-  if (action_) {
-    ActionOutput last;
-    action_->Stop(context_, &last);
-  }
-  action_.reset();
-  action_name_.clear();
-}
-
-void RobotRuntime::ResetPose(const wisdom::Pose2D& pose, double sigma_xy, double sigma_theta) {
+void Body::ResetPose(const wisdom::Pose2D& pose, double sigma_xy, double sigma_theta) {
   localization_.Reset(pose, sigma_xy, sigma_theta);
   navigator_.Reset();
   twist_ = {};
@@ -62,7 +51,8 @@ void RobotRuntime::ResetPose(const wisdom::Pose2D& pose, double sigma_xy, double
   possession_votes_ = 0;
 }
 
-void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
+void Body::Sense(wisdom::Time now, const std::vector<wisdom::WorldInfo>& teammates) {
+  host_.BeginTick();
   // Odometry and the localization's prediction.
   encoder_scratch_.clear();
   gyro_scratch_.clear();
@@ -97,9 +87,9 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
       }
     }
     if (ball) ball_filter_.Update(*ball, pose, localization_.covariance(), seen->stamp);
-    std::vector<wisdom::Detection> balls;
-    if (ball) balls.push_back(*ball);
-    UpdatePossession(balls, seen->stamp);
+    ball_scratch_.clear();
+    if (ball) ball_scratch_.push_back(*ball);
+    UpdatePossession(ball_scratch_, seen->stamp);
   }
   ball_filter_.Predict(now);
   const double memory = config_.obstacle_memory;
@@ -114,10 +104,9 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   }
 
   // The context of the action.
-  ActionContext& x = context_;
+  ActionContext& x = *host_.mutable_context();
   x.now = now;
   x.robot = config_.robot;
-  ApplyTeamInputs(team, &x);
   x.pose = localization_.pose();
   const BodyTwist& t = odometry_.twist();
   const double c = std::cos(x.pose.theta), s = std::sin(x.pose.theta);
@@ -125,13 +114,13 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   const Eigen::Matrix3d& pc = localization_.covariance();
   x.pose_sigma = std::sqrt(std::max(0.0, 0.5 * (pc(0, 0) + pc(1, 1))));
   const wisdom::BallEstimate own = ball_filter_.Estimate(now);
-  x.ball = cooperative_.Fuse(own, x.pose_sigma, CooperativeBall::ReportsOf(team.teammates), now);
+  x.ball = cooperative_.Fuse(own, x.pose_sigma, CooperativeBall::ReportsOf(teammates), now);
   x.ball_seen_by_self = own.visible;
   x.has_ball = has_ball_;
   x.kicker_operational = config_.kicker_operational;
   x.obstacles.clear();
   for (const SeenObstacle& o : obstacles_) x.obstacles.push_back(o.obstacle);
-  for (const wisdom::WorldInfo& w : team.teammates) {
+  for (const wisdom::WorldInfo& w : teammates) {
     // A teammate not seen by the camera is still in the way.
     bool seen = false;
     for (const wisdom::Obstacle& o : x.obstacles) {
@@ -156,14 +145,14 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   x.max_rotation = config_.base.max_rotation;
 
   // The outgoing WorldInfo (own observations only: teammates fuse them).
-  wisdom::WorldInfo& w = world_info_;
+  wisdom::WorldInfo& w = own_;
   w.stamp = now;
   w.pose = x.pose;
   w.pose_covariance = localization_.covariance_array();
   w.velocity = x.velocity;
   w.angular_velocity = t.wz;
   w.motors_on = true;
-  w.running = true;
+  w.running = running_;
   w.kicker_operational = config_.kicker_operational;
   w.has_ball = has_ball_;
   w.ball = own;
@@ -173,8 +162,7 @@ void RobotRuntime::Sense(wisdom::Time now, const TeamInputs& team) {
   }
 }
 
-void RobotRuntime::UpdatePossession(const std::vector<wisdom::Detection>& balls,
-                                    wisdom::Time stamp) {
+void Body::UpdatePossession(const std::vector<wisdom::Detection>& balls, wisdom::Time stamp) {
   bool in_mouth = false;
   for (const wisdom::Detection& d : balls) {
     in_mouth |= d.range_m >= config_.possession_min_range &&
@@ -192,18 +180,26 @@ void RobotRuntime::UpdatePossession(const std::vector<wisdom::Detection>& balls,
   }
 }
 
-void RobotRuntime::Actuate(wisdom::Time now, double dt) {
+void Body::Actuate(wisdom::Time now) {
+  const double dt =
+      last_actuate_ ? std::clamp(wisdom::ToSeconds(now - *last_actuate_), 1e-3, 0.2) : 0.02;
+  last_actuate_ = now;
+  // Nobody commanded: stand still, decelerating, the drum as it is.
+  command_ = host_.command() != nullptr ? *host_.command() : ActionOutput{};
+  const ActionOutput& out = command_;
+  const ActionContext& x = host_.context();
   BodyTwist want;
-  switch (output_.motion) {
+  switch (out.motion) {
+    case MotionKind::kHalt: navigator_.Reset(); break;
     case MotionKind::kStop: navigator_.Reset(); break;
-    case MotionKind::kTwist: want = kinematics_.Limit(output_.twist); break;
+    case MotionKind::kTwist: want = kinematics_.Limit(out.twist); break;
     case MotionKind::kNavigate: {
       NavigationInput in;
-      in.pose = context_.pose;
-      in.ball = context_.ball.position;
-      in.ball_known = context_.ball_known();
-      in.obstacles = context_.obstacles;
-      want = navigator_.Step(output_.goal, in, dt);
+      in.pose = x.pose;
+      in.ball = x.ball.position;
+      in.ball_known = x.ball_known();
+      in.obstacles = x.obstacles;
+      want = navigator_.Step(out.goal, in, dt);
       break;
     }
   }
@@ -218,63 +214,21 @@ void RobotRuntime::Actuate(wisdom::Time now, double dt) {
   }
   twist_ = {twist_.vx + dvx, twist_.vy + dvy, twist_.wz + Clamp(want.wz - twist_.wz, ang)};
   twist_ = kinematics_.Limit(twist_);
+  if (out.motion == MotionKind::kHalt) twist_ = {};
   const Eigen::Vector3d wheels = kinematics_.WheelSpeeds(twist_);
-  devices_.motors->SetWheelVelocities({wheels[0], wheels[1], wheels[2]}, now);
-  if (output_.handler) {
-    devices_.ball_handler->SetBallHandler(output_.handler->engaged, output_.handler->drum_rad_s,
-                                          now);
-    handler_engaged_ = output_.handler->engaged && output_.handler->drum_rad_s > 0.0;
+  wheels_ = {wheels[0], wheels[1], wheels[2]};
+  devices_.motors->SetWheelVelocities(wheels_, now);
+  if (out.handler) {
+    devices_.ball_handler->SetBallHandler(out.handler->engaged, out.handler->drum_rad_s, now);
+    handler_engaged_ = out.handler->engaged && out.handler->drum_rad_s > 0.0;
   }
-  if (output_.kick) {
-    devices_.kicker->Kick(std::clamp(output_.kick->strength, 0.0, 1.0),
-                          std::max(0.0, output_.kick->lob_angle_rad), now);
+  if (out.kick) {
+    devices_.kicker->Kick(std::clamp(out.kick->strength, 0.0, 1.0),
+                          std::max(0.0, out.kick->lob_angle_rad), now);
     has_ball_ = false;
     possession_votes_ = 0;
+    ++kicks_;
   }
-}
-
-void ApplyTeamInputs(const TeamInputs& team, ActionContext* x) {
-  x->role = team.role;
-  x->teammates.clear();
-  for (const wisdom::WorldInfo& w : team.teammates) {
-    Teammate m;
-    m.robot = w.robot;
-    m.pose = w.pose;
-    m.role = RoleFromName(w.role);
-    m.has_ball = w.has_ball;
-    m.running = w.running;
-    x->teammates.push_back(m);
-  }
-  x->set_piece = team.set_piece;
-  x->set_piece_ours = team.set_piece_ours;
-  x->partner = team.partner;
-  x->pass = team.pass;
-  x->thresholds = team.thresholds;
-  x->targets = team.targets;
-}
-
-ActionStatus RobotRuntime::Tick(wisdom::Time now, const TeamInputs& team) {
-  const double dt = last_tick_ ? std::clamp(wisdom::ToSeconds(now - *last_tick_), 1e-3, 0.2) : 0.02;
-  last_tick_ = now;
-  Sense(now, team);
-  if (pending_) {
-    if (action_) {
-      ActionOutput last;
-      action_->Stop(context_, &last);
-    }
-    action_ = library_.Create(pending_->first, pending_->second);
-    action_name_ = pending_->first;
-    pending_.reset();
-    action_->Start(context_);
-  }
-  output_ = ActionOutput{};
-  output_.world_info = &world_info_;
-  ActionStatus status = ActionStatus::kSucceeded;
-  if (action_) status = action_->Step(context_, &output_);
-  output_.world_info = nullptr;
-  Actuate(now, dt);
-  status_ = status;
-  return status;
 }
 
 }  // namespace petrel::atlas

@@ -1,0 +1,94 @@
+#include "sim_mode.h"
+
+#include <iostream>
+
+#include "petrel/atlas/dds_devices.h"
+#include "petrel/comms/team_bus.h"
+#include "petrel/comms/wakeup.h"
+#include "petrel/robot/robot.h"
+#include "robot_loop.h"
+
+namespace petrel::services {
+namespace {
+
+using std::chrono::milliseconds;
+
+// The simulator's clock: it moves with the world's SimClockTicks, which also
+// wake the loop; five real seconds without one mean the world went away.
+class SimLoopTime final : public LoopTime {
+ public:
+  explicit SimLoopTime(atlas::SimClockFollower* clock) : clock_(clock) {}
+  wisdom::Time Now() override {
+    if (clock_->Update()) last_move_ = std::chrono::steady_clock::now();
+    return clock_->clock().Now();
+  }
+  std::chrono::steady_clock::time_point WakeBy(wisdom::Time /*next*/) override {
+    return std::chrono::steady_clock::now() + milliseconds(100);
+  }
+  std::string Stopped() override {
+    return std::chrono::steady_clock::now() - last_move_ > std::chrono::seconds(5)
+               ? "the world's clock stopped"
+               : "";
+  }
+
+ private:
+  atlas::SimClockFollower* clock_;
+  std::chrono::steady_clock::time_point last_move_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
+  const std::string who = o.bus.team + "/" + std::to_string(o.bus.robot);
+  comms::TeamBus bus(ToParticipantConfig(o.bus, "petrel-robot/" + who));
+  atlas::DdsDevices devices(bus.participant(), atlas::DeviceAddress{});
+  atlas::SimClockFollower clock(bus.participant());
+  comms::Wakeup wakeup;
+  bus.SetWakeup(&wakeup);
+  clock.reader().SetWakeup(&wakeup);
+
+  robot::RobotSetup setup;
+  setup.world.team = o.bus.team;
+  setup.world.robot = o.bus.robot;
+  setup.world.team_size = o.team_size;
+  setup.world.goalkeeper = o.goalkeeper;
+  setup.world.start_positions[o.bus.robot] = o.start;
+  const bool keeper = o.bus.robot == o.goalkeeper;
+  setup.manifest = o.nets + (keeper ? "/keeper.yaml" : "/robot.yaml");
+  atlas::RobotDevices d;
+  d.motors = &devices.motors;
+  d.kicker = &devices.kicker;
+  d.ball_handler = &devices.ball_handler;
+  d.encoders = &devices.encoders;
+  d.gyro = &devices.gyro;
+  d.camera = &devices.detections;
+  robot::Robot robot(setup, d, &bus, &clock.clock());
+
+  // Discovery (real time): the world's clock and this robot's devices.
+  const auto wait = milliseconds(static_cast<int>(o.discovery_s * 1000));
+  if (!clock.reader().WaitForWriters(1, wait) ||
+      !devices.encoders.reader().WaitForWriters(1, wait) ||
+      !devices.gyro.reader().WaitForWriters(1, wait) ||
+      !devices.motors.writer().WaitForReaders(1, wait)) {
+    std::cerr << "petrel-robot " << who << ": no simulated world serves this robot on domain "
+              << o.bus.domain << " (start simworld with this team and robot)\n";
+    return 3;
+  }
+  // The first tick waits for the world's clock.
+  if (!clock.reader().WaitForData(milliseconds(5000))) {
+    std::cerr << "petrel-robot " << who << ": the world's clock does not tick\n";
+    return 3;
+  }
+  SimLoopTime time(&clock);
+  LoopOptions loop;
+  loop.mode = "sim";
+  loop.control_hz = o.control_hz;
+  loop.report_s = o.report_s;
+  loop.run_s = o.run_s;
+  const int rc = RunRobotLoop(robot, bus, wakeup, time, loop, shutdown, std::cout);
+  bus.SetWakeup(nullptr);
+  clock.reader().SetWakeup(nullptr);
+  return rc;
+}
+
+}  // namespace petrel::services

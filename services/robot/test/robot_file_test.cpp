@@ -1,0 +1,123 @@
+// Tests for services/robot/service/robot_file.cpp: the robot file of a real robot.
+#include "service/robot_file.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "petrel/cortex/diagnostic.h"
+
+namespace petrel::services {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+constexpr const char* kGood = R"(team: cyan
+robot: 3
+team_size: 5
+goalkeeper: 1
+start_pose: [-3.0, 1.5, 0.25]
+control_hz: 40
+report_s: 0.5
+bus:
+  domain: 7
+  transport: network
+  discovery_server: [coach.local:11811, 192.168.1.10:11812]
+devices:
+  motor_board: {port: /dev/ttyUSB0, baud: 230400}
+  kicker_board: {port: /dev/ttyUSB1}
+  gyro: motor_board
+  camera:
+    source: video/field.avi
+    loop: true
+    fps: 15
+    model: {height_m: 0.75, panels: 4, columns: 2, width_px: 320, height_px: 240}
+)";
+
+TEST(RobotFileTest, ReadsEveryKey) {
+  const RobotFile dut = ParseRobotFile(kGood, "cyan-3.yaml", "/etc/petrel");
+  EXPECT_EQ(dut.team, "cyan");
+  EXPECT_EQ(dut.robot, 3);
+  EXPECT_EQ(dut.goalkeeper, 1);
+  EXPECT_DOUBLE_EQ(dut.start_pose.theta, 0.25);
+  EXPECT_DOUBLE_EQ(dut.control_hz, 40.0);
+  EXPECT_EQ(dut.bus.domain, 7);
+  EXPECT_EQ(dut.bus.team, "cyan");
+  EXPECT_EQ(dut.bus.robot, 3);
+  EXPECT_EQ(dut.bus.transport, "network");
+  EXPECT_EQ(dut.bus.discovery_servers, "coach.local:11811;192.168.1.10:11812");
+  EXPECT_EQ(dut.motor_board.port, "/dev/ttyUSB0");
+  EXPECT_EQ(dut.motor_board.baud, 230400);
+  EXPECT_EQ(dut.kicker_board.baud, 115200);
+  EXPECT_EQ(dut.camera.source, "/etc/petrel/video/field.avi");  // relative to the file
+  EXPECT_TRUE(dut.camera.loop);
+  EXPECT_DOUBLE_EQ(dut.camera.fps, 15.0);
+  EXPECT_DOUBLE_EQ(dut.camera.model.height, 0.75);
+  EXPECT_DOUBLE_EQ(dut.camera.model.pitch_down_deg, 38.0);  // the default
+  // A device keeps its path.
+  const std::string device =
+      std::string(kGood).replace(std::string(kGood).find("video/field.avi"), 15, "/dev/video2");
+  EXPECT_EQ(ParseRobotFile(device, "f.yaml", "/etc").camera.source, "/dev/video2");
+}
+
+TEST(RobotFileTest, RefusesEveryProblemWithItsLine) {
+  const std::string bad = R"(team: cyan
+robot: 300
+start_pose: [1, 2]
+colour: blue
+bus:
+  transport: carrier-pigeon
+  discovery_server: coach.local
+devices:
+  motor_board: {port: /dev/ttyUSB0, baud: fast}
+  kicker_board: {baud: 115200}
+  gyro: imu
+  camera: {source: /dev/video0, fps: -1, lens: fisheye}
+)";
+  EXPECT_THAT(
+      [&] { (void)ParseRobotFile(bad, "cyan-3.yaml", ""); },
+      ThrowsMessage<cortex::LoadError>(AllOf(
+          HasSubstr("cyan-3.yaml:2: error: robot is '300' (expected this robot's number in its "
+                    "team, an integer in 0..255)"),
+          HasSubstr("cyan-3.yaml:3: error: start_pose is a list (expected [x, y, theta]"),
+          HasSubstr("cyan-3.yaml:4: error: unknown key 'colour' in the robot file"),
+          HasSubstr("cyan-3.yaml:6: error: transport is 'carrier-pigeon'"),
+          HasSubstr("cyan-3.yaml:7: error: discovery_server 'coach.local' (expected host:port"),
+          HasSubstr("cyan-3.yaml:9: error: baud is 'fast'"),
+          HasSubstr("cyan-3.yaml:10: error: kicker_board has no port"),
+          HasSubstr("cyan-3.yaml:11: error: gyro is 'imu' (expected motor_board"),
+          HasSubstr("cyan-3.yaml:12: error: fps is '-1'"),
+          HasSubstr("cyan-3.yaml:12: error: unknown key 'lens' in camera"))));
+}
+
+TEST(RobotFileTest, NamesWhatIsMissingAndMalformedYaml) {
+  EXPECT_THAT([] { (void)ParseRobotFile("team: cyan\n", "f.yaml", ""); },
+              ThrowsMessage<cortex::LoadError>(AllOf(HasSubstr("the robot file has no robot"),
+                                                     HasSubstr("has no start_pose"),
+                                                     HasSubstr("devices is not a mapping"))));
+  EXPECT_THAT([] { (void)ParseRobotFile("team: [cyan\n", "f.yaml", ""); },
+              ThrowsMessage<cortex::LoadError>(HasSubstr("f.yaml:2: error: malformed YAML")));
+  EXPECT_THAT([] { (void)ReadRobotFile("/nonexistent/robot.yaml"); },
+              ThrowsMessage<cortex::LoadError>(
+                  HasSubstr("/nonexistent/robot.yaml: error: cannot read the robot file")));
+}
+
+// Every example file of deploy/robots is a valid robot file.
+TEST(RobotFileTest, TheDeployedExamplesRead) {
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(PETREL_SOURCE_DIR) + "/deploy/robots")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const RobotFile f = ReadRobotFile(entry.path().string());
+    EXPECT_EQ(entry.path().stem().string(), f.team + "-" + std::to_string(f.robot));
+    ++files;
+  }
+  EXPECT_GE(files, 5);
+}
+
+}  // namespace
+}  // namespace petrel::services
