@@ -59,6 +59,10 @@ std::unique_ptr<PrimitiveAction> ActionRegistry::Create(
   }
   ActionArgs args;
   try {
+    if (manifest->takes_any_arguments) {
+      for (const auto& [key, value] : given) args.Set(key, value);
+      return CreateBound(name, args);
+    }
     args = BindArgs(manifest->args, given);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("action [" + std::string(name) + "]: " + e.what());

@@ -179,7 +179,7 @@ class TreeBuilder {
         const ActionManifest* manifest = actions_ ? actions_->Find(p.base_name) : nullptr;
         if (actions_ != nullptr && manifest == nullptr) {
           Missing("action", p.base_name, at, "an action registered in the ActionRegistry");
-        } else if (manifest != nullptr) {
+        } else if (manifest != nullptr && !manifest->takes_any_arguments) {
           try {
             (void)BindArgs(manifest->args, children[slot].args);
           } catch (const std::invalid_argument& e) {

@@ -48,7 +48,9 @@ const std::map<std::string, DeadlockException>& Exceptions() {
   static const std::map<std::string, DeadlockException> kTable = [] {
     std::map<std::string, DeadlockException> t;
     t["BehaviorStop"] = {"action.Stop", "single action: runs until the selecting net leaves"};
-    t["RoleStop"] = {"action.BehaviorStop", "a stopped robot stands until TacticBase leaves"};
+    t["BehaviorHalt"] = {"action.Stop(halt=true)",
+                         "single action: runs until the selecting net leaves"};
+    t["RoleStop"] = {"action.BehaviorHalt", "a stopped robot halts until TacticBase leaves"};
     for (const char* send : {"BehaviorSendFoulFinished", "BehaviorSendStaticPassRequest",
                              "BehaviorSendStaticPassAccept", "BehaviorSendShortPassRequest",
                              "BehaviorSendLongPassRequest", "BehaviorSendDynamicPassAccept",
@@ -100,7 +102,7 @@ PetriNet CloseMacro(const PetriNet& net) {
 }
 
 TEST(TeamNetsTest, TheDirectoryHoldsEveryNet) {
-  EXPECT_EQ(NetFiles().size(), 45u);
+  EXPECT_EQ(NetFiles().size(), 46u);
   for (const auto& [name, exception] : Exceptions()) {
     EXPECT_TRUE(fs::exists(kNets / (name + ".pnml"))) << name;
   }

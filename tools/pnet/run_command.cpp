@@ -118,7 +118,11 @@ int RunRun(const RunOptions& options) {
   }
   cortex::ActionRegistry actions;
   for (const std::string& name : hierarchy.actions()) {
-    actions.Register<ScriptedAction>(name);
+    // Stand-ins for the real actions: they take the arguments the places give.
+    cortex::ActionManifest manifest{name, "scripted stand-in", {}, {}};
+    manifest.takes_any_arguments = true;
+    actions.Register(std::move(manifest),
+                     cortex::PlainActionFactory([] { return std::make_unique<ScriptedAction>(); }));
   }
   cortex::ExecutorOptions executor_options;
   executor_options.max_firings_per_tick = options.max_firings;

@@ -87,14 +87,21 @@ namespace {
 
 class Stop final : public Action {
  public:
-  explicit Stop(const ActionArgs&) {}
-  static ArgList ProvidedArgs() { return {}; }
+  explicit Stop(const ActionArgs& a) : halt_(a.Bool("halt")) {}
+  static ArgList ProvidedArgs() {
+    return {InputArg<bool>("halt", false,
+                           "zero wheel speed at once, without the deceleration ramp (the "
+                           "referee's STOP)")};
+  }
   static const char* Doc() { return "Stands still; keeps a held ball in the drum."; }
   ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
-    out->motion = MotionKind::kStop;
+    out->motion = halt_ ? MotionKind::kHalt : MotionKind::kStop;
     if (c.has_ball) HoldBall(out);
     return ActionStatus::kSucceeded;
   }
+
+ private:
+  bool halt_;
 };
 
 class Move2Pose final : public Action {

@@ -199,12 +199,16 @@ def role_supporter():
 def role_stop():
     net = Net("RoleStop", "behavior_coordinator", "role", "3.2.1",
               "The role of a robot that does not run: it leaves any commitment (STOPPED to a "
-              "partner, no-op when there is none) and stands still.",
+              "partner, no-op when there is none) and, in the same tick, stands still at once.",
               ["The thesis' RoleStop \"should only be a primitive action\"; ending a commitment "
-               "first keeps a robot switched off from holding its partner (and its own fixed "
-               "role) in an attempt."])
+               "keeps a robot switched off from holding its partner (and its own fixed role) in "
+               "an attempt.",
+               "BehaviorHalt runs beside BehaviorSendStopped from the first tick, so the "
+               "referee's STOP is obeyed in the tick it arrives (zero wheel speed, no ramp), "
+               "not a tick later when STOPPED is out."])
     send = net.place(A("BehaviorSendStopped"), 1)
-    net.event("StoppedSent", [send], [A("BehaviorStop")])
+    net.place(A("BehaviorHalt"), 1)
+    net.event("StoppedSent", [send], ["Sent"])
     return net
 
 
@@ -212,10 +216,10 @@ def role_keeper():
     net = Net("RoleKeeper", "behavior_coordinator", "role", "(new: the goalkeeper)",
               "The goalkeeper's behaviours: BehaviorKeepGoal while the game runs, its start "
               "position (on the goal line) while a set piece or dropped ball is announced, "
-              "BehaviorStop when the game is stopped.",
+              "BehaviorHalt when the game is stopped.",
               ["An announced set piece is the play state between STOP and START: neither "
                "`GameIsStarted` nor `GameIsStopped`."])
-    stop, keep, start = A("BehaviorStop"), A("BehaviorKeepGoal"), A("BehaviorMove2StartPosition")
+    stop, keep, start = A("BehaviorHalt"), A("BehaviorKeepGoal"), A("BehaviorMove2StartPosition")
     net.place(stop, 1)
     net.t([stop], [keep], ["GameIsStarted"])
     net.t([keep], [stop], ["!GameIsStarted"])

@@ -494,6 +494,10 @@ def all_nets():
         single("BehaviorStop", "Stop", "3.2.2, 3.3",
                "Stands still (the initial behaviour of every role and macro; waiting states "
                "of the static-pass commitment)."),
+        single("BehaviorHalt", "Stop(halt=true)", "3.2.1 (new)",
+               "Stands still at once: zero wheel speed from its first tick, without the "
+               "deceleration ramp (the referee's STOP: RoleStop, the keeper while the game "
+               "is stopped)."),
     ]
     for name, act, event, thesis, purpose in SEND_BEHAVIOURS:
         nets.append(send_once(name, act, event, thesis, purpose))

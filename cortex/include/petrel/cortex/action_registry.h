@@ -30,6 +30,9 @@ struct ActionManifest {
   std::string description;          ///< one line, may be empty
   std::vector<std::string> events;  ///< events it may raise into its net
   ArgList args;                     ///< the arguments it takes (action_args.h)
+  /// A stand-in that takes whatever arguments a place gives, unchecked (tools
+  /// that run nets without their real actions, as `pnet run`).
+  bool takes_any_arguments = false;
 };
 
 /// Holds the primitive actions BehaviorExecutor nets may name.
