@@ -13,3 +13,8 @@ petrel_set_warnings(petrel_scenario_support)
 
 petrel_add_test(team_scenarios_test SOURCES team_scenarios_test.cpp
                 DEPS petrel_scenario_support LABELS scenario TIMEOUT 600)
+
+# One whole robot on a kinematic body (the Robot's own tests).
+petrel_add_test(robot_test SOURCES robot_test.cpp
+                DEPS petrel_scenario_support LABELS unit)
+target_compile_definitions(robot_test PRIVATE PETREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -108,6 +108,9 @@ def role_attacker():
               ["\"Until the game is stopped\" is `NOT_GameIsStarted`: it covers STOP, PARK and "
                "a set piece announced without a STOP, and is the complement of what started "
                "the behaviour, so no valuation cycles within a tick.",
+               "While the game does not run the role rests in BehaviorHalt (every role's "
+               "first place): the referee's STOP is obeyed in the tick it arrives, at zero "
+               "wheel speed, not after a deceleration ramp.",
                "TakeFoul is entered from BehaviorFoulDefend (\"the behaviour to defend against "
                "a foul will be selected. From this point ... ShouldITakeFoul\") and only while "
                "`DynamicPassControl` holds its token (read, not consumed): no dynamic-pass "
@@ -126,7 +129,7 @@ def role_attacker():
                "Besides `DynamicPassEnded` and `StopDynamicPass`, the event "
                "`PartnerStoppedCommitment` (2.5.3's <Partner>StoppedCommitment) ends the "
                "relational behaviour at once."])
-    stop = net.place(A("BehaviorStop"), 1)
+    stop = net.place(A("BehaviorHalt"), 1)
     attack, edge = A("BehaviorBaseAttack"), A("BehaviorMove2OppPenaltyArea")
     fd, _ = _set_pieces(net, stop)
     net.t([stop], [attack], RUNNING + ["!BallInOppGoalArea"])
@@ -150,10 +153,10 @@ def role_defender():
               "runs, BehaviorDroppedBall and BehaviorFoulDefend otherwise, and FindFoulPosition "
               "when the robot is chosen to look for the ball.",
               ["A found ball (`GOAL_REACHED`) returns to the behaviour the search started "
-               "from; `GOAL_NOT_REACHED` (not found before START or STOP) to BehaviorStop.",
+               "from; `GOAL_NOT_REACHED` (not found before START or STOP) to BehaviorHalt.",
                "There are two FindFoulPosition places (`macro.FindFoulPosition` from the "
                "dropped ball, `#2` from a set piece) so each knows where to return."])
-    stop = net.place(A("BehaviorStop"), 1)
+    stop = net.place(A("BehaviorHalt"), 1)
     fd, _ = _set_pieces(net, stop, finder_from_dropped=True)
     net.t([stop], [A("BehaviorBaseDefend")], RUNNING)
     net.t([A("BehaviorBaseDefend")], [stop], ["!GameIsStarted"])
@@ -178,7 +181,7 @@ def role_supporter():
                "never makes both true (the receiver is ranked second to a known ball).",
                "The dynamic-pass structure is RoleAttacker's with BehaviorBaseSupport, "
                "BehaviorDynamicPassReceiver and CommitmentEstablishmentDynamicPassSupporter."])
-    stop = net.place(A("BehaviorStop"), 1)
+    stop = net.place(A("BehaviorHalt"), 1)
     support = A("BehaviorBaseSupport")
     fd, _ = _set_pieces(net, stop, finder_from_dropped=True)
     net.t([stop], [support], RUNNING)

@@ -1,0 +1,210 @@
+// Tests for services/robot/src/robot.cpp: one whole robot (its nets, its
+// world model, atlas's body) on a kinematic body of the scenario world, with
+// the in-memory team network and a manual clock.
+#include "petrel/robot/robot.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "petrel/cortex/diagnostic.h"
+#include "petrel/robot/local_team_network.h"
+#include "petrel/wisdom/clock.h"
+#include "scenario_match.h"
+#include "scenario_world.h"
+
+namespace petrel::robot {
+namespace {
+
+using ::testing::HasSubstr;
+using wisdom::CommitmentKind;
+using wisdom::RefereeCommand;
+using wisdom::RefereeCommandKind;
+
+RefereeCommand Referee(RefereeCommandKind kind, const std::string& team, std::uint64_t seq) {
+  RefereeCommand c;
+  c.command = kind;
+  c.target_team = team;
+  c.sequence = seq;
+  return c;
+}
+
+bool Has(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+std::string Name(const std::string& commander) {
+  return commander.substr(commander.rfind(':') + 1);
+}
+
+// One robot of team cyan (keeper 1) standing at @p pose, the ball at @p ball.
+class OneRobot {
+ public:
+  OneRobot(int number, const std::string& manifest, const wisdom::Pose2D& pose,
+           const wisdom::Vec2& ball)
+      : world_(scenarios::WorldParams{}, &clock_), network_(LocalNetworkParams{}, &clock_) {
+    scenarios::Body& body = world_.AddRobot(number, pose, pose);
+    world_.PlaceBall(ball);
+    RobotSetup setup;
+    setup.world.team = "cyan";
+    setup.world.robot = number;
+    setup.world.goalkeeper = 1;
+    setup.world.start_positions[number] = pose;
+    setup.manifest = manifest;
+    dut_ = std::make_unique<Robot>(setup, body.devices, network_.Endpoint(number), &clock_);
+  }
+  const TickReport& Step() {
+    clock_.Advance(wisdom::Seconds(0.02));
+    const TickReport& t = dut_->Tick(clock_.Now());
+    world_.Integrate(0.02);
+    return t;
+  }
+  Robot& dut() { return *dut_; }
+  LocalTeamNetwork& network() { return network_; }
+  scenarios::ScenarioWorld& world() { return world_; }
+
+ private:
+  wisdom::ManualClock clock_;
+  scenarios::ScenarioWorld world_;
+  LocalTeamNetwork network_;
+  std::unique_ptr<Robot> dut_;
+};
+
+TEST(RobotTest, StopsUntilRunningThenDefendsAndPublishesItsRole) {
+  OneRobot r(2, scenarios::FieldPlayerManifest(), {-8.0, 1.0, 0.0}, {8.5, 0.0});  // unseen
+  r.dut().mutable_body()->set_running(false);  // switched off
+  const TickReport& t = r.Step();
+  EXPECT_EQ(t.role, "RoleStop");
+  EXPECT_EQ(r.dut().last_published().role, "RoleStop");
+  EXPECT_FALSE(r.dut().last_published().running);
+  EXPECT_EQ(Name(t.commander), "Stop");  // BehaviorHalt
+  EXPECT_EQ(r.dut().body().last_wheels(), (std::array<double, 3>{0.0, 0.0, 0.0}));
+  r.dut().mutable_body()->set_running(true);
+  for (int i = 0; i < 3; ++i) r.Step();
+  EXPECT_EQ(r.dut().last_tick().role, "RoleDefender");
+  EXPECT_EQ(r.dut().last_published().robot, 2);
+  EXPECT_EQ(r.dut().last_published().team, "cyan");
+  EXPECT_TRUE(r.dut().last_messages().empty());
+  EXPECT_TRUE(r.dut().action_failures().empty());
+  EXPECT_TRUE(r.dut().conflicts().empty());
+  EXPECT_EQ(r.dut().record().ticks, 4u);
+}
+
+TEST(RobotTest, AloneAtOurFreeKickRequestsGivesUpAndTakesItAlone) {
+  OneRobot r(2, scenarios::FieldPlayerManifest(), {0.0, 0.0, 0.0}, {1.0, 0.0});
+  r.network().Referee(Referee(RefereeCommandKind::kStop, "", 1));
+  for (int i = 0; i < 5; ++i) r.Step();
+  r.network().Referee(Referee(RefereeCommandKind::kFreeKick, "cyan", 2));
+  std::vector<CommitmentKind> sent;
+  std::vector<std::string> behaviours;
+  for (int i = 0; i < 25; ++i) {
+    const TickReport& t = r.Step();
+    for (const auto& m : r.dut().last_messages()) sent.push_back(m.kind);
+    if (!Has(behaviours, t.behavior)) behaviours.push_back(t.behavior);
+  }
+  // The only robot running: the request timer ends at once, the request is
+  // withdrawn (STOPPED), and BehaviorFoulTakerAlone goes to the ball.
+  EXPECT_EQ(sent,
+            (std::vector<CommitmentKind>{CommitmentKind::kRequest, CommitmentKind::kStopped}));
+  EXPECT_TRUE(Has(behaviours, "BehaviorFoulTakerAlone"));
+  EXPECT_EQ(r.dut().last_tick().role, "RoleAttacker");
+  EXPECT_FALSE(r.dut().world().commitment().active());
+  EXPECT_TRUE(r.dut().action_failures().empty());
+}
+
+// The referee's STOP is obeyed in the tick it is taken: zero wheel speed.
+TEST(RobotTest, StopHaltsTheWheelsInTheTickItArrives) {
+  OneRobot r(2, scenarios::FieldPlayerManifest(), {-4.0, 0.0, 0.0}, {3.0, 1.0});
+  r.network().Referee(Referee(RefereeCommandKind::kStart, "", 1));
+  double fastest = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    r.Step();
+    for (double w : r.dut().body().last_wheels()) fastest = std::max(fastest, std::abs(w));
+  }
+  ASSERT_EQ(r.dut().last_tick().role, "RoleAttacker");
+  ASSERT_GT(fastest, 5.0) << "it should be driving to the ball";
+  r.network().Referee(Referee(RefereeCommandKind::kStop, "", 2));
+  const TickReport& t = r.Step();
+  EXPECT_EQ(t.referee_commands, 1);
+  EXPECT_EQ(t.role, "RoleAttacker");  // the role stays; it rests in BehaviorHalt
+  EXPECT_EQ(t.behavior, "BehaviorHalt");
+  EXPECT_EQ(r.dut().body().last_wheels(), (std::array<double, 3>{0.0, 0.0, 0.0}));
+  EXPECT_EQ(r.dut().body().last_command().motion, atlas::MotionKind::kHalt);
+}
+
+TEST(RobotTest, TheKeeperCoversTheGoalWhenTheGameRuns) {
+  OneRobot r(1, scenarios::KeeperManifest(), {-8.6, 0.0, 0.0}, {-3.0, 1.0});
+  r.network().Referee(Referee(RefereeCommandKind::kKickoff, "magenta", 1));
+  r.Step();
+  const TickReport& t = r.Step();
+  EXPECT_EQ(t.role, "RoleKeeper");
+  EXPECT_TRUE(r.dut().last_published().is_goalkeeper);
+  r.network().Referee(Referee(RefereeCommandKind::kStart, "", 2));
+  r.Step();
+  EXPECT_EQ(r.dut().last_tick().behavior, "BehaviorKeepGoal");
+  EXPECT_EQ(Name(r.dut().last_tick().commander), "CoverGoal");
+}
+
+// A net is checked against the whole vocabulary when the robot is built.
+TEST(RobotTest, NetsWithAnUnknownActionOrABadArgumentAreRefused) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / ("petrel_robot_nets_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+  };
+  auto net = [](const std::string& name, const std::string& label) {
+    return "<?xml version=\"1.0\"?><pnml><net id=\"" + name +
+           "\" type=\"P/T net\"><place id=\"P1\"><name><value>" + label +
+           "</value></name><initialMarking><value>Default,1</value></initialMarking></place>"
+           "</net></pnml>\n";
+  };
+  write("robot.yaml", "root: TacticTest\nnets: .\n");
+  write("TacticTest.pnml", net("TacticTest", "action.RoleTest"));
+  write("RoleTest.pnml", net("RoleTest", "action.BehaviorTest"));
+  write("BehaviorTest.pnml", net("BehaviorTest", "action.Kick3Foul"));
+  EXPECT_THAT([&] { OneRobot r(2, (dir / "robot.yaml").string(), {}, {}); },
+              ::testing::ThrowsMessage<cortex::LoadError>(
+                  HasSubstr("BehaviorTest.pnml:1: error: action [Kick3Foul] not found")));
+  write("BehaviorTest.pnml", net("BehaviorTest", "action.Kick(power=2)"));
+  EXPECT_THAT([&] { OneRobot r(2, (dir / "robot.yaml").string(), {}, {}); },
+              ::testing::ThrowsMessage<cortex::LoadError>(
+                  HasSubstr("place P1 'action.Kick(power=2)': action [Kick]: no argument "
+                            "[power] (it takes strength (number, default 1)")));
+  std::filesystem::remove_all(dir);
+}
+
+// Without nets the body runs the action it is commanded, in the situation a
+// test poses; with nets that is refused.
+TEST(RobotTest, ACommandedRobotRunsItsActionInAPosedSituation) {
+  OneRobot r(2, "", {-2.0, 0.0, 0.0}, {2.0, 0.0});
+  r.dut().PinTeamSituation([](atlas::TeamSituation* s) {
+    s->set_piece = wisdom::SetPieceType::kFreeKick;
+    s->set_piece_side = wisdom::Side::kTheirs;
+  });
+  r.dut().Command("Move2Pose", {{"x", -1.0}, {"y", 1.0}, {"theta", 0.0}});
+  EXPECT_EQ(r.dut().last_tick().commander_status, atlas::ActionStatus::kRunning);
+  for (int i = 0; i < 250 && r.dut().last_tick().commander_status !=
+                                 atlas::ActionStatus::kSucceeded;
+       ++i) {
+    r.Step();
+  }
+  EXPECT_EQ(r.dut().last_tick().commander_status, atlas::ActionStatus::kSucceeded);
+  EXPECT_EQ(r.dut().last_tick().commander, "command:Move2Pose");
+  EXPECT_EQ(r.dut().body().context().team.set_piece, wisdom::SetPieceType::kFreeKick);
+  EXPECT_LT(wisdom::Distance(r.world().body(2).pose.position(), {-1.0, 1.0}), 0.1);
+  EXPECT_THAT([&] { r.dut().Command("Kick", {{"force", 1.0}}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("no argument [force]")));
+
+  OneRobot nets(3, scenarios::FieldPlayerManifest(), {}, {});
+  EXPECT_THROW(nets.dut().Command("Stop"), std::logic_error);
+  EXPECT_THROW(nets.dut().PinTeamSituation(nullptr), std::logic_error);
+}
+
+}  // namespace
+}  // namespace petrel::robot
