@@ -77,7 +77,7 @@ class OneRobot {
 
 TEST(RobotTest, StopsUntilRunningThenDefendsAndPublishesItsRole) {
   OneRobot r(2, scenarios::FieldPlayerManifest(), {-8.0, 1.0, 0.0}, {8.5, 0.0});  // unseen
-  r.dut().mutable_body()->set_running(false);  // switched off
+  r.dut().mutable_body()->set_running(false);                                     // switched off
   const TickReport& t = r.Step();
   EXPECT_EQ(t.role, "RoleStop");
   EXPECT_EQ(r.dut().last_published().role, "RoleStop");
@@ -152,8 +152,8 @@ TEST(RobotTest, TheKeeperCoversTheGoalWhenTheGameRuns) {
 
 // A net is checked against the whole vocabulary when the robot is built.
 TEST(RobotTest, NetsWithAnUnknownActionOrABadArgumentAreRefused) {
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / ("petrel_robot_nets_" + std::to_string(getpid()));
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                    ("petrel_robot_nets_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
@@ -189,17 +189,19 @@ TEST(RobotTest, ACommandedRobotRunsItsActionInAPosedSituation) {
   });
   r.dut().Command("Move2Pose", {{"x", -1.0}, {"y", 1.0}, {"theta", 0.0}});
   EXPECT_EQ(r.dut().last_tick().commander_status, atlas::ActionStatus::kRunning);
-  for (int i = 0; i < 250 && r.dut().last_tick().commander_status !=
-                                 atlas::ActionStatus::kSucceeded;
-       ++i) {
+  for (int i = 0;
+       i < 250 && r.dut().last_tick().commander_status != atlas::ActionStatus::kSucceeded; ++i) {
     r.Step();
   }
   EXPECT_EQ(r.dut().last_tick().commander_status, atlas::ActionStatus::kSucceeded);
   EXPECT_EQ(r.dut().last_tick().commander, "command:Move2Pose");
   EXPECT_EQ(r.dut().body().context().team.set_piece, wisdom::SetPieceType::kFreeKick);
   EXPECT_LT(wisdom::Distance(r.world().body(2).pose.position(), {-1.0, 1.0}), 0.1);
-  EXPECT_THAT([&] { r.dut().Command("Kick", {{"force", 1.0}}); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("no argument [force]")));
+  EXPECT_THAT(
+      [&] {
+        r.dut().Command("Kick", {{"force", 1.0}});
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("no argument [force]")));
 
   OneRobot nets(3, scenarios::FieldPlayerManifest(), {}, {});
   EXPECT_THROW(nets.dut().Command("Stop"), std::logic_error);
