@@ -33,6 +33,9 @@ class RefereePublisher {
     writer_->Write(c);
     std::cout << json{{"event", "sent"}, {"command", c}}.dump() << std::endl;
   }
+  bool WaitForReaders(int count, std::chrono::milliseconds timeout) {
+    return writer_->WaitForReaders(count, timeout);
+  }
 
  private:
   std::unique_ptr<comms::Writer<wisdom::RefereeCommand>> writer_;
@@ -115,6 +118,8 @@ int main(int argc, char** argv) {
   std::string script_file, bridge, one_command, target;
   std::vector<std::string> team_addresses;
   bool exit_after = false;
+  int wait_for = 0;
+  double wait_s = 30.0;
   auto* script_opt =
       app.add_option("--script", script_file, "play this referee script")->check(CLI::ExistingFile);
   auto* bridge_opt = app.add_option("--bridge", bridge, "relay the MSL referee box at host:port");
@@ -123,6 +128,12 @@ int main(int argc, char** argv) {
   app.add_option("--team-address", team_addresses,
                  "name=address: the RefBox's targetTeam address of a team (repeatable)");
   app.add_flag("--exit-when-done", exit_after, "exit after the script or command");
+  app.add_option("--wait-for", wait_for,
+                 "start the script or command once this many robots (referee readers) are "
+                 "matched")
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--wait-s", wait_s, "give up waiting for them after this many seconds")
+      ->check(CLI::PositiveNumber);
   script_opt->excludes(bridge_opt)->excludes(command_opt);
   bridge_opt->excludes(command_opt);
   CLI11_PARSE(app, argc, argv);
@@ -147,6 +158,13 @@ int main(int argc, char** argv) {
     auto participant =
         comms::Participant::Create(services::ToParticipantConfig(bus, "petrel-refbox"));
     services::RefereePublisher out(participant.get());
+    if (wait_for > 0 &&
+        !out.WaitForReaders(wait_for, std::chrono::milliseconds(static_cast<int>(wait_s * 1e3)))) {
+      std::cerr << "petrel-refbox: error: fewer than " << wait_for
+                << " robots listen to the referee after " << wait_s << " s (domain " << bus.domain
+                << ")\n";
+      return 3;
+    }
     if (!bridge.empty()) return services::Bridge(bridge, teams, &out, &shutdown);
     services::PlayScript(script, &out, &shutdown);
     if (!exit_after) {

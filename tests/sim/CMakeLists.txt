@@ -25,3 +25,11 @@ set_tests_properties(sim_match_processes PROPERTIES LABELS multiprocess TIMEOUT 
 # simworld's match watch: goals and balls out of the field (plain functions).
 petrel_add_test(sim_match_watch_test SOURCES match_watch_test.cpp DEPS petrel_simworld_server
                 LABELS unit)
+
+# petrel-robot's real mode on a robot file: the board emulator's ptys, a video
+# rendered by the sim's camera model, the referee box over DDS (domain 141).
+petrel_add_test(real_robot_mode_test SOURCES real_robot_mode_test.cpp
+                DEPS petrel_test_subprocess nlohmann_json::nlohmann_json LABELS multiprocess
+                TIMEOUT 180)
+add_dependencies(real_robot_mode_test petrel-robot petrel-board-emulator petrel-refbox
+                 sim-camera-video)
