@@ -38,6 +38,20 @@ TEST(ParticipantTest, RejectsBadConfig) {
               ::testing::ThrowsMessage<CommsError>(HasSubstr("port must be a number")));
 }
 
+// A Discovery Server is named by IPv4 address or host name (a robot laptop on
+// the team's Wi-Fi); a name that does not resolve is said so.
+TEST(ParticipantTest, DiscoveryServersMayBeHostNames) {
+  ParticipantConfig c = Config(domains::kDiscoveryNames, "cyan", 1);
+  c.discovery = Discovery::kServer;
+  c.discovery_servers = "localhost:11871";
+  EXPECT_NO_THROW(Participant::Create(c));
+  c.discovery_servers = "no-such-host.invalid:11871";
+  EXPECT_THAT([&] { Participant::Create(c); },
+              ::testing::ThrowsMessage<CommsError>(HasSubstr(
+                  "discovery server host 'no-such-host.invalid' is not an IPv4 address and "
+                  "does not resolve")));
+}
+
 TEST(ParticipantTest, ValuesThatDoNotFitTheWireAreErrorsNotTruncations) {
   auto dut = Participant::Create(Config(domains::kWireBounds, "cyan", 1));
   auto world = dut->CreateWriter<wisdom::WorldInfo>();
@@ -145,6 +159,48 @@ TEST(TeamBusTest, StampsOutgoingAndHidesTheRobotsOwnEcho) {
   ASSERT_TRUE(robot1.world_info_reader().WaitForData(20s));
   infos.clear();
   EXPECT_EQ(robot1.TakeWorldInfo(&infos), 0u);
+}
+
+// A robot's loop sleeps until its next tick or until a referee command or a
+// commitment message arrives; a teammate's WorldInfo does not wake it.
+TEST(TeamBusTest, RefereeCommandsAndCommitmentMessagesWakeTheRobot) {
+  TeamBus robot1(Config(domains::kWakeup, "cyan", 1));
+  TeamBus robot2(Config(domains::kWakeup, "cyan", 2));
+  auto referee = Participant::Create(Config(domains::kWakeup, "refbox", 0));
+  auto box = referee->CreateWriter<wisdom::RefereeCommand>();
+  ASSERT_TRUE(robot1.world_info_writer().WaitForReaders(2, 20s));
+  ASSERT_TRUE(robot1.commitment_writer().WaitForReaders(2, 20s));
+  ASSERT_TRUE(box->WaitForReaders(2, 20s));
+  ASSERT_TRUE(robot2.world_info_reader().WaitForWriters(2, 20s));
+  ASSERT_TRUE(robot2.commitment_reader().WaitForWriters(2, 20s));
+  ASSERT_TRUE(robot2.referee_reader().WaitForWriters(1, 20s));
+  Wakeup wakeup;
+  robot2.SetWakeup(&wakeup);
+  EXPECT_FALSE(robot2.HasUrgent());
+
+  robot1.Publish(petrel::testing::SampleWorldInfo("cyan", 1));
+  ASSERT_TRUE(robot2.world_info_reader().WaitForData(20s));
+  EXPECT_FALSE(wakeup.WaitUntil(std::chrono::steady_clock::now() + 200ms));
+  EXPECT_FALSE(robot2.HasUrgent());
+
+  wisdom::CommitmentMessage request;
+  request.kind = wisdom::CommitmentKind::kRequest;
+  robot1.Publish(request);
+  EXPECT_TRUE(wakeup.WaitUntil(std::chrono::steady_clock::now() + 20s));
+  EXPECT_TRUE(robot2.HasUrgent());
+  std::vector<wisdom::CommitmentMessage> messages;
+  EXPECT_EQ(robot2.TakeCommitments(&messages), 1u);
+  EXPECT_FALSE(robot2.HasUrgent());
+
+  wisdom::RefereeCommand stop;
+  stop.command = wisdom::RefereeCommandKind::kStop;
+  box->Write(stop);
+  EXPECT_TRUE(wakeup.WaitUntil(std::chrono::steady_clock::now() + 20s));
+  EXPECT_TRUE(robot2.HasUrgent());
+  std::vector<wisdom::RefereeCommand> commands;
+  EXPECT_EQ(robot2.TakeRefereeCommands(&commands), 1u);
+  EXPECT_FALSE(robot2.HasUrgent());
+  robot2.SetWakeup(nullptr);
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 /// DDS domain ids of the tests. Every test that opens a participant uses its own
 /// domain, so tests running in parallel (ctest -j) never hear each other.
 /// Ranges: 1-59 comms and services tests, 60-99 robot/team scenario tests,
-/// 100-140 simulator and atlas tests. Fast DDS allows 0..232.
+/// 100-140 simulator and atlas tests (141: the real robot mode), 150-159 the
+/// robot benchmarks. Fast DDS allows 0..232.
 
 namespace petrel::testing::domains {
 
@@ -26,6 +27,8 @@ inline constexpr int kRefboxScript = 16;
 inline constexpr int kRefboxBridge = 17;
 inline constexpr int kLossyLink = 18;
 inline constexpr int kWriterTeardown = 19;
+inline constexpr int kWakeup = 20;
+inline constexpr int kDiscoveryNames = 21;
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
 
 }  // namespace petrel::testing::domains
