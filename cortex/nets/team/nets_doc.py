@@ -62,15 +62,18 @@ does when it selects it again) and checks the closed net.
 
 **Exercised.** Each net runs alone under `pnet run` with a tick script in
 `tests/nets/scripts/` (predicate values in, `?place` checks of what is marked
-out); both manifests run whole. The C++ test also loads both manifests with the
-real registries: every wisdom predicate (`wisdom::AllPredicates`) and every
-action of atlas (`atlas::RegisterPrimitiveActions`) and of the team
+out); both manifests run whole. The C++ test also loads both manifests with a
+robot's real vocabulary (`petrel::robot::RegisterVocabulary`): every wisdom
+predicate (`wisdom::AllPredicates`) and every action of atlas
+(`atlas::RegisterPrimitiveActions`) and of the team
 (`petrel::robot::RegisterTeamActions`); loading fails on any name the nets use
-that is not registered.
+that is not registered, and on any action place whose arguments
+(`action.Stop(halt=true)`) do not fit the action's manifest.
 
 **Played.** Whole robots run the nets together in `tests/scenarios/`
-(docs/scenarios.md): five RobotCores on kinematic bodies driven by atlas's
-actions, an in-memory team channel with seeded loss and a scripted referee.
+(docs/scenarios.md): five `robot::Robot`s (the composition petrel-robot runs)
+on kinematic bodies with ideal devices, the in-memory team network with seeded
+loss and a scripted referee.
 The static pass succeeds, fails cleanly into BehaviorFoulTakerAlone, a dropped
 ball leads to a short pass, roles stay fixed during the passes, and under 10 %
 and 30 % loss no robot stays committed without its partner beyond the timers.
