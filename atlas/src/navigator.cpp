@@ -25,6 +25,20 @@ Navigator::Navigator(const wisdom::FieldGeometry& field, const OmniKinematics& k
                      const NavigatorParams& params)
     : field_(field), kinematics_(kinematics), params_(params) {}
 
+namespace {
+
+// max(@p v, @p reach - |p - c|): how deep p is inside the disc of radius
+// reach around c, if deeper than v (>= 0). Only a disc that p is inside can
+// raise v, so most discs cost no square root.
+double Deeper(double v, const wisdom::Vec2& p, const wisdom::Vec2& c, double reach) {
+  if (reach <= v) return v;
+  const double d2 = (p - c).squared_norm();
+  if (d2 >= reach * reach) return v;
+  return std::max(v, reach - std::sqrt(d2));
+}
+
+}  // namespace
+
 double Navigator::Violation(const wisdom::Vec2& p, const NavigationGoal& goal,
                             const NavigationInput& input, bool with_obstacles) const {
   const double r = params_.robot_radius;
@@ -43,18 +57,16 @@ double Navigator::Violation(const wisdom::Vec2& p, const NavigationGoal& goal,
   if (goal.avoid_own_penalty_area) {
     v = std::max(v, BoxDepth(p, -hl - 2.0, -hl + field_.penalty_area_depth + r, -paw, paw));
   }
-  for (const KeepOut& k : goal.keep_out) {
-    v = std::max(v, k.radius + r - wisdom::Distance(p, k.centre));
-  }
+  for (const KeepOut& k : goal.keep_out) v = Deeper(v, p, k.centre, k.radius + r);
   // Stay within the lines plus a margin.
   const double mx = hl + params_.field_margin - r, my = hw + params_.field_margin - r;
   v = std::max({v, std::abs(p.x) - mx, std::abs(p.y) - my});
   if (with_obstacles) {
     for (const wisdom::Obstacle& o : input.obstacles) {
-      v = std::max(v, o.radius + r + params_.safety_margin - wisdom::Distance(p, o.position));
+      v = Deeper(v, p, o.position, o.radius + r + params_.safety_margin);
     }
     if (goal.ball_is_obstacle && input.ball_known) {
-      v = std::max(v, goal.ball_clearance - wisdom::Distance(p, input.ball));
+      v = Deeper(v, p, input.ball, goal.ball_clearance);
     }
   }
   return std::max(0.0, v);

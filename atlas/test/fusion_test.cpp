@@ -103,6 +103,43 @@ TEST(FieldLineModelTest, DistancesToLinesAndArcs) {
   EXPECT_NEAR(dut.Distance({-8.5, -5.5}), 0.75 - std::hypot(0.5, 0.5), 1e-9);
 }
 
+// The grid of candidate lines gives the distance to the nearest of all lines,
+// everywhere: in the field, the run-off and beyond (seeded random points).
+TEST(FieldLineModelTest, TheCandidateGridIsExact) {
+  const wisdom::FieldGeometry field;
+  const FieldLineModel dut(field);
+  const wisdom::FieldMarkings& m = dut.markings();
+  auto brute = [&](const Eigen::Vector2d& p) {
+    double best = 1e9;
+    for (const wisdom::LineSegment& s : m.segments) {
+      const Eigen::Vector2d a(s.a.x, s.a.y), b(s.b.x, s.b.y), e = b - a;
+      const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (p - (a + t * e)).norm());
+    }
+    for (const wisdom::LineArc& arc : m.arcs) {
+      const Eigen::Vector2d c(arc.centre.x, arc.centre.y);
+      double ang = std::atan2(p.y() - c.y(), p.x() - c.x());
+      while (ang < arc.start_angle) ang += 2.0 * 3.14159265358979323846;
+      if (ang <= arc.end_angle) {
+        best = std::min(best, std::abs((p - c).norm() - arc.radius));
+      } else {
+        for (const double end : {arc.start_angle, arc.end_angle}) {
+          best = std::min(
+              best, (p - (c + arc.radius * Eigen::Vector2d(std::cos(end), std::sin(end)))).norm());
+        }
+      }
+    }
+    return best;
+  };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(-field.half_length() - 3.0, field.half_length() + 3.0);
+  std::uniform_real_distribution<double> y(-field.half_width() - 3.0, field.half_width() + 3.0);
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector2d p(x(rng), y(rng));
+    ASSERT_NEAR(dut.Distance(p), brute(p), 1e-9) << p.transpose();
+  }
+}
+
 TEST(SelfLocalizationTest, ConvergesFromAnOffsetStart) {
   const wisdom::FieldGeometry field;
   const FieldLineModel model(field);

@@ -172,7 +172,23 @@ int RankByGoalDistance(const WorldModel& world, PredicateMemory* memory) {
   return rank;
 }
 
+namespace {
+RoleDecision EvaluateRolesNow(const WorldModel& world, PredicateMemory* memory);
+}  // namespace
+
 RoleDecision EvaluateRoles(const WorldModel& world, PredicateMemory* memory) {
+  if (memory->evaluation != 0 && memory->roles_evaluation == memory->evaluation) {
+    return memory->roles;
+  }
+  RoleDecision d = EvaluateRolesNow(world, memory);
+  memory->roles = d;
+  memory->roles_evaluation = memory->evaluation;
+  return d;
+}
+
+namespace {
+
+RoleDecision EvaluateRolesNow(const WorldModel& world, PredicateMemory* memory) {
   RoleDecision d;
   if (world.IsGoalkeeper(world.robot())) {
     d.role = Role::kNone;
@@ -192,6 +208,8 @@ RoleDecision EvaluateRoles(const WorldModel& world, PredicateMemory* memory) {
   }
   return d;
 }
+
+}  // namespace
 
 bool RolesFixedNow(const WorldModel& world, PredicateMemory* memory) {
   return predicates::FoulSituation(world, memory) || predicates::DroppedBall(world, memory) ||

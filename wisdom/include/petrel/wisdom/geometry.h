@@ -19,7 +19,10 @@ struct Vec2 {
   friend Vec2 operator+(const Vec2& a, const Vec2& b) { return {a.x + b.x, a.y + b.y}; }
   friend Vec2 operator-(const Vec2& a, const Vec2& b) { return {a.x - b.x, a.y - b.y}; }
   friend Vec2 operator*(double k, const Vec2& a) { return {k * a.x, k * a.y}; }
-  double norm() const { return std::hypot(x, y); }
+  /// Length. sqrt, not std::hypot: field-sized values cannot overflow, and
+  /// hypot's care costs ten times as much in the navigator's inner loops.
+  double norm() const { return std::sqrt(x * x + y * y); }
+  double squared_norm() const { return x * x + y * y; }
 };
 
 /// Distance between two points [m].

@@ -44,6 +44,14 @@ struct BallMovedLatch {
 
 /// Everything the predicates remember between evaluations, for one robot.
 struct PredicateMemory {
+  /// A caller that evaluates many predicates on a world that does not change
+  /// meanwhile (a robot's control tick) sets a new non-zero number each time;
+  /// what several predicates share (the role evaluation) is then computed once
+  /// per number. 0 (the default): computed at every call.
+  std::uint64_t evaluation = 0;
+  std::uint64_t roles_evaluation = 0;  ///< the number `roles` was computed for
+  RoleDecision roles;                  ///< EvaluateRoles() of that evaluation
+
   //---- ranking and roles ---------------------------------------------------------
   std::map<int, bool> ball_ahead;  ///< teammate -> ahead of this robot in the ball ranking
   std::map<int, bool> goal_ahead;  ///< teammate -> ahead of this robot in the goal ranking

@@ -68,7 +68,8 @@ int RankByGoalDistance(const WorldModel& world, PredicateMemory* memory);
 /// The role predicates as they are now (thesis 3.2.1): Attacker if closest to
 /// the ball (and seeing it), Defender if among the num_defenders robots
 /// closest to our goal and neither closest nor second closest to the ball,
-/// Supporter otherwise; the goalkeeper gets kNone.
+/// Supporter otherwise; the goalkeeper gets kNone. Computed once per
+/// PredicateMemory::evaluation when that is set.
 RoleDecision EvaluateRoles(const WorldModel& world, PredicateMemory* memory);
 
 /// Whether roles are fixed now: during a set piece (FoulSituation or
