@@ -63,6 +63,10 @@ int main(int argc, char** argv) {
   app.add_option("--start-pose", start, "--sim: x,y,theta in the team's field frame [m, m, rad]");
   app.add_option("--rate", rate_hz, "--sim: control ticks per second of sim time")
       ->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--world-info-hz", sim_options.world_info_hz,
+                 "--sim: WorldInfo at least this often per second (and when its flags, role or "
+                 "ball change)")
+      ->check(CLI::Range(1.0, 1000.0));
   app.add_option("--goalkeeper", sim_options.goalkeeper, "--sim: the team's keeper (-1: none)")
       ->check(CLI::Range(-1, 255));
   app.add_option("--team-size", sim_options.team_size, "--sim: robots in the team")

@@ -56,6 +56,7 @@ ScenarioMatch::ScenarioMatch(MatchConfig config)
     c.we_want_long_pass = config_.we_want_long_pass;
     for (const RobotSpec& o : config_.robots) c.start_positions[o.robot] = o.start;
     setup.body = BodyOf(config_.world);
+    setup.world_info_period = config_.world_info_period;
     setup.manifest = s.keeper ? KeeperManifest() : FieldPlayerManifest();
     const Body& body = world_.AddRobot(s.robot, s.pose, s.start);
     auto r = std::make_unique<Robot>();

@@ -47,6 +47,8 @@ struct MatchConfig {
   /// configuration (WorldModelConfig::we_want_long_pass).
   bool we_want_long_pass = false;
   double dt = 0.025;  ///< [s] control tick (40 Hz)
+  /// Each robot's WorldInfo at least this often (RobotSetup::world_info_period).
+  wisdom::Duration world_info_period = robot::RobotSetup{}.world_info_period;
 };
 
 /// One robot's tick, as recorded.

@@ -46,6 +46,7 @@ int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
   setup.world.start_positions[f.robot] = f.start_pose;
   const std::string nets = f.nets.empty() ? o.default_nets : f.nets;
   setup.manifest = nets + (f.robot == f.goalkeeper ? "/keeper.yaml" : "/robot.yaml");
+  setup.world_info_period = wisdom::Seconds(1.0 / f.world_info_hz);
   atlas::RobotDevices d;
   d.motors = &motor;
   d.encoders = &motor;

@@ -207,6 +207,8 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
     out.nets = Resolve(base_directory, out.nets);
   }
   top.Number("control_hz", &out.control_hz, false, 1.0, 1000.0, "control ticks per second");
+  top.Number("world_info_hz", &out.world_info_hz, false, 1.0, 1000.0,
+             "WorldInfo messages per second at least");
   top.Number("report_s", &out.report_s, false, 0.0, 3600.0,
              "seconds between status lines (0: none)");
 
@@ -307,7 +309,7 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
     devices.OnlyKnown({"motor_board", "kicker_board", "gyro", "camera"});
   }
   top.OnlyKnown({"team", "robot", "team_size", "goalkeeper", "start_pose", "nets", "control_hz",
-                 "report_s", "bus", "devices"});
+                 "world_info_hz", "report_s", "bus", "devices"});
   if (!errors.empty()) throw cortex::LoadError(std::move(errors));
   out.bus.team = out.team;
   out.bus.robot = out.robot;

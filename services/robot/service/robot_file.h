@@ -37,8 +37,9 @@ struct RobotFile {
   wisdom::Pose2D start_pose;
   std::string nets;  ///< the folder with robot.yaml and keeper.yaml; empty: the team's nets
   double control_hz = 50.0;
-  double report_s = 1.0;  ///< a status line every so many seconds (0: none)
-  BusOptions bus;         ///< team and robot copied from above
+  double world_info_hz = 20.0;  ///< WorldInfo at least this often (and on change)
+  double report_s = 1.0;        ///< a status line every so many seconds (0: none)
+  BusOptions bus;               ///< team and robot copied from above
 
   SerialDeviceConfig motor_board;
   SerialDeviceConfig kicker_board;

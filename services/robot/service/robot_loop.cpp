@@ -142,6 +142,7 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
                                             static_cast<std::ptrdiff_t>(std::min<std::size_t>(
                                                 10, robot.body_failures().size())))},
               {"action_conflicts", robot.conflicts()},
+              {"world_infos_sent", r.world_infos_sent},
               {"world_info_refused", bus.world_info_writer().refused()},
               {"control_ticks", ticks},
               {"periodic_ticks", periodic},

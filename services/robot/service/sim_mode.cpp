@@ -55,6 +55,7 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   setup.world.start_positions[o.bus.robot] = o.start;
   const bool keeper = o.bus.robot == o.goalkeeper;
   setup.manifest = o.nets + (keeper ? "/keeper.yaml" : "/robot.yaml");
+  setup.world_info_period = wisdom::Seconds(1.0 / o.world_info_hz);
   atlas::RobotDevices d;
   d.motors = &devices.motors;
   d.kicker = &devices.kicker;

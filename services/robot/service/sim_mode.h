@@ -17,13 +17,14 @@ struct SimModeOptions {
   /// Where the robot stands at the start, in its team's field frame (own goal
   /// at -x): the operator's placement, where self-localization starts.
   wisdom::Pose2D start;
-  int goalkeeper = 0;       ///< the team's keeper (runs keeper.yaml); -1 for none
-  int team_size = 5;        ///< robots in the team, keeper included
-  double control_hz = 50;   ///< control ticks per sim second
-  double run_s = 0;         ///< stop after this many sim seconds (0: at the end of the game)
-  double report_s = 1.0;    ///< a status line every this many sim seconds (0: none)
-  std::string nets;         ///< the folder with robot.yaml and keeper.yaml
-  double discovery_s = 30;  ///< wait this long (real time) for the world's endpoints
+  int goalkeeper = 0;         ///< the team's keeper (runs keeper.yaml); -1 for none
+  int team_size = 5;          ///< robots in the team, keeper included
+  double control_hz = 50;     ///< control ticks per sim second
+  double world_info_hz = 20;  ///< WorldInfo at least this often (and on change)
+  double run_s = 0;           ///< stop after this many sim seconds (0: at the end of the game)
+  double report_s = 1.0;      ///< a status line every this many sim seconds (0: none)
+  std::string nets;           ///< the folder with robot.yaml and keeper.yaml
+  double discovery_s = 30;    ///< wait this long (real time) for the world's endpoints
 };
 
 /// Runs the robot until the game ends (END_GAME / GAMEOVER), @p run_s sim

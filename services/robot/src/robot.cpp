@@ -75,7 +75,8 @@ class Robot::Impl {
         clock_(clock),
         tick_clock_(clock != nullptr ? clock->Now() : wisdom::Time{0}),
         world_(setup.world, &tick_clock_),
-        body_(BodyConfigOf(setup), devices) {
+        body_(BodyConfigOf(setup), devices),
+        world_info_period_(setup.world_info_period) {
     if (channel == nullptr) throw std::invalid_argument("Robot: no team channel");
     if (clock == nullptr) throw std::invalid_argument("Robot: no clock");
     RegisterVocabulary(
@@ -106,6 +107,8 @@ class Robot::Impl {
     atlas::FillTeammates(world_, &team.teammates);
     body_.Sense(now, team.teammates);
     CopyBodyState(body_.own(), world_.mutable_own());
+    // The world stands still until the actions step: shared rankings once.
+    memory_.evaluation = ticks_;
     atlas::FillTeamSituation(world_, &memory_, &team);
     if (pin_) pin_(&team);
 
@@ -117,9 +120,17 @@ class Robot::Impl {
     }
     body_.Actuate(now);
 
-    // Tell the team.
-    published_ = world_.NextWorldInfo();
-    channel_->Publish(published_);
+    // Tell the team: now and then, and at once when what it decides on changes.
+    const wisdom::WorldInfo& own = world_.own();
+    const bool news = ticks_ == 1 || world_.OwnSyncFlags().bits() != published_.sync.bits() ||
+                      own.role != published_.role || own.running != published_.running ||
+                      own.has_ball != published_.has_ball;
+    if (news || now - published_at_ >= world_info_period_) {
+      published_ = world_.NextWorldInfo();
+      channel_->Publish(published_);
+      published_at_ = now;
+      ++record_.world_infos_sent;
+    }
     outgoing_ = world_.TakeOutgoingCommitmentMessages();
     for (const wisdom::CommitmentMessage& m : outgoing_) channel_->Publish(m);
     r.messages_sent = static_cast<int>(outgoing_.size());
@@ -273,6 +284,8 @@ class Robot::Impl {
   std::string last_commander_;
   bool was_committed_ = false;
   wisdom::WorldInfo published_;
+  wisdom::Duration world_info_period_;
+  wisdom::Time published_at_{0};
 
   // Reused every tick.
   std::vector<wisdom::WorldInfo> infos_;

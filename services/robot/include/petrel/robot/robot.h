@@ -58,6 +58,12 @@ struct RobotSetup {
   /// the world, teleoperation).
   std::string manifest;
   cortex::ExecutorOptions executor;
+  /// The robot's WorldInfo goes out at least this often, and at once when what
+  /// teammates decide on changes: its synchronism flags, role, running or ball
+  /// possession. 0 (the default): every tick. petrel-robot sends 20 Hz (MSL
+  /// teams use 10-30 Hz with a 1 s timeout): two fifths of the WorldInfo
+  /// traffic of 50 Hz ticks.
+  wisdom::Duration world_info_period{0};
 };
 
 /// One running primitive action.
@@ -93,6 +99,7 @@ struct RobotRecord {
   int referee_commands = 0;
   int commitments = 0;  ///< attempts that reached Committed
   double has_ball_s = 0.0;
+  std::uint64_t world_infos_sent = 0;
 };
 
 class Robot {
