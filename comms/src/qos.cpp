@@ -61,8 +61,7 @@ TopicQos QosOf(TopicId id) {
       q.reliable = true;
       q.transient_local = true;
       break;
-    case TopicId::kEncoderTicks:
-    case TopicId::kGyroRate:
+    case TopicId::kOdometry:
       // Samples every tick; a short reader queue keeps bursts for integration.
       q.reader_depth = 8;
       break;
@@ -71,8 +70,9 @@ TopicQos QosOf(TopicId id) {
       // Only the newest image is worth processing.
       break;
     case TopicId::kSimClock:
-      // Robots follow the clock; a lost tick is a jump, a reliable one is smooth.
-      q.reliable = true;
+      // A state at 100 Hz: the next tick supersedes a lost one (the clock only
+      // moves on). Best effort spares every robot and the world the
+      // acknowledgements of a reliable stream (a tenth of a robot's CPU).
       break;
     case TopicId::kGroundTruth: break;
   }

@@ -19,7 +19,7 @@ trap cleanup EXIT
 
 game_s=$(awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$game")
 echo "match: cyan vs magenta, $per_team robots each, ${game_s} s, domain $domain (logs in $logs)"
-"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 --goals \
+"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 --goals ${PETREL_SIMWORLD_ARGS:-} \
   --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
 pids+=($world)

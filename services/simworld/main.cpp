@@ -145,6 +145,7 @@ int main(int argc, char** argv) {
   int domain = 0;
   int width = 320, height = 240;
   double camera_hz = 0.0;
+  double sensor_hz = 100.0;
   double dt = 0.005;
   std::uint64_t seed = 1;
   app.add_flag("--bench", bench,
@@ -157,6 +158,9 @@ int main(int argc, char** argv) {
   app.add_option("--rtf", rtf, "real-time factor to pace to (0: as fast as possible)");
   app.add_option("--camera", camera, "none, synthetic or rendered");
   app.add_option("--camera-hz", camera_hz, "camera rate (default 30 synthetic, 10 rendered)");
+  app.add_option("--sensor-hz", sensor_hz,
+                 "encoders, gyro and the clock per second (a real motor board streams 100)")
+      ->check(CLI::Range(1.0, 1000.0));
   app.add_option("--width", width, "rendered image width (4 panels, 2 x 2)");
   app.add_option("--height", height, "rendered image height");
   app.add_option("--dt", dt, "physics timestep [s]");
@@ -182,6 +186,7 @@ int main(int argc, char** argv) {
     config.spec.robot.camera.width = width;
     config.spec.robot.camera.height_px = height;
     config.camera = petrel::simworld::ParseCameraMode(camera);
+    config.sensor_period = 1.0 / sensor_hz;
     config.camera_period =
         1.0 / (camera_hz > 0 ? camera_hz : (config.camera == CameraMode::kRendered ? 10.0 : 30.0));
     config.participant.domain_id = domain;
