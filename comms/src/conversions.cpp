@@ -236,26 +236,17 @@ void FromIdl(const idl::BallHandlerCommand& in, wisdom::BallHandlerCommand* out)
   out->drum_rad_s = in.drum_rad_s();
 }
 
-void ToIdl(const wisdom::EncoderTicks& in, idl::EncoderTicks* out) {
+void ToIdl(const wisdom::OdometryReading& in, idl::OdometryReading* out) {
   out->sequence_number(in.sequence);
   out->stamp_ns(in.stamp.count());
   out->ticks(in.ticks);
+  out->gyro_rad_s(in.gyro_rad_s);
 }
-void FromIdl(const idl::EncoderTicks& in, wisdom::EncoderTicks* out) {
+void FromIdl(const idl::OdometryReading& in, wisdom::OdometryReading* out) {
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->ticks = in.ticks();
-}
-
-void ToIdl(const wisdom::GyroRate& in, idl::GyroRate* out) {
-  out->sequence_number(in.sequence);
-  out->stamp_ns(in.stamp.count());
-  out->rate_rad_s(in.rate_rad_s);
-}
-void FromIdl(const idl::GyroRate& in, wisdom::GyroRate* out) {
-  out->sequence = in.sequence_number();
-  out->stamp = wisdom::Time(in.stamp_ns());
-  out->rate_rad_s = in.rate_rad_s();
+  out->gyro_rad_s = in.gyro_rad_s();
 }
 
 namespace {

@@ -81,8 +81,8 @@ LockstepHarness::LockstepHarness(const WorldServerConfig& config, const Lockstep
     d.motors = &r->devices->motors;
     d.kicker = &r->devices->kicker;
     d.ball_handler = &r->devices->ball_handler;
-    d.encoders = &r->devices->encoders;
-    d.gyro = &r->devices->gyro;
+    d.encoders = &r->devices->odometry;
+    d.gyro = &r->devices->odometry;
     d.camera = camera;
     robot::RobotSetup setup;
     setup.body = BodyConfigOf(config.spec, h);
@@ -109,8 +109,7 @@ LockstepHarness::LockstepHarness(const WorldServerConfig& config, const Lockstep
   const auto timeout = std::chrono::seconds(10);
   bool ok = world_->WaitForRobots(timeout);
   for (const auto& r : robots_) {
-    ok = ok && r->devices->encoders.reader().WaitForWriters(1, timeout) &&
-         r->devices->gyro.reader().WaitForWriters(1, timeout) &&
+    ok = ok && r->devices->odometry.reader().WaitForWriters(1, timeout) &&
          r->devices->motors.writer().WaitForReaders(1, timeout) &&
          r->devices->kicker.writer().WaitForReaders(1, timeout) &&
          r->devices->ball_handler.writer().WaitForReaders(1, timeout);

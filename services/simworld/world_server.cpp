@@ -37,8 +37,7 @@ struct WorldServer::Robot {
   std::unique_ptr<comms::Reader<wisdom::WheelVelocityCommand>> wheels;
   std::unique_ptr<comms::Reader<wisdom::KickerCommand>> kicker;
   std::unique_ptr<comms::Reader<wisdom::BallHandlerCommand>> handler;
-  std::unique_ptr<comms::Writer<wisdom::EncoderTicks>> encoders;
-  std::unique_ptr<comms::Writer<wisdom::GyroRate>> gyro;
+  std::unique_ptr<comms::Writer<wisdom::OdometryReading>> odometry;
   std::unique_ptr<comms::Writer<wisdom::CameraFrame>> frames;
   std::unique_ptr<comms::Writer<wisdom::CameraDetections>> detections;
   std::unique_ptr<sim::SyntheticCamera> camera;
@@ -64,8 +63,7 @@ WorldServer::WorldServer(const WorldServerConfig& config) : config_(config) {
     r->wheels = participant_->CreateReader<wisdom::WheelVelocityCommand>(at);
     r->kicker = participant_->CreateReader<wisdom::KickerCommand>(at);
     r->handler = participant_->CreateReader<wisdom::BallHandlerCommand>(at);
-    r->encoders = participant_->CreateWriter<wisdom::EncoderTicks>(at);
-    r->gyro = participant_->CreateWriter<wisdom::GyroRate>(at);
+    r->odometry = participant_->CreateWriter<wisdom::OdometryReading>(at);
     if (config.camera == CameraMode::kRendered) {
       r->frames = participant_->CreateWriter<wisdom::CameraFrame>(at);
     } else if (config.camera == CameraMode::kSynthetic) {
@@ -87,8 +85,7 @@ bool WorldServer::WaitForRobots(std::chrono::milliseconds timeout) {
   };
   for (const auto& r : robots_) {
     if (!r->wheels->WaitForWriters(1, left()) || !r->kicker->WaitForWriters(1, left()) ||
-        !r->handler->WaitForWriters(1, left()) || !r->encoders->WaitForReaders(1, left()) ||
-        !r->gyro->WaitForReaders(1, left())) {
+        !r->handler->WaitForWriters(1, left()) || !r->odometry->WaitForReaders(1, left())) {
       return false;
     }
     if (r->frames && !r->frames->WaitForReaders(1, left())) return false;
@@ -129,16 +126,13 @@ void WorldServer::Publish() {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       Robot& r = *robots_[i];
       const int index = static_cast<int>(i);
-      wisdom::EncoderTicks e;
-      e.sequence = ++r.sequence;
-      e.stamp = stamp;
-      e.ticks = sim::ReadEncoders(*model_, *state_, index);
-      r.encoders->Write(e);
-      wisdom::GyroRate g;
-      g.sequence = r.sequence;
-      g.stamp = stamp;
-      g.rate_rad_s = sim::ReadGyro(*model_, index, state_.get());
-      r.gyro->Write(g);
+      // The motor board's ODOMETRY frame: encoders and gyro latched together.
+      wisdom::OdometryReading o;
+      o.sequence = ++r.sequence;
+      o.stamp = stamp;
+      o.ticks = sim::ReadEncoders(*model_, *state_, index);
+      o.gyro_rad_s = sim::ReadGyro(*model_, index, state_.get());
+      r.odometry->Write(o);
     }
     comms::SimClockTick tick;
     tick.step = state_->step_count();

@@ -91,8 +91,7 @@ TEST(BusProcessesTest, EveryTopicTypeCrossesProcesses) {
   ExpectCrosses<wisdom::WheelVelocityCommand>(in.get(), out.get());
   ExpectCrosses<wisdom::KickerCommand>(in.get(), out.get());
   ExpectCrosses<wisdom::BallHandlerCommand>(in.get(), out.get());
-  ExpectCrosses<wisdom::EncoderTicks>(in.get(), out.get());
-  ExpectCrosses<wisdom::GyroRate>(in.get(), out.get());
+  ExpectCrosses<wisdom::OdometryReading>(in.get(), out.get());
   ExpectCrosses<wisdom::CameraFrame>(in.get(), out.get());
   ExpectCrosses<wisdom::CameraDetections>(in.get(), out.get());
   ExpectCrosses<comms::SimClockTick>(in.get(), out.get());

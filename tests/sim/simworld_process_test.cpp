@@ -60,7 +60,7 @@ TEST(SimworldProcessTest, ServesARobotsDevicesOverTheBus) {
 
   // Discovery (real time): the world's writers and readers for robot cyan/0.
   ASSERT_TRUE(clock.reader().WaitForWriters(1, seconds(20)));
-  ASSERT_TRUE(devices.encoders.reader().WaitForWriters(1, seconds(20)));
+  ASSERT_TRUE(devices.odometry.reader().WaitForWriters(1, seconds(20)));
   ASSERT_TRUE(devices.detections.reader().WaitForWriters(1, seconds(20)));
   ASSERT_TRUE(devices.motors.writer().WaitForReaders(1, seconds(20)));
   ASSERT_TRUE(truth->WaitForWriters(1, seconds(20)));
@@ -80,7 +80,7 @@ TEST(SimworldProcessTest, ServesARobotsDevicesOverTheBus) {
     EXPECT_GE(clock.clock().Now(), last);  // never backwards
     last = clock.clock().Now();
     devices.motors.SetWheelVelocities({forward[0], forward[1], forward[2]}, last);
-    devices.encoders.ReadEncoders(&encoders);
+    devices.odometry.ReadEncoders(&encoders);
     if (auto d = devices.detections.Poll()) {
       ++detection_frames;
       for (const wisdom::Detection& x : d->detections) {

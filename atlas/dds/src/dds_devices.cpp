@@ -17,6 +17,12 @@ DdsWheelMotors::DdsWheelMotors(comms::Participant& p, const DeviceAddress& a)
 
 void DdsWheelMotors::SetWheelVelocities(const std::array<double, 3>& wheel_rad_s,
                                         wisdom::Time stamp) {
+  // A set point repeated is news only to the motor board's watchdog.
+  if (sent_ && wheel_rad_s == last_ && stamp - last_stamp_ < kRepeat && stamp >= last_stamp_)
+    return;
+  sent_ = true;
+  last_ = wheel_rad_s;
+  last_stamp_ = stamp;
   wisdom::WheelVelocityCommand c;
   c.sequence = ++sequence_;
   c.stamp = stamp;
@@ -57,24 +63,32 @@ void DdsBallHandler::SetBallHandler(bool engaged, double drum_rad_s, wisdom::Tim
   drum_ = drum_rad_s;
 }
 
-DdsWheelEncoders::DdsWheelEncoders(comms::Participant& p, const DeviceAddress& a)
-    : reader_(p.CreateReader<wisdom::EncoderTicks>(Options(a))) {}
+DdsOdometry::DdsOdometry(comms::Participant& p, const DeviceAddress& a)
+    : reader_(p.CreateReader<wisdom::OdometryReading>(Options(a))) {}
 
-std::size_t DdsWheelEncoders::ReadEncoders(std::vector<EncoderSample>* out) {
+void DdsOdometry::Poll() {
   scratch_.clear();
   reader_->Take(&scratch_);
-  for (const wisdom::EncoderTicks& t : scratch_) out->push_back({t.stamp, t.ticks});
-  return scratch_.size();
+  for (const wisdom::OdometryReading& o : scratch_) {
+    encoders_.push_back({o.stamp, o.ticks});
+    gyro_.push_back({o.stamp, o.gyro_rad_s});
+  }
 }
 
-DdsGyro::DdsGyro(comms::Participant& p, const DeviceAddress& a)
-    : reader_(p.CreateReader<wisdom::GyroRate>(Options(a))) {}
+std::size_t DdsOdometry::ReadEncoders(std::vector<EncoderSample>* out) {
+  Poll();
+  const std::size_t n = encoders_.size();
+  out->insert(out->end(), encoders_.begin(), encoders_.end());
+  encoders_.clear();
+  return n;
+}
 
-std::size_t DdsGyro::ReadGyro(std::vector<GyroSample>* out) {
-  scratch_.clear();
-  reader_->Take(&scratch_);
-  for (const wisdom::GyroRate& g : scratch_) out->push_back({g.stamp, g.rate_rad_s});
-  return scratch_.size();
+std::size_t DdsOdometry::ReadGyro(std::vector<GyroSample>* out) {
+  Poll();
+  const std::size_t n = gyro_.size();
+  out->insert(out->end(), gyro_.begin(), gyro_.end());
+  gyro_.clear();
+  return n;
 }
 
 DdsCamera::DdsCamera(comms::Participant& p, const DeviceAddress& a)
@@ -95,8 +109,7 @@ DdsDevices::DdsDevices(comms::Participant& p, const DeviceAddress& a)
     : motors(p, a),
       kicker(p, a),
       ball_handler(p, a),
-      encoders(p, a),
-      gyro(p, a),
+      odometry(p, a),
       camera(p, a),
       detections(p, a) {}
 

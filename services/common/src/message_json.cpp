@@ -309,25 +309,18 @@ void from_json(const json& j, BallHandlerCommand& v) {
       .Done();
 }
 
-void to_json(json& j, const EncoderTicks& v) {
-  j = {{"sequence", v.sequence}, {"stamp_ns", v.stamp.count()}, {"ticks", v.ticks}};
+void to_json(json& j, const OdometryReading& v) {
+  j = {{"sequence", v.sequence},
+       {"stamp_ns", v.stamp.count()},
+       {"ticks", v.ticks},
+       {"gyro_rad_s", v.gyro_rad_s}};
 }
-void from_json(const json& j, EncoderTicks& v) {
-  StrictObject(j, "EncoderTicks")
+void from_json(const json& j, OdometryReading& v) {
+  StrictObject(j, "OdometryReading")
       .Get("sequence", &v.sequence)
       .GetNanos("stamp_ns", &v.stamp)
       .Get("ticks", &v.ticks)
-      .Done();
-}
-
-void to_json(json& j, const GyroRate& v) {
-  j = {{"sequence", v.sequence}, {"stamp_ns", v.stamp.count()}, {"rate_rad_s", v.rate_rad_s}};
-}
-void from_json(const json& j, GyroRate& v) {
-  StrictObject(j, "GyroRate")
-      .Get("sequence", &v.sequence)
-      .GetNanos("stamp_ns", &v.stamp)
-      .Get("rate_rad_s", &v.rate_rad_s)
+      .Get("gyro_rad_s", &v.gyro_rad_s)
       .Done();
 }
 

@@ -18,8 +18,8 @@ class MessageJsonTest : public ::testing::Test {};
 using Messages =
     ::testing::Types<wisdom::WorldInfo, wisdom::CommitmentMessage, wisdom::RefereeCommand,
                      wisdom::WheelVelocityCommand, wisdom::KickerCommand,
-                     wisdom::BallHandlerCommand, wisdom::EncoderTicks, wisdom::GyroRate,
-                     wisdom::CameraDetections, comms::SimClockTick, comms::GroundTruth>;
+                     wisdom::BallHandlerCommand, wisdom::OdometryReading, wisdom::CameraDetections,
+                     comms::SimClockTick, comms::GroundTruth>;
 TYPED_TEST_SUITE(MessageJsonTest, Messages);
 
 TYPED_TEST(MessageJsonTest, RoundTripsEveryField) {

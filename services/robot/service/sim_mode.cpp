@@ -60,16 +60,15 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   d.motors = &devices.motors;
   d.kicker = &devices.kicker;
   d.ball_handler = &devices.ball_handler;
-  d.encoders = &devices.encoders;
-  d.gyro = &devices.gyro;
+  d.encoders = &devices.odometry;
+  d.gyro = &devices.odometry;
   d.camera = &devices.detections;
   robot::Robot robot(setup, d, &bus, &clock.clock());
 
   // Discovery (real time): the world's clock and this robot's devices.
   const auto wait = milliseconds(static_cast<int>(o.discovery_s * 1000));
   if (!clock.reader().WaitForWriters(1, wait) ||
-      !devices.encoders.reader().WaitForWriters(1, wait) ||
-      !devices.gyro.reader().WaitForWriters(1, wait) ||
+      !devices.odometry.reader().WaitForWriters(1, wait) ||
       !devices.motors.writer().WaitForReaders(1, wait)) {
     std::cerr << "petrel-robot " << who << ": no simulated world serves this robot on domain "
               << o.bus.domain << " (start simworld with this team and robot)\n";

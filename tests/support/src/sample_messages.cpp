@@ -81,13 +81,11 @@ wisdom::BallHandlerCommand Sample<wisdom::BallHandlerCommand>(int seed) {
 }
 
 template <>
-wisdom::EncoderTicks Sample<wisdom::EncoderTicks>(int seed) {
-  return {13u + static_cast<unsigned>(seed), Time(4000 + seed), {1000, -2000, 3000000000LL * seed}};
-}
-
-template <>
-wisdom::GyroRate Sample<wisdom::GyroRate>(int seed) {
-  return {14u + static_cast<unsigned>(seed), Time(5000 + seed), -0.375 * seed};
+wisdom::OdometryReading Sample<wisdom::OdometryReading>(int seed) {
+  return {13u + static_cast<unsigned>(seed),
+          Time(4000 + seed),
+          {1000, -2000, 3000000000LL * seed},
+          -0.375 * seed};
 }
 
 template <>

@@ -33,14 +33,13 @@ enum class TopicId {
   kWheelVelocityCommand,
   kKickerCommand,
   kBallHandlerCommand,
-  kEncoderTicks,
-  kGyroRate,
+  kOdometry,
   kCameraFrame,
   kCameraDetections,
   kSimClock,
   kGroundTruth,
 };
-inline constexpr int kNumTopics = 12;
+inline constexpr int kNumTopics = 11;
 
 /// Static description of a topic.
 struct TopicInfo {
@@ -73,8 +72,7 @@ PETREL_COMMS_TOPIC(wisdom::RefereeCommand, kRefereeCommand);
 PETREL_COMMS_TOPIC(wisdom::WheelVelocityCommand, kWheelVelocityCommand);
 PETREL_COMMS_TOPIC(wisdom::KickerCommand, kKickerCommand);
 PETREL_COMMS_TOPIC(wisdom::BallHandlerCommand, kBallHandlerCommand);
-PETREL_COMMS_TOPIC(wisdom::EncoderTicks, kEncoderTicks);
-PETREL_COMMS_TOPIC(wisdom::GyroRate, kGyroRate);
+PETREL_COMMS_TOPIC(wisdom::OdometryReading, kOdometry);
 PETREL_COMMS_TOPIC(wisdom::CameraFrame, kCameraFrame);
 PETREL_COMMS_TOPIC(wisdom::CameraDetections, kCameraDetections);
 PETREL_COMMS_TOPIC(SimClockTick, kSimClock);

@@ -49,23 +49,17 @@ struct BallHandlerCommand {
   }
 };
 
-/// Cumulative quadrature counts of the three wheel encoders.
-struct EncoderTicks {
+/// What the motor board reports in one ODOMETRY frame (docs/serial-protocol.md):
+/// the three wheel encoders' cumulative quadrature counts and the rate gyro's
+/// yaw rate, latched together.
+struct OdometryReading {
   std::uint64_t sequence = 0;
   Time stamp{0};
-  std::array<std::int64_t, 3> ticks{};
-  friend bool operator==(const EncoderTicks& a, const EncoderTicks& b) {
-    return a.sequence == b.sequence && a.stamp == b.stamp && a.ticks == b.ticks;
-  }
-};
-
-/// Yaw rate from the rate gyro [rad/s].
-struct GyroRate {
-  std::uint64_t sequence = 0;
-  Time stamp{0};
-  double rate_rad_s = 0.0;
-  friend bool operator==(const GyroRate& a, const GyroRate& b) {
-    return a.sequence == b.sequence && a.stamp == b.stamp && a.rate_rad_s == b.rate_rad_s;
+  std::array<std::int64_t, 3> ticks{};  ///< cumulative counts per wheel
+  double gyro_rad_s = 0.0;              ///< yaw rate, counter-clockwise [rad/s]
+  friend bool operator==(const OdometryReading& a, const OdometryReading& b) {
+    return a.sequence == b.sequence && a.stamp == b.stamp && a.ticks == b.ticks &&
+           a.gyro_rad_s == b.gyro_rad_s;
   }
 };
 

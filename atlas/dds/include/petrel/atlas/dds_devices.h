@@ -28,9 +28,12 @@ struct DeviceAddress {
   int robot = -1;    ///< -1: the participant's robot
 };
 
-/// WheelVelocityCommand out.
+/// WheelVelocityCommand out: every change at once, and the same set point
+/// again every kRepeat for the motor board's 500 ms watchdog (a robot standing
+/// still sends 10 a second, not 50).
 class DdsWheelMotors final : public WheelMotors {
  public:
+  static constexpr wisdom::Duration kRepeat = std::chrono::milliseconds(100);
   DdsWheelMotors(comms::Participant& participant, const DeviceAddress& address);
   void SetWheelVelocities(const std::array<double, 3>& wheel_rad_s, wisdom::Time stamp) override;
   comms::Writer<wisdom::WheelVelocityCommand>& writer() { return *writer_; }
@@ -38,6 +41,9 @@ class DdsWheelMotors final : public WheelMotors {
  private:
   std::unique_ptr<comms::Writer<wisdom::WheelVelocityCommand>> writer_;
   std::uint64_t sequence_ = 0;
+  bool sent_ = false;
+  std::array<double, 3> last_{};
+  wisdom::Time last_stamp_{0};
 };
 
 /// KickerCommand out.
@@ -67,28 +73,21 @@ class DdsBallHandler final : public BallHandler {
   double drum_ = 0.0;
 };
 
-/// EncoderTicks in.
-class DdsWheelEncoders final : public WheelEncoders {
+/// OdometryReading in: the motor board's encoders and gyro, one topic as on
+/// the board's serial line (its ODOMETRY frame), so one sample carries both.
+class DdsOdometry final : public WheelEncoders, public Gyro {
  public:
-  DdsWheelEncoders(comms::Participant& participant, const DeviceAddress& address);
+  DdsOdometry(comms::Participant& participant, const DeviceAddress& address);
   std::size_t ReadEncoders(std::vector<EncoderSample>* out) override;
-  comms::Reader<wisdom::EncoderTicks>& reader() { return *reader_; }
-
- private:
-  std::unique_ptr<comms::Reader<wisdom::EncoderTicks>> reader_;
-  std::vector<wisdom::EncoderTicks> scratch_;
-};
-
-/// GyroRate in.
-class DdsGyro final : public Gyro {
- public:
-  DdsGyro(comms::Participant& participant, const DeviceAddress& address);
   std::size_t ReadGyro(std::vector<GyroSample>* out) override;
-  comms::Reader<wisdom::GyroRate>& reader() { return *reader_; }
+  comms::Reader<wisdom::OdometryReading>& reader() { return *reader_; }
 
  private:
-  std::unique_ptr<comms::Reader<wisdom::GyroRate>> reader_;
-  std::vector<wisdom::GyroRate> scratch_;
+  void Poll();
+  std::unique_ptr<comms::Reader<wisdom::OdometryReading>> reader_;
+  std::vector<wisdom::OdometryReading> scratch_;
+  std::vector<EncoderSample> encoders_;
+  std::vector<GyroSample> gyro_;
 };
 
 /// CameraFrame in.
@@ -119,8 +118,7 @@ struct DdsDevices {
   DdsWheelMotors motors;
   DdsKicker kicker;
   DdsBallHandler ball_handler;
-  DdsWheelEncoders encoders;
-  DdsGyro gyro;
+  DdsOdometry odometry;  ///< the encoders and the gyro
   DdsCamera camera;
   DdsDetectionSource detections;
 };
