@@ -180,12 +180,17 @@ void Body::UpdatePossession(const std::vector<wisdom::Detection>& balls, wisdom:
   }
 }
 
-void Body::Actuate(wisdom::Time now) {
+void Body::Actuate(wisdom::Time now, MotionKind idle) {
   const double dt =
       last_actuate_ ? std::clamp(wisdom::ToSeconds(now - *last_actuate_), 1e-3, 0.2) : 0.02;
   last_actuate_ = now;
-  // Nobody commanded: stand still, decelerating, the drum as it is.
-  command_ = host_.command() != nullptr ? *host_.command() : ActionOutput{};
+  // Nobody commanded: stand still as the host says, the drum as it is.
+  if (host_.command() != nullptr) {
+    command_ = *host_.command();
+  } else {
+    command_ = ActionOutput{};
+    command_.motion = idle == MotionKind::kHalt ? MotionKind::kHalt : MotionKind::kStop;
+  }
   const ActionOutput& out = command_;
   const ActionContext& x = host_.context();
   BodyTwist want;

@@ -516,6 +516,34 @@ TEST(DynamicPass, TheSupporterAsksForALongPassAndTheAttackerKicksItToIt) {
 // The opponents' set pieces (thesis 3.3, table 9)
 //---------------------------------------------------------------------------------------------
 
+// The referee's STOP halts every robot in the tick it arrives, whatever the
+// robot is doing: positioning, inside the static pass (taking, receiving,
+// committed), in a dynamic pass, or playing on.
+TEST(RefereeStop, EveryRobotCommandsZeroWheelsInTheTickItArrives) {
+  for (const double after_start : {0.1, 0.3, 0.6, 1.0, 1.5, 2.0, 3.0, 4.5, 6.0, 8.0}) {
+    for (const bool dropped_ball : {false, true}) {
+      SCOPED_TRACE(std::string(dropped_ball ? "dropped ball" : "our free kick") + ", STOP " +
+                   std::to_string(after_start) + " s after START");
+      ScenarioMatch m(dropped_ball ? DroppedBallTeam() : Team());
+      if (dropped_ball) {
+        PlayDroppedBall(&m, after_start);
+      } else {
+        PlayOurFreeKick(&m, after_start);
+      }
+      const int numbers[] = {kKeeper, kTaker, kReceiver, kDefenders[0], kDefenders[1]};
+      std::map<int, std::string> before;
+      for (const int n : numbers) before[n] = m.samples(n).back().behavior;
+      m.Referee(RefereeCommandKind::kStop);
+      m.Step();
+      for (const int n : numbers) {
+        EXPECT_EQ(m.robot(n).body().last_wheels(), (std::array<double, 3>{0.0, 0.0, 0.0}))
+            << "robot " << n << " was in " << before[n] << ", now in "
+            << m.samples(n).back().behavior << " (" << m.samples(n).back().body_action << ")";
+      }
+    }
+  }
+}
+
 TEST(OpponentFreeKick, EveryFieldPlayerDefendsAtTheRuleDistanceAndPlaysOnAfterTheKick) {
   ScenarioMatch m(Team());
   const wisdom::Vec2 ball{-3.0, 2.0};

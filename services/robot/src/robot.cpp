@@ -118,7 +118,10 @@ class Robot::Impl {
     } else {
       StepCommand(now);
     }
-    body_.Actuate(now);
+    // The referee's STOP binds in every tick: a behaviour that commands no
+    // motion (sending STOPPED, say) halts the base rather than coasting.
+    const bool stopped = world_.referee().play_state() == wisdom::PlayState::kStopped;
+    body_.Actuate(now, stopped ? atlas::MotionKind::kHalt : atlas::MotionKind::kStop);
 
     // Tell the team: now and then, and at once when what it decides on changes.
     const wisdom::WorldInfo& own = world_.own();

@@ -93,10 +93,14 @@ class Body {
   /// @p teammates: the fresh teammates' WorldInfo (their ball reports feed the
   /// cooperative ball; a teammate the camera misses is still an obstacle).
   void Sense(wisdom::Time now, const std::vector<wisdom::WorldInfo>& teammates);
-  /// Carries out the command the actions made since Sense() (none: stand
-  /// still, decelerating), within the slew limits (MotionKind::kHalt: at once).
+  /// Carries out the command the actions made since Sense() within the slew
+  /// limits (MotionKind::kHalt: at once). When no action commanded the base,
+  /// it does @p idle: kStop (stand still, decelerating) or kHalt (zero wheel
+  /// speed at once: the robot's host passes it while the referee has the game
+  /// stopped, so a tick spent in a behaviour without motion, such as sending
+  /// STOPPED, still obeys the STOP). @p idle must be kStop or kHalt.
   /// @throws std::runtime_error if a device cannot be reached.
-  void Actuate(wisdom::Time now);
+  void Actuate(wisdom::Time now, MotionKind idle = MotionKind::kStop);
   /// Whether the robot is in play: switched on and not taken out by a human
   /// (its start switch); published as WorldInfo::running. True at the start.
   void set_running(bool running) { running_ = running; }
