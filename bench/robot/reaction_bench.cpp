@@ -1,7 +1,8 @@
 // robot_reaction_bench: how fast a team of robot processes reacts over DDS.
 // It starts simworld (MuJoCo, the five cyan robots' devices over DDS) and five
-// petrel-robot --sim processes on a DDS domain of its own over loopback, and
-// is itself the referee box. It plays cycles of
+// petrel-robot --sim processes on a DDS domain of its own on this host (shared
+// memory by default, as the simulated match runs), and is itself the referee
+// box. It plays cycles of
 //
 //     STOP -> our FREEKICK -> (the static pass's commitment) -> START -> play
 //
@@ -11,8 +12,11 @@
 //  - handshake: from the taker's REQUEST until both the taker and the
 //    receiver are committed (their COMMITTED messages), split into the
 //    protocol's own waiting window (the taker collects ACCEPTs for
-//    static_pass_request_wait of sim time, mapped to real time through the
-//    world's clock) and the rest (messages, waking, deciding).
+//    static_pass_request_wait of sim time from the REQUEST's stamp, mapped to
+//    real time through the world's clock) and the rest, from the window's end
+//    to the last COMMITTED (the taker's next tick, CONFIRM, the receiver
+//    waking and deciding, both COMMITTED). The REQUEST -> first ACCEPT round
+//    trip runs inside the window and is reported on its own (accept).
 // Prints one JSON line with --json (docs/measurements-robot.md).
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -105,9 +109,11 @@ class Observations {
   }
 
   // The first static-pass attempt requested after @p since that both sides
-  // committed to: (REQUEST, both COMMITTED, the REQUEST's sim stamp).
+  // committed to: (REQUEST, the first ACCEPT, both COMMITTED, the REQUEST's
+  // sim stamp).
   struct Handshake {
     Clock::time_point request;
+    std::optional<Clock::time_point> first_accept;
     Clock::time_point committed;
     wisdom::Time request_sim{0};
   };
@@ -119,7 +125,12 @@ class Observations {
         continue;
       }
       std::map<int, Clock::time_point> committed;
+      std::optional<Clock::time_point> first_accept;
       for (const Message& c : messages_) {
+        if (!first_accept && c.at >= r.at && c.message.kind == wisdom::CommitmentKind::kAccept &&
+            c.message.requester == r.message.sender && c.message.attempt == r.message.attempt) {
+          first_accept = c.at;
+        }
         if (c.at < r.at || c.message.kind != wisdom::CommitmentKind::kCommitted ||
             c.message.requester != r.message.sender || c.message.attempt != r.message.attempt) {
           continue;
@@ -129,7 +140,7 @@ class Observations {
       if (committed.size() >= 2) {
         Clock::time_point last = r.at;
         for (const auto& [sender, at] : committed) last = std::max(last, at);
-        return Handshake{r.at, last, r.message.stamp};
+        return Handshake{r.at, first_accept, last, r.message.stamp};
       }
     }
     return std::nullopt;
@@ -167,12 +178,26 @@ std::string Bin(const std::string& dir, const std::string& name) {
   return dir.empty() ? testing::BinPath(name) : dir + "/" + name;
 }
 
-int Run(int cycles, int domain, const std::string& bin, bool as_json) {
+struct BenchOptions {
+  int cycles = 20;
+  int domain = 150;
+  std::string bin;                ///< where simworld and petrel-robot are
+  std::string transport = "shm";  ///< "shm" or "loopback" (UDP 127.0.0.1 + shared memory)
+  double sensor_hz = 50.0;        ///< the world's odometry and clock rate
+  bool json = false;
+  bool samples = false;  ///< add every cycle's figures to the line
+};
+
+int Run(const BenchOptions& o) {
   const int robots = 5;
+  const int cycles = o.cycles;
+  const int domain = o.domain;
+  const std::string& bin = o.bin;
   std::vector<std::unique_ptr<testing::Subprocess>> children;
   children.push_back(std::make_unique<testing::Subprocess>(std::vector<std::string>{
       Bin(bin, "simworld"), "--robots", std::to_string(robots), "--camera", "synthetic", "--rtf",
-      "1", "--domain", std::to_string(domain), "--transport", "loopback"}));
+      "1", "--domain", std::to_string(domain), "--transport", o.transport, "--sensor-hz",
+      std::to_string(o.sensor_hz)}));
   testing::Subprocess poses(
       {Bin(bin, "simworld"), "--robots", std::to_string(robots), "--print-start-poses"});
   for (int i = 0; i < robots; ++i) {
@@ -182,7 +207,7 @@ int Run(int cycles, int domain, const std::string& bin, bool as_json) {
     const json& pose = p.at("pose");
     children.push_back(std::make_unique<testing::Subprocess>(std::vector<std::string>{
         Bin(bin, "petrel-robot"), "--sim", "--domain", std::to_string(domain), "--transport",
-        "loopback", "--team", p.at("team"), "--robot", std::to_string(p.at("robot").get<int>()),
+        o.transport, "--team", p.at("team"), "--robot", std::to_string(p.at("robot").get<int>()),
         "--start-pose",
         std::to_string(pose[0].get<double>()) + "," + std::to_string(pose[1].get<double>()) + "," +
             std::to_string(pose[2].get<double>()),
@@ -192,7 +217,8 @@ int Run(int cycles, int domain, const std::string& bin, bool as_json) {
   comms::ParticipantConfig pc;
   pc.domain_id = domain;
   pc.team = "refbox";
-  pc.transport = comms::Transport::kLoopback;
+  pc.transport =
+      o.transport == "shm" ? comms::Transport::kSharedMemory : comms::Transport::kLoopback;
   pc.name = "robot_reaction_bench";
   auto participant = comms::Participant::Create(pc);
   auto referee = participant->CreateWriter<wisdom::RefereeCommand>();
@@ -232,7 +258,8 @@ int Run(int cycles, int domain, const std::string& bin, bool as_json) {
   };
   const double window_s = wisdom::ToSeconds(wisdom::CommitmentTimers{}.static_pass_request_wait);
 
-  std::vector<double> stop_ms, stop_robot_ms, handshake_ms, handshake_total_ms, waiting_ms;
+  std::vector<double> stop_ms, stop_robot_ms, handshake_ms, handshake_total_ms, waiting_ms,
+      accept_ms;
   int handshake_failed = 0, stop_unmeasured = 0;
   send(wisdom::RefereeCommandKind::kFirstHalf);
   pause(0.5);
@@ -253,15 +280,17 @@ int Run(int cycles, int domain, const std::string& bin, bool as_json) {
       pause(0.1);
       h = seen.FindHandshake(foul_at);
     }
-    if (h) {
-      const auto window_end = seen.RealTimeOf(h->request_sim + wisdom::Seconds(window_s));
-      const auto window_start = seen.RealTimeOf(h->request_sim);
-      const double total = Ms(h->committed - h->request);
-      const double waiting =
-          window_end && window_start ? Ms(*window_end - *window_start) : 1e3 * window_s;
-      handshake_total_ms.push_back(total);
-      waiting_ms.push_back(waiting);
-      handshake_ms.push_back(total - waiting);
+    const std::optional<Clock::time_point> window_start =
+        h ? seen.RealTimeOf(h->request_sim) : std::nullopt;
+    const std::optional<Clock::time_point> window_end =
+        h ? seen.RealTimeOf(h->request_sim + wisdom::Seconds(window_s)) : std::nullopt;
+    if (h && window_start && window_end) {
+      // The taker's window opens when its clock reads the REQUEST's stamp and
+      // closes window_s of sim time later; what follows is the rest.
+      handshake_total_ms.push_back(Ms(h->committed - *window_start));
+      waiting_ms.push_back(Ms(*window_end - *window_start));
+      handshake_ms.push_back(Ms(h->committed - *window_end));
+      if (h->first_accept) accept_ms.push_back(Ms(*h->first_accept - h->request));
     } else {
       ++handshake_failed;
     }
@@ -275,6 +304,8 @@ int Run(int cycles, int domain, const std::string& bin, bool as_json) {
   json out{
       {"robots", robots},
       {"cycles", cycles},
+      {"transport", o.transport},
+      {"sensor_hz", o.sensor_hz},
       {"stop_p50_ms", Percentile(stop_ms, 0.5)},
       {"stop_p99_ms", Percentile(stop_ms, 0.99)},
       {"stop_max_ms", stop_ms.empty() ? 0.0 : *std::max_element(stop_ms.begin(), stop_ms.end())},
@@ -286,11 +317,18 @@ int Run(int cycles, int domain, const std::string& bin, bool as_json) {
       {"handshake_p99_ms", Percentile(handshake_ms, 0.99)},
       {"handshake_total_p50_ms", Percentile(handshake_total_ms, 0.5)},
       {"handshake_waiting_p50_ms", Percentile(waiting_ms, 0.5)},
+      {"handshake_accept_p50_ms", Percentile(accept_ms, 0.5)},
+      {"handshake_accept_p99_ms", Percentile(accept_ms, 0.99)},
       {"handshake_window_s", window_s},
       {"handshake_samples", handshake_ms.size()},
       {"handshake_failed", handshake_failed},
       {"real_time_factor", rtf}};
-  if (as_json) {
+  if (o.samples) {
+    out["stop_ms"] = stop_ms;
+    out["stop_robot_ms"] = stop_robot_ms;
+    out["handshake_ms"] = handshake_ms;
+  }
+  if (o.json) {
     std::cout << out.dump() << std::endl;
   } else {
     std::cout << out.dump(2) << std::endl;
@@ -305,17 +343,21 @@ int main(int argc, char** argv) {
   CLI::App app{
       "robot_reaction_bench: referee STOP to zero wheel speed, and the static pass's "
       "handshake, for five petrel-robot --sim processes over DDS (docs/measurements-robot.md)"};
-  int cycles = 20;
-  int domain = 150;
-  std::string bin;
-  bool json = false;
-  app.add_option("--cycles", cycles, "STOP / FREEKICK / START cycles")->check(CLI::Range(1, 10000));
-  app.add_option("--domain", domain, "DDS domain of its own")->check(CLI::Range(0, 232));
-  app.add_option("--bin", bin, "where simworld and petrel-robot are (default: the build's bin)");
-  app.add_flag("--json", json, "one JSON line");
+  petrel::BenchOptions o;
+  app.add_option("--cycles", o.cycles, "STOP / FREEKICK / START cycles")
+      ->check(CLI::Range(1, 10000));
+  app.add_option("--domain", o.domain, "DDS domain of its own")->check(CLI::Range(0, 232));
+  app.add_option("--bin", o.bin, "where simworld and petrel-robot are (default: the build's bin)");
+  app.add_option("--transport", o.transport,
+                 "shm (shared memory, default) or loopback (UDP on 127.0.0.1 + shared memory)")
+      ->check(CLI::IsMember({"shm", "loopback"}));
+  app.add_option("--sensor-hz", o.sensor_hz, "the world's odometry and clock rate (default 50)")
+      ->check(CLI::Range(1.0, 1000.0));
+  app.add_flag("--json", o.json, "one JSON line");
+  app.add_flag("--samples", o.samples, "add every cycle's figures (stop_ms, stop_robot_ms, ...)");
   CLI11_PARSE(app, argc, argv);
   try {
-    return petrel::Run(cycles, domain, bin, json);
+    return petrel::Run(o);
   } catch (const std::exception& e) {
     std::cerr << "robot_reaction_bench: error: " << e.what() << "\n";
     return 2;

@@ -3,8 +3,13 @@
 # devices over DDS; each robot is its own petrel-robot --sim process (atlas on
 # the simulated devices, the team's Petri nets deciding, the team bus between
 # teammates); the referee box plays deploy/games/sim-match.txt. All on one DDS
-# domain over loopback. At the end: the score and what every robot did.
+# domain on this host. At the end: the score and what every robot did.
 #   deploy/launch/sim-match.sh [BUILD_DIR] [DOMAIN] [PER_TEAM] [GAME]
+# Environment: PETREL_TRANSPORT (default shm: every process is on this host,
+# and Fast DDS 2.9 would send each sample a second time over UDP with
+# "loopback"), PETREL_SENSOR_HZ (default 50: odometry and the clock at the
+# robots' control rate, one sample per tick), PETREL_SIMWORLD_ARGS (more
+# simworld options). docs/measurements-robot.md says what each costs.
 set -euo pipefail
 build=${1:-build/release}
 domain=${2:-${PETREL_DOMAIN:-0}}
@@ -17,9 +22,13 @@ pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT
 
+export PETREL_TRANSPORT=${PETREL_TRANSPORT:-shm}
+sensor_hz=${PETREL_SENSOR_HZ:-50}
+
 game_s=$(awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$game")
 echo "match: cyan vs magenta, $per_team robots each, ${game_s} s, domain $domain (logs in $logs)"
-"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 --goals ${PETREL_SIMWORLD_ARGS:-} \
+"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 --goals \
+  --transport "$PETREL_TRANSPORT" --sensor-hz "$sensor_hz" ${PETREL_SIMWORLD_ARGS:-} \
   --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
 pids+=($world)
