@@ -20,6 +20,22 @@ const char* CommitmentPhaseName(CommitmentPhase phase) {
   return "?";
 }
 
+Duration CommitmentTimers::RequestLifetime(RelationalBehavior behavior) const {
+  switch (behavior) {
+    case RelationalBehavior::kStaticPass: return static_pass_request_wait;
+    case RelationalBehavior::kShortPass:
+    case RelationalBehavior::kLongPass: return 2 * dynamic_pass_request_repeat;
+    case RelationalBehavior::kCustom: break;
+  }
+  return request_wait;
+}
+
+namespace {
+bool IsDynamicPass(RelationalBehavior b) {
+  return b == RelationalBehavior::kShortPass || b == RelationalBehavior::kLongPass;
+}
+}  // namespace
+
 Commitment::Commitment(std::string team, int robot, CommitmentTimers timers)
     : team_(std::move(team)), robot_(robot), timers_(timers) {}
 
@@ -85,6 +101,8 @@ void Commitment::Reset(Time now) {
   partner_stopped_ = false;
   committed_since_ = Time{0};
   committed_since_set_ = false;
+  request_sent_ = Time{0};
+  first_accept_ = Time{0};
   last_step_ = now;
   ++epoch_;
 }
@@ -105,10 +123,19 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
     case CommitmentKind::kRequest: {
       // A new request from the partner means it left our attempt.
       if (active() && message.sender == partner_ && !this_attempt) partner_stopped_ = true;
+      // A repeat of a request this robot already answered is not a new one
+      // (a restarted requester counts its attempts from 1 again: only recent
+      // answers count).
+      const auto answered = answered_.find(message.requester);
+      if (this_attempt ||
+          (answered != answered_.end() && message.attempt == answered->second.message.attempt &&
+           now - answered->second.received <= timers_.RequestLifetime(message.behavior))) {
+        return;
+      }
       const auto it = pending_.find(message.requester);
       // An older attempt delivered late must not replace the newer one.
       if (it != pending_.end() && it->second.message.attempt > message.attempt &&
-          now - it->second.received <= timers_.request_lifetime) {
+          now - it->second.received <= timers_.RequestLifetime(it->second.message.behavior)) {
         return;
       }
       pending_[message.requester] = PendingRequest{message, now};
@@ -117,6 +144,7 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
     case CommitmentKind::kAccept:
       if (!this_attempt || role_ != CommitmentRole::kRequester) return;
       if (partner_ < 0) {
+        if (acceptors_.empty()) first_accept_ = now;
         if (!IsAcceptor(message.sender)) acceptors_.push_back(message.sender);
       } else if (message.sender != partner_) {
         Send(CommitmentKind::kReject, message.sender, now);  // too late: the partner is chosen
@@ -156,7 +184,16 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
 void Commitment::SendRequest(RelationalBehavior behavior, Time now, const std::string& custom) {
   Enter(CommitmentRole::kRequester, behavior, custom, robot_, next_attempt_++, now);
   Send(CommitmentKind::kRequest, kBroadcast, now);
+  request_sent_ = now;
   last_step_ = now;
+}
+
+void Commitment::Update(Time now) {
+  if (role_ == CommitmentRole::kRequester && partner_ < 0 && IsDynamicPass(behavior_) &&
+      now - request_sent_ >= timers_.dynamic_pass_request_repeat) {
+    Send(CommitmentKind::kRequest, kBroadcast, now);
+    request_sent_ = now;
+  }
 }
 
 void Commitment::SendConfirm(int partner, Time now) {
@@ -180,7 +217,8 @@ void Commitment::SendAccept(Time now, const std::vector<RelationalBehavior>& beh
     request = NewestPendingRequest(now, behaviors);
   } else {
     const auto it = pending_.find(requester);
-    if (it != pending_.end() && now - it->second.received <= timers_.request_lifetime &&
+    if (it != pending_.end() &&
+        now - it->second.received <= timers_.RequestLifetime(it->second.message.behavior) &&
         (behaviors.empty() || std::find(behaviors.begin(), behaviors.end(),
                                         it->second.message.behavior) != behaviors.end())) {
       request = it->second;
@@ -191,6 +229,7 @@ void Commitment::SendAccept(Time now, const std::vector<RelationalBehavior>& beh
   Enter(CommitmentRole::kAccepter, m.behavior, m.custom_behavior, m.requester, m.attempt, now);
   request_received_ = request->received;
   pending_.erase(m.requester);
+  answered_[m.requester] = PendingRequest{m, now};
   Send(CommitmentKind::kAccept, m.requester, now);
   last_step_ = now;
 }
@@ -254,7 +293,9 @@ std::vector<CommitmentMessage> Commitment::TakeOutgoing() {
 std::vector<PendingRequest> Commitment::PendingRequests(Time now) const {
   std::vector<PendingRequest> out;
   for (const auto& [requester, request] : pending_) {
-    if (now - request.received <= timers_.request_lifetime) out.push_back(request);
+    if (now - request.received <= timers_.RequestLifetime(request.message.behavior)) {
+      out.push_back(request);
+    }
   }
   return out;
 }

@@ -175,6 +175,75 @@ TEST(CommitmentTest, PendingRequestsExpireAndOlderAttemptsDoNotReplaceNewer) {
   EXPECT_THROW(dut.SendAccept(Seconds(3.6)), std::logic_error);
 }
 
+// A static-pass REQUEST lives as long as R1 collects ACCEPTs (3 s), so a
+// receiver that becomes ready 2-3 s after it (still searching the ball,
+// 3.4.1) can answer and be chosen.
+TEST(CommitmentTest, AStaticPassRequestLivesAsLongAsTheRequesterCollectsAccepts) {
+  Commitment r1(kTeam, 2);
+  Commitment dut(kTeam, 3);
+  r1.SendRequest(RelationalBehavior::kStaticPass, Seconds(10));
+  Deliver(&r1, {&dut}, Seconds(10.01));
+  ASSERT_TRUE(dut.NewestPendingRequest(Seconds(12.6), {RelationalBehavior::kStaticPass}));
+  dut.SendAccept(Seconds(12.6), {RelationalBehavior::kStaticPass});
+  Deliver(&dut, {&r1}, Seconds(12.61));
+  EXPECT_EQ(r1.acceptors(), (std::vector<int>{3}));
+  EXPECT_EQ(r1.timers().RequestLifetime(RelationalBehavior::kStaticPass),
+            r1.timers().static_pass_request_wait);
+
+  Commitment late(kTeam, 4);
+  r1.SendRequest(RelationalBehavior::kStaticPass, Seconds(20));
+  Deliver(&r1, {&late}, Seconds(20.01));
+  EXPECT_FALSE(late.NewestPendingRequest(Seconds(23.02)).has_value());  // R1's window is over
+}
+
+// 3.4.2: R1 of a dynamic pass waits with no timer; it repeats its REQUEST,
+// so a teammate that becomes ready long after the first one can accept.
+TEST(CommitmentTest, ADynamicPassRequesterRepeatsItsRequestWhileItWaits) {
+  Commitment r1(kTeam, 2);
+  Commitment dut(kTeam, 3);
+  r1.SendRequest(RelationalBehavior::kShortPass, Seconds(1));
+  ASSERT_EQ(r1.TakeOutgoing().size(), 1u);  // the first REQUEST is lost
+  std::vector<CommitmentMessage> repeats;
+  for (int tick = 1; tick <= 250; ++tick) {  // 5 s at 50 Hz
+    const Time now = Seconds(1.0 + 0.02 * tick);
+    r1.Update(now);
+    for (const CommitmentMessage& m : r1.TakeOutgoing()) {
+      repeats.push_back(m);
+      dut.Receive(m, now);
+    }
+  }
+  ASSERT_EQ(repeats.size(), 5u);  // every second
+  for (const CommitmentMessage& m : repeats) {
+    EXPECT_EQ(m.kind, CommitmentKind::kRequest);
+    EXPECT_EQ(m.attempt, r1.attempt());
+  }
+  EXPECT_EQ(r1.last_step_time(), Seconds(1));  // the protocol timers do not move
+  ASSERT_TRUE(dut.NewestPendingRequest(Seconds(6)).has_value());
+  dut.SendAccept(Seconds(6), {RelationalBehavior::kShortPass});
+  Deliver(&dut, {&r1}, Seconds(6.01));
+  EXPECT_EQ(r1.acceptors(), (std::vector<int>{3}));
+  EXPECT_EQ(r1.first_accept_time(), Seconds(6.01));
+
+  // A repeat that crosses the ACCEPT is not a new request for the accepter.
+  r1.Update(Seconds(7));
+  const auto crossing = r1.TakeOutgoing();
+  ASSERT_EQ(crossing.size(), 1u);
+  dut.Abandon(Seconds(7));
+  dut.Receive(crossing[0], Seconds(7));
+  EXPECT_FALSE(dut.NewestPendingRequest(Seconds(7)).has_value());
+
+  // Once R1 chose its partner, or for a static pass, nothing repeats.
+  r1.SendCommitted(Seconds(8), 3);
+  r1.TakeOutgoing();
+  r1.Update(Seconds(20));
+  EXPECT_TRUE(r1.TakeOutgoing().empty());
+  Commitment s(kTeam, 4);
+  s.SendRequest(RelationalBehavior::kStaticPass, Seconds(1));
+  s.TakeOutgoing();
+  s.Update(Seconds(2.5));
+  EXPECT_TRUE(s.TakeOutgoing().empty());
+}
+
 TEST(CommitmentTest, StoppedWithdrawsARequest) {
   Commitment r1(kTeam, 2);
   Commitment dut(kTeam, 3);

@@ -40,8 +40,22 @@ struct CommitmentTimers {
   Duration confirm_wait = Seconds(1.0);
   /// Steps 6 and 7: waiting for the partner's COMMITTED.
   Duration committed_wait = Seconds(1.0);
-  /// A teammate's REQUEST that nobody answered is forgotten after this long.
-  Duration request_lifetime = Seconds(2.0);
+  /// 3.4.2: R1 of a dynamic pass waits for ACCEPTs with no timer, as long as
+  /// its conditions hold; it repeats its REQUEST (same attempt) this often, so
+  /// a teammate that becomes ready later, or lost the first, can still answer.
+  Duration dynamic_pass_request_repeat = Seconds(1.0);
+  /// 3.4.2 has R1 take the first ACCEPT; R1 collects ACCEPTs this long after
+  /// the first one and then chooses its partner as the static pass does (the
+  /// acceptor nearest the ball), since two teammates whose views differ may
+  /// both answer.
+  Duration dynamic_pass_accept_window = Seconds(0.1);
+
+  /// How long a teammate keeps a REQUEST for @p behavior that it has not
+  /// answered, from its arrival: as long as R1 may still take an ACCEPT for it.
+  /// Static pass: static_pass_request_wait (R1's window runs from its send,
+  /// which came before the arrival); dynamic pass: two repeat periods (a REQUEST
+  /// lives on when one repeat is lost); otherwise request_wait.
+  Duration RequestLifetime(RelationalBehavior behavior) const;
 };
 
 /// The robot's part in the current attempt.
@@ -80,7 +94,8 @@ class Commitment {
   /// Takes a message received at @p now. Ignored: our own messages, other
   /// teams', those addressed to another robot, and those of another attempt
   /// than the current one. A REQUEST is kept as pending (one per requester,
-  /// the newest attempt). A late ACCEPT, after R1 chose its partner, is
+  /// the newest attempt; a repeat of one already accepted is dropped) for
+  /// CommitmentTimers::RequestLifetime. A late ACCEPT, after R1 chose its partner, is
   /// answered with REJECT at once so the latecomer need not time out.
   void Receive(const CommitmentMessage& message, Time now);
 
@@ -113,6 +128,12 @@ class Commitment {
   /// Ends the attempt without a message (e.g. R2 after a REJECT, R1 after its
   /// request timer expired with no answer).
   void Abandon(Time now);
+
+  //---- the protocol's own clock --------------------------------------------------------
+  /// The steps that follow from time alone, once per tick before the outbox
+  /// is read: R1 of a dynamic pass, still waiting for ACCEPTs, repeats its
+  /// REQUEST every dynamic_pass_request_repeat (the protocol timers do not move).
+  void Update(Time now);
 
   //---- outbox -----------------------------------------------------------------------
   /// The messages the actions produced since the last call, oldest first.
@@ -153,6 +174,9 @@ class Commitment {
 
   /// R1: robots that accepted the current request, in order of arrival.
   const std::vector<int>& acceptors() const { return acceptors_; }
+  /// R1: when the first ACCEPT of the current request arrived; meaningful only
+  /// while acceptors() is not empty.
+  Time first_accept_time() const { return first_accept_; }
   bool confirm_received() const { return confirm_received_; }
   bool reject_received() const { return reject_received_; }
   bool partner_committed() const { return partner_committed_; }
@@ -196,6 +220,8 @@ class Commitment {
   Time request_received_{0};
   Time committed_since_{0};
   bool committed_since_set_ = false;
+  Time request_sent_{0};  // R1: the last REQUEST (first or repeat)
+  Time first_accept_{0};
   std::uint64_t epoch_ = 0;
 
   bool sent_confirm_ = false;
@@ -207,6 +233,8 @@ class Commitment {
   bool partner_stopped_ = false;
 
   std::map<int, PendingRequest> pending_;  // requester -> newest request
+  std::map<int, PendingRequest>
+      answered_;  // requester -> the request this robot last accepted, when
   std::uint32_t next_attempt_ = 1;
   std::uint64_t next_sequence_ = 1;
   std::vector<CommitmentMessage> outbox_;

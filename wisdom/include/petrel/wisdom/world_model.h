@@ -168,7 +168,11 @@ class WorldModel {
   /// For the commitment actions (SendRequest, ...). Read outgoing messages
   /// with TakeOutgoingCommitmentMessages().
   Commitment* mutable_commitment() { return &commitment_; }
+  /// The commitment messages to send now, oldest first: what the actions
+  /// produced since the last call, and the protocol's timed repeats
+  /// (Commitment::Update). Call once per tick, after the actions.
   std::vector<CommitmentMessage> TakeOutgoingCommitmentMessages() {
+    commitment_.Update(now());
     return commitment_.TakeOutgoing();
   }
   /// The partner's fresh record; nullptr without a partner or if stale.
