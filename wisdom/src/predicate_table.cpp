@@ -153,6 +153,8 @@ const std::vector<PredicateInfo>& AllPredicates() {
        &p::DynamicPassEnded},
       {"DynamicPassTimeOver", "committed longer than dynamic_pass_time", "3.4.2",
        &p::DynamicPassTimeOver},
+      {"OpponentHasBall", "an opponent is at the ball and none of ours holds it", "3.4.2",
+       &p::OpponentHasBall},
       {"StopDynamicPass", "interrupt the dynamic pass: stopped, time over, conditions gone",
        "3.4.2", &p::StopDynamicPass},
 
@@ -162,6 +164,8 @@ const std::vector<PredicateInfo>& AllPredicates() {
       {"StaticPassRequest", "idle, and a teammate's static-pass request is pending", "3.4.1",
        &p::StaticPassRequest},
       {"AcceptReceived", "R1 got at least one ACCEPT", "2.5.1 step 3", &p::AcceptReceived},
+      {"AcceptsCollected", "R1 took ACCEPTs for dynamic_pass_accept_window after the first",
+       "3.4.2", &p::AcceptsCollected},
       {"ConfirmReceived", "R2 got CONFIRM", "2.5.1 step 5", &p::ConfirmReceived},
       {"RejectReceived", "R2 got REJECT", "2.5.1 step 5", &p::RejectReceived},
       {"CommittedReceived", "the partner's COMMITTED arrived", "2.5.1 steps 6-7",

@@ -29,6 +29,19 @@ bool AcceptReceived(const WorldModel& world, PredicateMemory* /*memory*/) {
   return c.phase() == CommitmentPhase::kRequesting && !c.acceptors().empty();
 }
 
+bool AcceptsCollected(const WorldModel& world, PredicateMemory* memory) {
+  if (!AcceptReceived(world, memory)) return false;
+  const Commitment& c = world.commitment();
+  switch (c.behavior()) {
+    case RelationalBehavior::kShortPass:
+    case RelationalBehavior::kLongPass:
+      return world.now() - c.first_accept_time() >= c.timers().dynamic_pass_accept_window;
+    case RelationalBehavior::kStaticPass:
+    case RelationalBehavior::kCustom: break;
+  }
+  return true;
+}
+
 bool ConfirmReceived(const WorldModel& world, PredicateMemory* /*memory*/) {
   const Commitment& c = world.commitment();
   return c.role() == CommitmentRole::kAccepter && c.confirm_received();

@@ -1,6 +1,7 @@
 #include "petrel/wisdom/predicates_pass.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "petrel/wisdom/hysteresis.h"
 #include "petrel/wisdom/predicates_ball.h"
@@ -116,13 +117,29 @@ bool DynamicPassTimeOver(const WorldModel& world, PredicateMemory* /*memory*/) {
   return c.committed() && world.now() - c.committed_since() >= world.thresholds().dynamic_pass_time;
 }
 
+bool OpponentHasBall(const WorldModel& world, PredicateMemory* memory) {
+  const auto ball = world.BallOfTeam();
+  if (!ball || BallInOurPossession(world, memory)) {
+    memory->opponent_at_ball = false;
+    return false;
+  }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : internal::OpponentObstacles(world)) {
+    nearest = std::min(nearest, Distance(o.position, ball->position));
+  }
+  const PredicateThresholds& t = world.thresholds();
+  return BelowWithHysteresis(nearest, t.opponent_at_ball_on, t.opponent_at_ball_off,
+                             &memory->opponent_at_ball);
+}
+
 bool StopDynamicPass(const WorldModel& world, PredicateMemory* memory) {
   if (!world.commitment().active()) return true;
   return GameIsStopped(world, memory) || FoulSituation(world, memory) ||
          DroppedBall(world, memory) || internal::RefereeChangedSinceAttempt(world) ||
          DynamicPassTimeOver(world, memory) || NotCommittedPartner(world, memory) ||
          PartnerStoppedCommitment(world, memory) ||
-         (!PassDone(world, memory) && !world.BallOfTeam().has_value());
+         (!PassDone(world, memory) && !world.BallOfTeam().has_value()) ||
+         OpponentHasBall(world, memory);
 }
 
 }  // namespace petrel::wisdom::predicates

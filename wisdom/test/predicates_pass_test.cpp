@@ -264,5 +264,34 @@ TEST_F(PassTest, StopDynamicPassWhenThePartnerStops) {
   EXPECT_TRUE(attacker_.Eval("EndCommitmentMe"));
 }
 
+// 3.4.2: "the conditions to perform the pass are no longer met" - a taker that
+// lost the ball to an opponent ends the pass rather than chasing it inside the
+// commitment (with both roles fixed) until DynamicPassTimeOver.
+TEST_F(PassTest, StopDynamicPassWhenAnOpponentTookTheBall) {
+  team_.Referee(RefereeCommandKind::kDropBall);
+  team_.Referee(RefereeCommandKind::kStart);
+  EstablishDynamicPass(&team_, &attacker_, &supporter_, RelationalBehavior::kShortPass);
+  ASSERT_TRUE(attacker_.world.commitment().committed());
+  // An opponent next to the ball while the attacker holds it: still ours.
+  attacker_.world.mutable_own()->obstacles = {OpponentAt({0.7, 0.0})};
+  team_.Advance(0.033);
+  team_.ShareWorldInfo();
+  EXPECT_FALSE(attacker_.Eval("OpponentHasBall"));
+  EXPECT_FALSE(attacker_.Eval("StopDynamicPass"));
+  // The opponent takes it: the ball is off the attacker, at the opponent.
+  attacker_.world.mutable_own()->has_ball = false;
+  attacker_.See({1.2, 0.0});
+  attacker_.world.mutable_own()->obstacles = {OpponentAt({1.5, 0.0})};
+  team_.Advance(0.5);  // past HasBall's release delay
+  team_.ShareWorldInfo();
+  EXPECT_TRUE(attacker_.Eval("OpponentHasBall"));
+  EXPECT_TRUE(attacker_.Eval("StopDynamicPass"));
+  // Hysteresis: it stays lost until the opponent is clearly away.
+  attacker_.world.mutable_own()->obstacles = {OpponentAt({1.75, 0.0})};
+  EXPECT_TRUE(attacker_.Eval("OpponentHasBall"));
+  attacker_.world.mutable_own()->obstacles = {OpponentAt({2.0, 0.0})};
+  EXPECT_FALSE(attacker_.Eval("OpponentHasBall"));
+}
+
 }  // namespace
 }  // namespace petrel::wisdom

@@ -62,6 +62,7 @@ struct PredicateMemory {
   bool has_ball = false;
   Time has_ball_last_true{0};
   bool close_to_ball = false;
+  bool opponent_at_ball = false;
   bool ball_in_opp_goal_area = false;
   bool ball_close_to_own_goal = false;
   bool shoot_in_range = false;

@@ -60,6 +60,11 @@ struct PredicateThresholds {
   //---- the ball ----------------------------------------------------------------
   double close_to_ball_on = 0.50;  ///< CloseToBall (robot centre to ball centre)
   double close_to_ball_off = 0.70;
+  /// OpponentHasBall: an opponent's centre within this of the ball's (leaves
+  /// beyond the _off distance) while no robot of ours holds it; a robot that
+  /// holds the ball has its centre hold_distance (0.355 m) from the ball's.
+  double opponent_at_ball_on = 0.45;
+  double opponent_at_ball_off = 0.60;
   /// Robot centre to ball centre behind the ball at the dribble and take-foul
   /// positions (robot radius + ball radius + a few cm).
   double dribble_distance = 0.40;

@@ -16,6 +16,11 @@ bool RequestReceived(const WorldModel& world, PredicateMemory* memory);
 bool StaticPassRequest(const WorldModel& world, PredicateMemory* memory);
 /// R1, still choosing, and at least one ACCEPT arrived (step 3).
 bool AcceptReceived(const WorldModel& world, PredicateMemory* memory);
+/// R1 of a dynamic pass: ACCEPTs arrived and dynamic_pass_accept_window has
+/// passed since the first, so every teammate that answered the same REQUEST
+/// can be compared (3.4.2, with the partner chosen as in the static pass).
+/// Other behaviours: AcceptReceived.
+bool AcceptsCollected(const WorldModel& world, PredicateMemory* memory);
 /// R2 received CONFIRM (step 5).
 bool ConfirmReceived(const WorldModel& world, PredicateMemory* memory);
 /// R2 received REJECT (step 5).

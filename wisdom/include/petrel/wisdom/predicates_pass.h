@@ -39,10 +39,14 @@ bool IsTurnedToPartner(const WorldModel& world, PredicateMemory* memory);
 bool DynamicPassEnded(const WorldModel& world, PredicateMemory* memory);
 /// Committed for longer than dynamic_pass_time.
 bool DynamicPassTimeOver(const WorldModel& world, PredicateMemory* memory);
+/// An opponent is at the ball (its centre within opponent_at_ball_on of the
+/// team's ball, hysteresis) and no robot of ours holds it: the ball was lost.
+bool OpponentHasBall(const WorldModel& world, PredicateMemory* memory);
 /// The dynamic pass must be interrupted: no attempt, GameIsStopped, a set
 /// piece announced or the referee changed the situation, the time is over,
-/// the partner stopped or is not committed, or, before PassDone, nobody in the
-/// team knows the ball any more.
+/// the partner stopped or is not committed, before PassDone nobody in the
+/// team knows the ball any more, or the conditions of the pass are gone for
+/// good: an opponent has the ball (OpponentHasBall; 3.4.2).
 bool StopDynamicPass(const WorldModel& world, PredicateMemory* memory);
 
 }  // namespace petrel::wisdom::predicates
