@@ -6,6 +6,39 @@ from petri import Net, action, macro
 
 A, M = action, macro
 
+# The team actions that can fail, by the behaviour that runs each, and the
+# event they raise then (services/robot/src/team_actions.cpp). A place running
+# one of these behaviours must leave on that event: check_failure_exits().
+FAILURE_EVENTS = {
+    "BehaviorSendStaticPassAccept": "StaticPassAcceptFailed",
+    "BehaviorSendDynamicPassAccept": "DynamicPassAcceptFailed",
+    "BehaviorSendConfirm": "ConfirmFailed",
+    "BehaviorSendCommitted": "CommittedFailed",
+    "BehaviorSendDoingPass": "DoingPassFailed",
+}
+
+
+def _failed(net, place, target):
+    """The exit of @p place (a fallible Send behaviour) when its action fails."""
+    behaviour = place[len("action."):].split("#")[0]
+    net.event(FAILURE_EVENTS[behaviour], [place], [target], priority=2)
+
+
+def check_failure_exits(nets):
+    """Every place that runs a fallible team action has an exit on its failure
+    event: a failed Send must not leave its net waiting for ever."""
+    for net in nets:
+        for label, _ in net.places:
+            if not label.startswith("action."):
+                continue
+            behaviour = label[len("action."):].split("#")[0]
+            event = FAILURE_EVENTS.get(behaviour)
+            if event is None:
+                continue
+            exits = [t for t in net.transitions
+                     if t["label"].split("#")[0] == "event." + event and label in t["inputs"]]
+            assert exits, "%s: %s has no exit on event %s" % (net.name, label, event)
+
 # ---------------------------------------------------------------- TeamOrganizer
 
 
@@ -285,6 +318,9 @@ def take_foul():
                   "BehaviorSendFoulFinished), `#2` after failure (StopFoulCommitment or the "
                   "partner's StoppedCommitment event: then BehaviorFoulTakerAlone, \"the "
                   "individual behavior is performed instead\"). Both of its outcomes lead on.",
+                  "`OurFoulTaken` (priority 3) comes before the partner's STOPPED (2): once "
+                  "the kick is out the partner ends the commitment too, and its STOPPED may "
+                  "arrive in the tick the flag does; the foul was taken, a success.",
                   "BehaviorSendFoulFinished runs SendFoulTaken again (the flag is idempotent "
                   "within the episode) and its event `FoulTakenSent` ends the macro; if "
                   "`OurFoulTaken` is gone first (a STOP), the macro ends not reached.",
@@ -301,8 +337,8 @@ def take_foul():
     net.t([penalty], ["GOAL_NOT_REACHED"], ["!PenaltyTaken", "GameIsStopped"])
     net.goal(True, request, [taker])
     net.goal(False, request, [alone])
-    net.event("PartnerStoppedCommitment", [taker], [brk_fail], priority=3)
-    net.t([taker], [brk], ["OurFoulTaken"], priority=2)
+    net.t([taker], [brk], ["OurFoulTaken"], priority=3)
+    net.event("PartnerStoppedCommitment", [taker], [brk_fail], priority=2)
     net.t([taker], [brk_fail], ["!OurFoulTaken", "StopFoulCommitment"], priority=1)
     for reached in (True, False):
         net.goal(reached, brk, [finished])
@@ -326,7 +362,10 @@ def receive_foul():
                   "`OurPenalty` ends (reached).",
                   "As in TakeFoul, two CommitmentBreakingBC places remember success and "
                   "failure; failure leads to BehaviorFoulDefend, which ends at GameIsStarted "
-                  "or GameIsStopped as 3.4.1 says."])
+                  "or GameIsStopped as 3.4.1 says.",
+                  "`OurFoulTaken` (priority 3) comes before the taker's STOPPED (2): the "
+                  "taker breaks the commitment right after its kick, so its STOPPED and the "
+                  "FoulTaken flag can arrive in one tick; the foul was taken, a success."])
     stop = net.place(A("BehaviorStop"), 1)
     wait, accept = A("BehaviorStop#2"), M("CommitmentEstablishmentStaticPass_Accept")
     receiver, defend = A("BehaviorFoulReceiver"), A("BehaviorFoulDefend")
@@ -337,8 +376,8 @@ def receive_foul():
     net.t([wait], ["GOAL_REACHED"], ["!OurPenalty"])
     net.goal(True, accept, [receiver])
     net.goal(False, accept, [defend])
-    net.event("PartnerStoppedCommitment", [receiver], [brk_fail], priority=3)
-    net.t([receiver], [brk], ["OurFoulTaken"], priority=2)
+    net.t([receiver], [brk], ["OurFoulTaken"], priority=3)
+    net.event("PartnerStoppedCommitment", [receiver], [brk_fail], priority=2)
     net.t([receiver], [brk_fail], ["!OurFoulTaken", "StopFoulCommitment"], priority=1)
     for reached in (True, False):
         net.goal(reached, brk, [finished])
@@ -363,20 +402,28 @@ def static_request():
                   "acceptor; `RequestTimeExpired` already includes the early ends of 3.4.1.",
                   "R1 withdraws an unanswered request with STOPPED (broadcast) rather than "
                   "silently, so a robot whose ACCEPT was lost stops waiting at once.",
-                  "While waiting for COMMITTED: the partner's STOPPED first (priority 3), then "
-                  "its COMMITTED (2), then the timer (1)."])
+                  "While waiting for COMMITTED: the partner's STOPPED first (priority 4), then "
+                  "the referee's STOP (3), then its COMMITTED (2), then the timer (1).",
+                  "A STOP while R1 waits for ACCEPTs or for COMMITTED withdraws the attempt "
+                  "with STOPPED at once: a set piece that was stopped is no pass to wait for.",
+                  "A Send action that fails (no acceptor left to confirm, say) raises its "
+                  "`...Failed` event, which withdraws the attempt like a timer."])
     send = net.place(A("BehaviorSendStaticPassRequest"), 1)
     wait_accept, confirm = A("BehaviorStop"), A("BehaviorSendConfirm")
     wait_committed, committed = A("BehaviorStop#2"), A("BehaviorSendCommitted")
     stopped, abandon = A("BehaviorSendStopped"), A("BehaviorAbandonCommitment")
     net.event("StaticPassRequestSent", [send], [wait_accept])
+    net.t([wait_accept], [stopped], ["GameIsStopped"], priority=2)
     net.t([wait_accept], [confirm], ["RequestTimeExpired", "AcceptReceived"])
     net.t([wait_accept], [stopped], ["RequestTimeExpired", "!AcceptReceived"])
     net.event("ConfirmSent", [confirm], [wait_committed])
-    net.t([wait_committed], [abandon], ["PartnerStoppedCommitment"], priority=3)
+    _failed(net, confirm, stopped)
+    net.t([wait_committed], [abandon], ["PartnerStoppedCommitment"], priority=4)
+    net.t([wait_committed], [stopped], ["!PartnerStoppedCommitment", "GameIsStopped"], priority=3)
     net.t([wait_committed], [committed], ["CommittedReceived"], priority=2)
     net.t([wait_committed], [stopped], ["CommittedTimeExpired"], priority=1)
     net.event("CommittedSent", [committed], ["GOAL_REACHED"])
+    _failed(net, committed, stopped)
     net.event("StoppedSent", [stopped], ["GOAL_NOT_REACHED"])
     net.event("CommitmentAbandoned", [abandon], ["GOAL_NOT_REACHED"])
     return net
@@ -392,7 +439,9 @@ def static_accept():
                   "robot running.",
                   "While waiting for CONFIRM or REJECT, R1's STOPPED (it withdrew its "
                   "request: no acceptor reached it in time) ends the attempt silently first "
-                  "(priority 4): the confirm timer runs only while an answer may still come.",
+                  "(priority 5): the confirm timer runs only while an answer may still come.",
+                  "A STOP while R2 waits for CONFIRM or COMMITTED ends the attempt with "
+                  "STOPPED at once (as on R1's side); a failed Send (`...Failed`) as a timer.",
                   "A REJECT ends the attempt silently; a timer that expires ends it with "
                   "STOPPED to R1 (step 7: \"sends the messages to R1 that the commitment "
                   "wasn't successful\", and at step 5 too, so R1 need not time out)."])
@@ -408,12 +457,17 @@ def static_accept():
     net.t([wait_request], ["GOAL_NOT_REACHED"], ["!StaticPassRequest", "OnlyRobotRunning"],
           priority=1)
     net.event("StaticPassAcceptSent", [accept], [wait_confirm])
-    net.t([wait_confirm], [abandon], ["PartnerStoppedCommitment"], priority=4)
-    net.t([wait_confirm], [abandon], ["RejectReceived"], priority=3)
+    _failed(net, accept, stopped)
+    net.t([wait_confirm], [abandon], ["PartnerStoppedCommitment"], priority=5)
+    net.t([wait_confirm], [abandon], ["RejectReceived"], priority=4)
+    net.t([wait_confirm], [stopped], ["!PartnerStoppedCommitment", "!RejectReceived",
+                                      "GameIsStopped"], priority=3)
     net.t([wait_confirm], [committed], ["ConfirmReceived"], priority=2)
     net.t([wait_confirm], [stopped], ["ConfirmTimeExpired"], priority=1)
     net.event("CommittedSent", [committed], [wait_committed])
-    net.t([wait_committed], [abandon], ["PartnerStoppedCommitment"], priority=3)
+    _failed(net, committed, stopped)
+    net.t([wait_committed], [abandon], ["PartnerStoppedCommitment"], priority=4)
+    net.t([wait_committed], [stopped], ["!PartnerStoppedCommitment", "GameIsStopped"], priority=3)
     net.t([wait_committed], ["GOAL_REACHED"], ["CommittedReceived"], priority=2)
     net.t([wait_committed], [stopped], ["CommittedTimeExpired"], priority=1)
     net.event("StoppedSent", [stopped], ["GOAL_NOT_REACHED"])
@@ -433,9 +487,15 @@ def dynamic_establishment(name, request, thesis, role, requested, accepted):
                  ["The wait states are memory places, not behaviours: the individual "
                   "behaviour keeps running beside the macro (Figures 15-16), and only the "
                   "single-action Send behaviours run next to it, for a tick or two.",
-                  "R1 withdraws (STOPPED, broadcast) when its conditions go before an ACCEPT "
-                  "came; an unanswered request also expires at the receivers after "
-                  "`request_lifetime` (wisdom).",
+                  "R1 waits for ACCEPTs while its conditions hold, repeating its REQUEST "
+                  "every `dynamic_pass_request_repeat` (wisdom; a receiver keeps it two "
+                  "repeats long); it withdraws (STOPPED, broadcast) when its conditions go, "
+                  "even with ACCEPTs in hand.",
+                  "`AcceptsCollected`: R1 takes ACCEPTs for `dynamic_pass_accept_window` "
+                  "(0.1 s) after the first, then chooses its partner as the static pass does "
+                  "(the acceptor nearest the ball) rather than the first to answer.",
+                  "A Send action that fails raises its `...Failed` event: the attempt ends "
+                  "with STOPPED.",
                   "Waiting for COMMITTED (R1, step 6) or for COMMITTED/REJECT (R2, step 5): "
                   "the partner's STOPPED or a REJECT first, then `StopDynamicPass` (game "
                   "stopped, set piece, partner gone), then the partner's COMMITTED, then the "
@@ -453,20 +513,24 @@ def dynamic_establishment(name, request, thesis, role, requested, accepted):
     net.t([start], ["GOAL_NOT_REACHED"], ["!DynamicPassConditionsOK",
                                           "!DynamicPassAcceptConditionsOK"])
     net.event(request.replace("Send", "") + "Sent", [send_req], [wait_accept])
-    net.t([wait_accept], [commit1], ["AcceptReceived"])
-    net.t([wait_accept], [stopped], ["!AcceptReceived", "!DynamicPassConditionsOK"])
+    net.t([wait_accept], [stopped], ["!DynamicPassConditionsOK"], priority=2)
+    net.t([wait_accept], [commit1], ["AcceptsCollected", "DynamicPassConditionsOK"])
     net.event("CommittedSent", [commit1], [wait_commit1])
+    _failed(net, commit1, stopped)
     net.t([wait_commit1], [abandon], ["PartnerStoppedCommitment"], priority=4)
     net.t([wait_commit1], [stopped], ["!PartnerStoppedCommitment", "StopDynamicPass"], priority=3)
     net.t([wait_commit1], [doing], ["CommittedReceived", "!StopDynamicPass"], priority=2)
     net.t([wait_commit1], [stopped], ["CommittedTimeExpired"], priority=1)
     net.event("DynamicPassAcceptSent", [accept], [wait_commit2])
+    _failed(net, accept, stopped)
     net.t([wait_commit2], [abandon], ["RejectReceived"], priority=4)
     net.t([wait_commit2], [stopped], ["!RejectReceived", "StopDynamicPass"], priority=3)
     net.t([wait_commit2], [commit2], ["CommittedReceived", "!StopDynamicPass"], priority=2)
     net.t([wait_commit2], [stopped], ["ConfirmTimeExpired"], priority=1)
     net.event("CommittedSent", [commit2], [doing])
+    _failed(net, commit2, stopped)
     net.event("DoingPassSent", [doing], ["GOAL_REACHED"])
+    _failed(net, doing, stopped)
     net.event("StoppedSent", [stopped], ["GOAL_NOT_REACHED"])
     net.event("CommitmentAbandoned", [abandon], ["GOAL_NOT_REACHED"])
     return net
@@ -506,6 +570,12 @@ def commitment_breaking():
 
 
 def all_nets():
+    nets = _all_nets()
+    check_failure_exits(nets)
+    return nets
+
+
+def _all_nets():
     return [tactic_base(), tactic_keeper(), role_attacker(), role_defender(), role_supporter(),
             role_stop(), role_keeper(), find_foul_position(), take_foul(), receive_foul(),
             static_request(), static_accept(),

@@ -22,9 +22,13 @@ using Work = std::function<std::string(WorldModel* world)>;
 
 struct TeamActionSpec {
   const char* name;
-  const char* event;
+  const char* event;  ///< raised when the work is done
   const char* doc;
   Work work;
+  /// Raised instead when the work could not be done (nullptr: it cannot
+  /// fail); the net running the action must leave on it (the generator of the
+  /// team's nets checks every such place has that exit).
+  const char* failure_event = nullptr;
 };
 
 class TeamAction final : public cortex::PrimitiveAction {
@@ -35,6 +39,8 @@ class TeamAction final : public cortex::PrimitiveAction {
   void Start(cortex::ActionContext& context) override {
     done_ = false;
     event_ = context.FindEvent(spec_.event);
+    failure_event_ =
+        spec_.failure_event != nullptr ? context.FindEvent(spec_.failure_event) : std::nullopt;
   }
 
   void Step(cortex::ActionContext& context) override {
@@ -46,19 +52,27 @@ class TeamAction final : public cortex::PrimitiveAction {
         env_.failures->push_back(std::string(context.net_path()) + ":" + spec_.name + ": " +
                                  failure);
       }
+      if (spec_.failure_event != nullptr) Raise(context, failure_event_, spec_.failure_event);
       return;
     }
-    if (event_) context.RaiseEvent(*event_);
-    if (env_.relay != nullptr) env_.relay->Raise(spec_.event);
+    Raise(context, event_, spec_.event);
   }
 
   void Stop(cortex::ActionContext& /*context*/) override {}
 
  private:
+  // In the behaviour net that runs the action, and one level up (EventRelay).
+  void Raise(cortex::ActionContext& context, const std::optional<cortex::EventId>& id,
+             const char* name) {
+    if (id) context.RaiseEvent(*id);
+    if (env_.relay != nullptr) env_.relay->Raise(name);
+  }
+
   const TeamActionSpec& spec_;
   TeamActionEnvironment env_;
   bool done_ = false;
   std::optional<cortex::EventId> event_;
+  std::optional<cortex::EventId> failure_event_;
 };
 
 Work Request(RelationalBehavior behavior) {
@@ -98,10 +112,11 @@ const std::vector<TeamActionSpec>& Specs() {
        Request(RelationalBehavior::kLongPass)},
       {"SendStaticPassAccept", "StaticPassAcceptSent",
        "2.5.1 step 2: answers the newest static-pass request with ACCEPT",
-       Accept({RelationalBehavior::kStaticPass})},
+       Accept({RelationalBehavior::kStaticPass}), "StaticPassAcceptFailed"},
       {"SendDynamicPassAccept", "DynamicPassAcceptSent",
        "3.4.2: answers the newest dynamic-pass request with ACCEPT",
-       Accept({RelationalBehavior::kShortPass, RelationalBehavior::kLongPass})},
+       Accept({RelationalBehavior::kShortPass, RelationalBehavior::kLongPass}),
+       "DynamicPassAcceptFailed"},
       {"SendConfirm", "ConfirmSent",
        "2.5.1 step 4: CONFIRM to the chosen acceptor, REJECT to the others",
        [](WorldModel* w) {
@@ -113,7 +128,8 @@ const std::vector<TeamActionSpec>& Specs() {
          if (partner < 0) return std::string("no acceptor to confirm");
          w->mutable_commitment()->SendConfirm(partner, w->now());
          return std::string();
-       }},
+       },
+       "ConfirmFailed"},
       {"SendCommitted", "CommittedSent",
        "2.5.1 steps 5-6 (3.4.2 step 4 for R1: chooses the partner, REJECT to the others): "
        "COMMITTED to the partner",
@@ -127,7 +143,8 @@ const std::vector<TeamActionSpec>& Specs() {
          }
          w->mutable_commitment()->SendCommitted(w->now(), partner);
          return std::string();
-       }},
+       },
+       "CommittedFailed"},
       {"SendStopped", "StoppedSent",
        "2.5.2-2.5.3 EndCommitment<Me>: STOPPED to the partner (broadcast without one); "
        "ends the attempt (no-op when idle)",
@@ -152,7 +169,8 @@ const std::vector<TeamActionSpec>& Specs() {
            default: return std::string("the attempt is not a dynamic pass");
          }
          return std::string();
-       }},
+       },
+       "DoingPassFailed"},
       {"SendReady2Receive", "Ready2ReceiveSent",
        "3.4.1-3.4.2: raises Ready2Receive (Ready2ReceiveFoul, PartnerReady2Receive)",
        Flag(SyncFlag::kReady2Receive)},
@@ -173,7 +191,9 @@ const std::vector<TeamActionSpec>& Specs() {
 void RegisterTeamActions(const TeamActionEnvironment& env, cortex::ActionRegistry* registry) {
   if (env.world == nullptr) throw std::invalid_argument("RegisterTeamActions: no world model");
   for (const TeamActionSpec& spec : Specs()) {
-    registry->Register(cortex::ActionManifest{spec.name, spec.doc, {spec.event}, {}},
+    std::vector<std::string> events = {spec.event};
+    if (spec.failure_event != nullptr) events.emplace_back(spec.failure_event);
+    registry->Register(cortex::ActionManifest{spec.name, spec.doc, events, {}},
                        [&spec, env] { return std::make_unique<TeamAction>(spec, env); });
   }
 }

@@ -102,10 +102,15 @@ TEST(TeamActionsTest, EveryActionIsRegisteredWithItsEvent) {
   EXPECT_EQ(dut.registry.size(), TeamActionNames().size());
   for (const std::string& name : TeamActionNames()) {
     ASSERT_TRUE(dut.registry.Contains(name)) << name;
-    EXPECT_EQ(dut.EventsOf(name).size(), 1u) << name;
+    EXPECT_GE(dut.EventsOf(name).size(), 1u) << name;
   }
   EXPECT_EQ(dut.EventsOf("SendFoulTaken"), std::vector<std::string>{"FoulTakenSent"});
   EXPECT_EQ(dut.EventsOf("AbandonCommitment"), std::vector<std::string>{"CommitmentAbandoned"});
+  // The actions that can fail also declare the event they raise then.
+  EXPECT_EQ(dut.EventsOf("SendConfirm"),
+            (std::vector<std::string>{"ConfirmSent", "ConfirmFailed"}));
+  EXPECT_EQ(dut.EventsOf("SendStaticPassAccept"),
+            (std::vector<std::string>{"StaticPassAcceptSent", "StaticPassAcceptFailed"}));
 }
 
 TEST(TeamActionsTest, ActsOnceARunAndRaisesItsEventInTheNetAndTheRelay) {
@@ -173,16 +178,19 @@ TEST(TeamActionsTest, TheDynamicPassCommitsWithoutConfirmAndAnnouncesThePass) {
   EXPECT_FALSE(attacker.world.OwnFlag(SyncFlag::kDoingLongPass));
 }
 
-TEST(TeamActionsTest, AnActionThatCannotWorkRaisesNothingAndSaysWhy) {
+// A team action that cannot do its work raises its failure event (in the net
+// and one level up, so the net that waits for it can leave) and says why.
+TEST(TeamActionsTest, AnActionThatCannotWorkRaisesItsFailureEventAndSaysWhy) {
   wisdom::ManualClock clock;
   Robot dut(3, &clock);
-  EXPECT_TRUE(dut.Run("SendStaticPassAccept").empty());
-  EXPECT_TRUE(dut.Run("SendConfirm").empty());
-  EXPECT_TRUE(dut.Run("SendCommitted").empty());
-  EXPECT_TRUE(dut.Run("SendDoingPass").empty());
+  EXPECT_EQ(dut.Run("SendStaticPassAccept"), std::vector<std::string>{"StaticPassAcceptFailed"});
+  EXPECT_EQ(dut.Run("SendConfirm"), std::vector<std::string>{"ConfirmFailed"});
+  EXPECT_EQ(dut.Run("SendCommitted"), std::vector<std::string>{"CommittedFailed"});
+  EXPECT_EQ(dut.Run("SendDoingPass"), std::vector<std::string>{"DoingPassFailed"});
   ASSERT_EQ(dut.failures.size(), 4u);
   EXPECT_EQ(dut.failures[0], "Test/Behavior:SendStaticPassAccept: no pending request to accept");
-  EXPECT_TRUE(dut.relay.empty());
+  EXPECT_EQ(dut.relay.Take(), (std::vector<std::string>{"StaticPassAcceptFailed", "ConfirmFailed",
+                                                        "CommittedFailed", "DoingPassFailed"}));
   // Ending an attempt that does not exist is not a failure.
   EXPECT_EQ(dut.Run("SendStopped"), std::vector<std::string>{"StoppedSent"});
   EXPECT_EQ(dut.failures.size(), 4u);
