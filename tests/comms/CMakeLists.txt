@@ -8,3 +8,7 @@ add_dependencies(bus_processes_test petrel-bus)
 petrel_add_test(lossy_link_test SOURCES lossy_link_test.cpp DEPS petrel_test_support
                 LABELS multiprocess TIMEOUT 240 RESOURCE_LOCK network_namespaces)
 add_dependencies(lossy_link_test petrel-bus)
+
+petrel_add_test(team_lab_test SOURCES team_lab_test.cpp DEPS petrel_test_support
+                LABELS multiprocess TIMEOUT 300 RESOURCE_LOCK network_namespaces)
+add_dependencies(team_lab_test petrel-bus)

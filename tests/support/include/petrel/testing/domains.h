@@ -29,6 +29,7 @@ inline constexpr int kLossyLink = 18;
 inline constexpr int kWriterTeardown = 19;
 inline constexpr int kWakeup = 20;
 inline constexpr int kDiscoveryNames = 21;
+inline constexpr int kTeamLab = 22;
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
 
 }  // namespace petrel::testing::domains
