@@ -4,12 +4,11 @@
 // reliable topic must still deliver every sample, in order, promptly (the
 // 100 ms heartbeat); a best-effort topic visibly loses samples. Needs root
 // (CI and the README's commands run as root); skipped otherwise.
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
+#include "netns_lab.h"
 #include "petrel/testing/domains.h"
 #include "petrel/testing/subprocess.h"
 
@@ -18,49 +17,25 @@ namespace {
 
 using namespace std::chrono_literals;
 using nlohmann::json;
-using testing::BinPath;
 using testing::Subprocess;
 
 class LossyLinkTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
-    name_ = "pl" + std::to_string(getpid() % 100000);
-    // Data traffic only: with discovery traffic dropped too, Fast DDS 2.9.1
-    // now and then (about 1 run in 20 here) did not (re)discover across the
-    // link within a minute, which is not what this test is about.
-    Subprocess up({script_, "up", name_, "20", "data"});
-    if (up.Wait(30s) != 0) GTEST_SKIP() << "cannot create network namespaces here";
-    ready_ = true;
-  }
-  void TearDown() override {
-    if (!ready_) return;
-    Subprocess down({script_, "down", name_});
-    down.Wait(30s);
+    if (!lab_.ok()) GTEST_SKIP() << lab_.why_not();
   }
   std::vector<std::string> In(const std::string& side, std::vector<std::string> argv) {
-    argv.insert(argv.begin(), {"ip", "netns", "exec", name_ + "_" + side});
-    return argv;
+    return lab_.In(side, std::move(argv));
   }
   std::vector<std::string> Bus(const std::string& side, int robot, std::vector<std::string> rest) {
-    std::vector<std::string> argv = {BinPath("petrel-bus"),
-                                     "--domain",
-                                     std::to_string(testing::domains::kLossyLink),
-                                     "--team",
-                                     "cyan",
-                                     "--robot",
-                                     std::to_string(robot),
-                                     "--transport",
-                                     "udp",
-                                     "--discovery-server",
-                                     "10.77.0.1:11811"};
-    argv.insert(argv.end(), rest.begin(), rest.end());
-    return In(side, argv);
+    return lab_.Bus(side, testing::domains::kLossyLink, robot,
+                    {"--discovery-server", "10.77.0.1:11811"}, rest);
   }
 
-  std::string script_ = std::string(PETREL_SOURCE_DIR) + "/deploy/netns/lossy-link.sh";
-  std::string name_;
-  bool ready_ = false;
+  // Data traffic only: with discovery traffic dropped too, Fast DDS 2.9.1
+  // now and then (about 1 run in 20 here) did not (re)discover across the
+  // link within a minute, which is not what this test is about.
+  testing::NetnsLab lab_{"lossy-link.sh", "pl", {"20", "data"}};
 };
 
 TEST_F(LossyLinkTest, ReliableTopicsRepairLossBestEffortTopicsShowIt) {

@@ -5,12 +5,11 @@
 // asked, the hub's traffic is spared, and reliable commitment messages from
 // one robot reach the other two, all of them and in order, over simple
 // (multicast) discovery through the lossy link. Needs root; skipped otherwise.
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
+#include "netns_lab.h"
 #include "petrel/testing/domains.h"
 #include "petrel/testing/subprocess.h"
 
@@ -19,7 +18,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using nlohmann::json;
-using testing::BinPath;
 using testing::Subprocess;
 
 // Counts the UDP datagrams that arrive on ADDR:PORT until 2 s of silence.
@@ -42,49 +40,24 @@ constexpr const char* kSend =
 class TeamLabTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
-    name_ = "tl" + std::to_string(getpid() % 100000);
-    Subprocess up({script_, "up", name_, "3", "30"});
-    if (up.Wait(30s) != 0) GTEST_SKIP() << "cannot create network namespaces here";
-    ready_ = true;
-  }
-  void TearDown() override {
-    if (!ready_) return;
-    Subprocess down({script_, "down", name_});
-    down.Wait(30s);
-  }
-  std::vector<std::string> In(const std::string& ns, std::vector<std::string> argv) {
-    argv.insert(argv.begin(), {"ip", "netns", "exec", name_ + "_" + ns});
-    return argv;
+    if (!lab_.ok()) GTEST_SKIP() << lab_.why_not();
   }
   // Datagrams received at @p to_ip (in namespace @p to) of @p count sent from @p from.
   int Received(const std::string& from, const std::string& to, const std::string& to_ip,
                int count) {
-    Subprocess rx(In(to, {"python3", "-c", kReceive, to_ip, "9400"}));
+    Subprocess rx(lab_.In(to, {"python3", "-c", kReceive, to_ip, "9400"}));
     if (!rx.WaitForLine("ready", 10s)) return -1;
-    Subprocess tx(In(from, {"python3", "-c", kSend, to_ip, "9400", std::to_string(count)}));
+    Subprocess tx(lab_.In(from, {"python3", "-c", kSend, to_ip, "9400", std::to_string(count)}));
     if (tx.Wait(60s) != 0) return -1;
     const auto line = rx.WaitForLine("received", 20s);
     if (!line) return -1;
     return std::stoi(line->substr(line->find(' ') + 1));
   }
   std::vector<std::string> Bus(const std::string& ns, int robot, std::vector<std::string> rest) {
-    std::vector<std::string> argv = {BinPath("petrel-bus"),
-                                     "--domain",
-                                     std::to_string(testing::domains::kTeamLab),
-                                     "--team",
-                                     "cyan",
-                                     "--robot",
-                                     std::to_string(robot),
-                                     "--transport",
-                                     "udp"};
-    argv.insert(argv.end(), rest.begin(), rest.end());
-    return In(ns, argv);
+    return lab_.Bus(ns, testing::domains::kTeamLab, robot, {}, rest);
   }
 
-  std::string script_ = std::string(PETREL_SOURCE_DIR) + "/deploy/netns/team-lab.sh";
-  std::string name_;
-  bool ready_ = false;
+  testing::NetnsLab lab_{"team-lab.sh", "tl", {"3", "30"}};
 };
 
 TEST_F(TeamLabTest, DropsTheAskedShareOfRobotToRobotPacketsAndSparesTheHub) {
@@ -97,7 +70,7 @@ TEST_F(TeamLabTest, DropsTheAskedShareOfRobotToRobotPacketsAndSparesTheHub) {
   EXPECT_NEAR(1.0 - back / double(kCount), 0.30, 0.05) << back;  // both directions
   EXPECT_EQ(hub_to_robot, kCount);
 
-  Subprocess lossless({script_, "loss", name_, "0"});
+  Subprocess lossless({lab_.script(), "loss", lab_.name(), "0"});
   ASSERT_EQ(lossless.Wait(30s), 0);
   EXPECT_EQ(Received("1", "3", "10.78.0.3", kCount), kCount);
 }
