@@ -11,18 +11,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-atlas::PanoramicCameraParams CameraParamsOf(const sim::CameraRigSpec& rig) {
-  atlas::PanoramicCameraParams p;
-  p.height = rig.height;
-  p.pitch_down_deg = rig.pitch_down_deg;
-  p.horizontal_fov_deg = rig.horizontal_fov_deg;
-  p.num_panels = rig.num_panels;
-  p.columns = rig.columns;
-  p.width = rig.width;
-  p.height_px = rig.height_px;
-  return p;
-}
-
 atlas::BodyConfig BodyConfigOf(const sim::WorldSpec& spec, const sim::RobotHandle& robot) {
   const sim::RobotSpec& r = spec.robot;
   atlas::BodyConfig c;

@@ -19,12 +19,11 @@
 #include "petrel/atlas/vision.h"
 #include "petrel/robot/local_team_network.h"
 #include "petrel/robot/robot.h"
+#include "sim_to_atlas.h"
 #include "world_server.h"
 
 namespace petrel::simworld {
 
-/// The camera model atlas needs for the sim's rig.
-atlas::PanoramicCameraParams CameraParamsOf(const sim::CameraRigSpec& rig);
 /// A body configuration matching the simulated robot of @p spec: base
 /// geometry, encoder resolution, hold distance, kicker speed, radius, start.
 atlas::BodyConfig BodyConfigOf(const sim::WorldSpec& spec, const sim::RobotHandle& robot);

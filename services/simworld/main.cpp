@@ -17,6 +17,7 @@
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/vision.h"
 #include "petrel/services/shutdown_signal.h"
+#include "sim_to_atlas.h"
 #include "world_server.h"
 
 namespace {
@@ -61,16 +62,8 @@ int Bench(WorldServerConfig config, double seconds, int robots) {
   std::uint64_t detected = 0;
   WorldServer world(config);
   if (config.camera == CameraMode::kRendered) {
-    const sim::CameraRigSpec& rig = config.spec.robot.camera;
-    atlas::PanoramicCameraParams p;
-    p.height = rig.height;
-    p.pitch_down_deg = rig.pitch_down_deg;
-    p.horizontal_fov_deg = rig.horizontal_fov_deg;
-    p.num_panels = rig.num_panels;
-    p.columns = rig.columns;
-    p.width = rig.width;
-    p.height_px = rig.height_px;
-    vision = std::make_unique<atlas::Vision>(std::make_shared<atlas::PanoramicCameraModel>(p));
+    vision = std::make_unique<atlas::Vision>(std::make_shared<atlas::PanoramicCameraModel>(
+        petrel::simworld::CameraParamsOf(config.spec.robot.camera)));
     world.set_frame_hook([&](int, const petrel::wisdom::CameraFrame& f) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto d = vision->Detect(f);

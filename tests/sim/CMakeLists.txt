@@ -10,7 +10,7 @@ petrel_add_test(sim_simworld_process_test SOURCES simworld_process_test.cpp
 add_dependencies(sim_simworld_process_test simworld)
 # sim-camera-video's file read back through VideoCaptureCamera and atlas vision.
 petrel_add_test(sim_camera_video_test SOURCES sim_camera_video_test.cpp
-                DEPS petrel::sim petrel::atlas petrel_test_subprocess nlohmann_json::nlohmann_json
+                DEPS petrel_simworld_atlas petrel_test_subprocess nlohmann_json::nlohmann_json
                 LABELS sim TIMEOUT 300)
 add_dependencies(sim_camera_video_test sim-camera-video)
 

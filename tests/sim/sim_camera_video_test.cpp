@@ -17,6 +17,7 @@
 #include "petrel/sim/simulation.h"
 #include "petrel/sim/world_spec.h"
 #include "petrel/testing/subprocess.h"
+#include "sim_to_atlas.h"
 
 namespace petrel::simworld {
 namespace {
@@ -26,20 +27,6 @@ using std::chrono::milliseconds;
 using ::testing::HasSubstr;
 using wisdom::Pose2D;
 using wisdom::Vec2;
-
-// The rig as atlas sees it (as simworld::CameraParamsOf in lockstep_harness.cpp
-// builds it; that library brings DDS along, which this test does not need).
-atlas::PanoramicCameraParams CameraParamsOf(const sim::CameraRigSpec& rig) {
-  atlas::PanoramicCameraParams p;
-  p.height = rig.height;
-  p.pitch_down_deg = rig.pitch_down_deg;
-  p.horizontal_fov_deg = rig.horizontal_fov_deg;
-  p.num_panels = rig.num_panels;
-  p.columns = rig.columns;
-  p.width = rig.width;
-  p.height_px = rig.height_px;
-  return p;
-}
 
 struct ToolRun {
   std::optional<int> code;
