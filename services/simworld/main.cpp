@@ -16,6 +16,7 @@
 #include "match_watch.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/vision.h"
+#include "petrel/services/bus_options.h"
 #include "petrel/services/shutdown_signal.h"
 #include "sim_to_atlas.h"
 #include "world_server.h"
@@ -41,16 +42,6 @@ sim::WorldSpec SpecFor(int robots) {
   spec.teams[1].start_poses.resize(static_cast<std::size_t>(robots - cyan));
   if (robots - cyan == 0) spec.teams.pop_back();
   return spec;
-}
-
-petrel::comms::Transport ParseTransport(const std::string& s) {
-  using petrel::comms::Transport;
-  if (s == "loopback") return Transport::kLoopback;
-  if (s == "shm") return Transport::kSharedMemory;
-  if (s == "udp") return Transport::kUdpLoopback;
-  if (s == "network") return Transport::kNetwork;
-  if (s == "profile") return Transport::kProfile;
-  throw CLI::ValidationError("--transport", "expected loopback, shm, udp, network or profile");
 }
 
 // Physics, publishing and cameras at full speed with robots driving about;
@@ -158,8 +149,15 @@ int main(int argc, char** argv) {
   app.add_option("--height", height, "rendered image height");
   app.add_option("--dt", dt, "physics timestep [s]");
   app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
-  app.add_option("--transport", transport, "loopback, shm, udp, network or profile");
+  app.add_option("--transport", transport,
+                 "loopback, shm, udp-loopback, udp (every interface), network or profile")
+      ->check(CLI::IsMember(petrel::services::TransportNames()));
   app.add_option("--seed", seed, "seed of every noise source");
+  std::vector<double> ball_at;
+  app.add_option("--ball", ball_at,
+                 "where the ball starts, X,Y in the world frame [m] (default 0,0)")
+      ->delimiter(',')
+      ->expected(2);
   bool print_start_poses = false;
   app.add_flag("--print-start-poses", print_start_poses,
                "print where every robot starts (JSON lines, its team's field frame) and exit");
@@ -175,6 +173,16 @@ int main(int argc, char** argv) {
     if (per_team >= 0) robots = 2 * per_team;
     config.spec = per_team >= 0 ? sim::WorldSpec::Match(per_team) : SpecFor(robots);
     config.spec.timestep = dt;
+    if (!ball_at.empty()) {
+      const double half_x = config.spec.field.length / 2.0, half_y = config.spec.field.width / 2.0;
+      if (std::abs(ball_at[0]) > half_x || std::abs(ball_at[1]) > half_y) {
+        std::cerr << "simworld: --ball " << ball_at[0] << "," << ball_at[1]
+                  << " is off the field (expected |x| <= " << half_x << ", |y| <= " << half_y
+                  << ")\n";
+        return 2;
+      }
+      config.spec.ball_start = {ball_at[0], ball_at[1]};
+    }
     config.spec.seed = seed;
     config.spec.robot.camera.width = width;
     config.spec.robot.camera.height_px = height;
@@ -183,7 +191,7 @@ int main(int argc, char** argv) {
     config.camera_period =
         1.0 / (camera_hz > 0 ? camera_hz : (config.camera == CameraMode::kRendered ? 10.0 : 30.0));
     config.participant.domain_id = domain;
-    config.participant.transport = ParseTransport(transport);
+    config.participant.transport = petrel::services::ParseTransport(transport);
     config.participant.name = "petrel/simworld";
     if (bench) return Bench(config, seconds > 0 ? seconds : 20.0, robots);
     if (print_start_poses) {

@@ -19,7 +19,7 @@ void AddBusOptions(CLI::App* app, BusOptions* options) {
                   "interface, no shared memory), network (every interface + shared memory), "
                   "profile (all from FASTRTPS_DEFAULT_PROFILES_FILE)")
       ->envname("PETREL_TRANSPORT")
-      ->check(CLI::IsMember({"loopback", "shm", "udp-loopback", "udp", "network", "profile"}));
+      ->check(CLI::IsMember(TransportNames()));
   app->add_option("--discovery-server", options->discovery_servers,
                   "be a client of these Fast DDS Discovery Servers, host:port[;host:port]")
       ->envname("ROS_DISCOVERY_SERVER");
@@ -29,28 +29,51 @@ void AddBusOptions(CLI::App* app, BusOptions* options) {
   app->add_option("--fault-seed", options->fault_seed, "seed of the injected loss");
 }
 
+namespace {
+const std::vector<std::pair<std::string, comms::Transport>>& Transports() {
+  static const std::vector<std::pair<std::string, comms::Transport>> kTransports = {
+      {"loopback", comms::Transport::kLoopback},        {"shm", comms::Transport::kSharedMemory},
+      {"udp-loopback", comms::Transport::kUdpLoopback}, {"udp", comms::Transport::kUdp},
+      {"network", comms::Transport::kNetwork},          {"profile", comms::Transport::kProfile}};
+  return kTransports;
+}
+}  // namespace
+
+const std::vector<std::string>& TransportNames() {
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, transport] : Transports()) out.push_back(name);
+    return out;
+  }();
+  return kNames;
+}
+
+const std::string& TransportNamesText() {
+  static const std::string kText = [] {
+    const std::vector<std::string>& n = TransportNames();
+    std::string out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      out += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + n[i];
+    }
+    return out;
+  }();
+  return kText;
+}
+
+comms::Transport ParseTransport(const std::string& name) {
+  for (const auto& [known, transport] : Transports()) {
+    if (name == known) return transport;
+  }
+  throw std::invalid_argument("--transport " + name + ": expected " + TransportNamesText());
+}
+
 comms::ParticipantConfig ToParticipantConfig(const BusOptions& options, const std::string& name) {
   comms::ParticipantConfig config;
   config.domain_id = options.domain;
   config.team = options.team;
   config.robot = options.robot;
   config.name = name;
-  if (options.transport == "loopback") {
-    config.transport = comms::Transport::kLoopback;
-  } else if (options.transport == "shm") {
-    config.transport = comms::Transport::kSharedMemory;
-  } else if (options.transport == "udp-loopback") {
-    config.transport = comms::Transport::kUdpLoopback;
-  } else if (options.transport == "udp") {
-    config.transport = comms::Transport::kUdp;
-  } else if (options.transport == "network") {
-    config.transport = comms::Transport::kNetwork;
-  } else if (options.transport == "profile") {
-    config.transport = comms::Transport::kProfile;
-  } else {
-    throw std::invalid_argument("--transport " + options.transport +
-                                ": expected loopback, shm, udp-loopback, udp, network or profile");
-  }
+  config.transport = ParseTransport(options.transport);
   if (!options.discovery_servers.empty()) {
     config.discovery = comms::Discovery::kServer;
     config.discovery_servers = options.discovery_servers;

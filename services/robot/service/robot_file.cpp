@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -217,13 +218,11 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
     if (bus.ok()) {
       bus.Int("domain", &out.bus.domain, false, 0, 232, "the match's DDS domain");
       std::string transport = out.bus.transport;
-      bus.String("transport", &transport, false,
-                 "loopback, shm, udp-loopback, udp, network or profile");
-      const std::set<std::string> transports = {"loopback", "shm",     "udp-loopback",
-                                                "udp",      "network", "profile"};
-      if (transports.count(transport) == 0) {
+      bus.String("transport", &transport, false, services::TransportNamesText());
+      const std::vector<std::string>& transports = services::TransportNames();
+      if (std::find(transports.begin(), transports.end(), transport) == transports.end()) {
         bus.Error(Line(bus.Child("transport")), "transport is '" + transport + "'",
-                  "loopback, shm, udp-loopback, udp, network or profile");
+                  services::TransportNamesText());
       }
       out.bus.transport = transport;
       const YAML::Node servers = bus.Child("discovery_server");

@@ -27,6 +27,15 @@ struct BusOptions {
 /// --fault-seed to @p app, storing into @p options.
 void AddBusOptions(CLI::App* app, BusOptions* options);
 
+/// The --transport names, in the order docs/comms.md's table gives them.
+const std::vector<std::string>& TransportNames();
+/// The names as a sentence for messages: "loopback, shm, ... or profile".
+const std::string& TransportNamesText();
+
+/// The transport a --transport name means: one of TransportNames().
+/// @throws std::invalid_argument naming the bad value and what was expected.
+comms::Transport ParseTransport(const std::string& name);
+
 /// The participant configuration @p options describe, named @p name.
 /// @throws std::invalid_argument naming the bad option and what was expected.
 comms::ParticipantConfig ToParticipantConfig(const BusOptions& options, const std::string& name);
