@@ -125,9 +125,12 @@ class Robot::Impl {
 
     // Tell the team: now and then, and at once when what it decides on changes.
     const wisdom::WorldInfo& own = world_.own();
+    // (The behaviour counts too: a recorder or a bench tells from it when a
+    // robot entered or left a relational behaviour; it changes a few times a
+    // second at most.)
     const bool news = ticks_ == 1 || world_.OwnSyncFlags().bits() != published_.sync.bits() ||
-                      own.role != published_.role || own.running != published_.running ||
-                      own.has_ball != published_.has_ball;
+                      own.role != published_.role || own.behavior != published_.behavior ||
+                      own.running != published_.running || own.has_ball != published_.has_ball;
     if (news || now - published_at_ >= world_info_period_) {
       published_ = world_.NextWorldInfo();
       channel_->Publish(published_);

@@ -60,7 +60,8 @@ struct RobotSetup {
   cortex::ExecutorOptions executor;
   /// The robot's WorldInfo goes out at least this often, and at once when what
   /// teammates decide on changes: its synchronism flags, role, running or ball
-  /// possession. 0 (the default): every tick. petrel-robot sends 20 Hz (MSL
+  /// possession; and when its behaviour changes (what a recorder or a bench
+  /// watches). 0 (the default): every tick. petrel-robot sends 20 Hz (MSL
   /// teams use 10-30 Hz with a 1 s timeout): two fifths of the WorldInfo
   /// traffic of 50 Hz ticks.
   wisdom::Duration world_info_period{0};
