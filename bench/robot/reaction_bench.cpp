@@ -31,6 +31,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_common.h"
 #include "petrel/comms/participant.h"
 #include "petrel/comms/sim_messages.h"
 #include "petrel/testing/subprocess.h"
@@ -39,22 +40,12 @@
 namespace petrel {
 namespace {
 
+using bench::Bin;
+using bench::Clock;
+using bench::Ms;
+using bench::Percentile;
 using nlohmann::json;
 using std::chrono::milliseconds;
-using Clock = std::chrono::steady_clock;
-
-double Ms(Clock::duration d) {
-  return std::chrono::duration<double, std::milli>(d).count();
-}
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double k = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(k));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (k - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 // What arrived, when (steady clock of this process), from the DDS threads.
 class Observations {
@@ -173,10 +164,6 @@ class Observations {
   std::vector<Message> messages_;
   std::vector<std::pair<Clock::time_point, wisdom::Time>> sim_;
 };
-
-std::string Bin(const std::string& dir, const std::string& name) {
-  return dir.empty() ? testing::BinPath(name) : dir + "/" + name;
-}
 
 struct BenchOptions {
   int cycles = 20;
