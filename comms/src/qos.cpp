@@ -1,10 +1,17 @@
 #include "qos.h"
 
+#include "petrel/wisdom/commitment.h"
+
 namespace petrel::comms::internal {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::Duration_t;
 
 namespace {
+
+// Fast DDS 2.9 sends a heartbeat every 3 s by default: a lost reliable sample
+// would wait that long for repair. 100 ms keeps repair well inside the
+// referee's and the devices' needs; the commitment topic repairs faster.
+const Duration_t kHeartbeatPeriod(0, 100'000'000);
 
 struct TopicQos {
   bool reliable = false;
@@ -15,12 +22,8 @@ struct TopicQos {
   int reader_depth = 1;
   Duration_t deadline = eprosima::fastrtps::c_TimeInfinite;
   Duration_t lifespan = eprosima::fastrtps::c_TimeInfinite;
+  Duration_t heartbeat_period = kHeartbeatPeriod;  // reliable writers only
 };
-
-// Fast DDS 2.9 sends a heartbeat every 3 s by default: a lost reliable sample
-// would wait that long for repair. 100 ms keeps repair inside the commitment
-// protocol's timers.
-const Duration_t kHeartbeatPeriod(0, 100'000'000);
 
 TopicQos QosOf(TopicId id) {
   TopicQos q;
@@ -32,12 +35,20 @@ TopicQos QosOf(TopicId id) {
       break;
     case TopicId::kCommitment:
       // Protocol steps must arrive, in order, and none may be replaced by a newer
-      // one before it was acknowledged (keep all); but a step older than the
-      // protocol's timers is noise: a 2 s lifespan. Keep-all is bounded by Fast
-      // DDS's default of 400 samples per instance: far above what a protocol sends.
+      // one before it was acknowledged (keep all). A step is answered at most
+      // static_pass_request_wait after it was sent (R1 takes ACCEPTs that long
+      // after its REQUEST; every later step has a 1 s timer), so repair goes on
+      // that long and no longer: the lifespan, which also bounds what a writer
+      // keeps for a crashed reader until its lease ends. Under loss each repair
+      // round (heartbeat, ACKNACK, resend) may fail: heartbeats every 50 ms
+      // give a step about 20 rounds inside the 1 s timers (docs/qos.md).
+      // Keep-all is bounded by Fast DDS's default of 400 samples per instance:
+      // far above what a protocol sends in 3 s.
       q.reliable = true;
       q.keep_all = true;
-      q.lifespan = Duration_t(2, 0);
+      q.lifespan = Duration_t(static_cast<long double>(
+          wisdom::ToSeconds(wisdom::CommitmentTimers{}.static_pass_request_wait)));
+      q.heartbeat_period = Duration_t(0, 50'000'000);
       break;
     case TopicId::kRefereeCommand:
       // The game state: a robot that joins late must get the current command.
@@ -92,7 +103,7 @@ dds::DataWriterQos DefaultWriterQos(TopicId id) {
   qos.history().depth = q.writer_depth;
   qos.deadline().period = q.deadline;
   qos.lifespan().duration = q.lifespan;
-  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+  qos.reliable_writer_qos().times.heartbeatPeriod = q.heartbeat_period;
   // Samples of unbounded types (camera frames) grow the preallocated buffers.
   qos.endpoint().history_memory_policy =
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;

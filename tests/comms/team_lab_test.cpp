@@ -77,7 +77,7 @@ TEST_F(TeamLabTest, DropsTheAskedShareOfRobotToRobotPacketsAndSparesTheHub) {
 
 // At 10 % loss (discovery included) every step arrives, in order. At 30 %,
 // under a busy machine, a few of 200 were not repaired within the commitment
-// topic's 2 s lifespan (docs/qos.md) and expired, as designed: an old
+// topic's lifespan (docs/qos.md) and expired, as designed: an old
 // protocol step is noise, and the protocol's timers handle its loss.
 TEST_F(TeamLabTest, ReliableCommitmentMessagesCrossTheLossyLinkDiscoveryIncluded) {
   Subprocess ten({lab_.script(), "loss", lab_.name(), "10"});
