@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,8 +46,10 @@ std::string Name(const std::string& commander) {
 // One robot of team cyan (keeper 1) standing at @p pose, the ball at @p ball.
 class OneRobot {
  public:
+  // @p tune changes the setup last. These robots decide from their first
+  // tick (join_wait 0) unless @p tune says otherwise.
   OneRobot(int number, const std::string& manifest, const wisdom::Pose2D& pose,
-           const wisdom::Vec2& ball)
+           const wisdom::Vec2& ball, const std::function<void(RobotSetup*)>& tune = nullptr)
       : world_(scenarios::WorldParams{}, &clock_), network_(LocalNetworkParams{}, &clock_) {
     scenarios::Body& body = world_.AddRobot(number, pose, pose);
     world_.PlaceBall(ball);
@@ -56,6 +59,8 @@ class OneRobot {
     setup.world.goalkeeper = 1;
     setup.world.start_positions[number] = pose;
     setup.manifest = manifest;
+    setup.join_wait = wisdom::Duration{0};
+    if (tune) tune(&setup);
     dut_ = std::make_unique<Robot>(setup, body.devices, network_.Endpoint(number), &clock_);
   }
   const TickReport& Step() {
@@ -115,6 +120,53 @@ TEST(RobotTest, AloneAtOurFreeKickRequestsGivesUpAndTakesItAlone) {
   EXPECT_EQ(r.dut().last_tick().role, "RoleAttacker");
   EXPECT_FALSE(r.dut().world().commitment().active());
   EXPECT_TRUE(r.dut().action_failures().empty());
+}
+
+// A robot that starts mid-game (a restart during our free kick) listens for
+// its team before its nets decide: a role taken in ignorance of the teammate
+// already taking the kick, and fixed for the set piece, made two takers
+// (found by commitment_bench --crash). It waits the teammate timeout...
+TEST(RobotTest, ARobotThatStartsListensForItsTeamBeforeItDecides) {
+  OneRobot r(2, scenarios::FieldPlayerManifest(), {0.0, 0.0, 0.0}, {1.0, 0.0},
+             [](RobotSetup* s) { s->join_wait.reset(); });  // the default: teammate_timeout
+  r.network().Referee(Referee(RefereeCommandKind::kFreeKick, "cyan", 1));
+  int joining = 0;
+  for (int i = 0; i < 60; ++i) {
+    const TickReport& t = r.Step();
+    if (!t.joining) break;
+    ++joining;
+    EXPECT_EQ(t.role, "");
+    EXPECT_TRUE(r.dut().last_messages().empty());
+    EXPECT_EQ(r.dut().body().last_wheels(), (std::array<double, 3>{0.0, 0.0, 0.0}));
+    EXPECT_EQ(r.dut().last_published().role, "");  // the team hears it meanwhile
+  }
+  EXPECT_EQ(joining, 50);  // 1 s of 20 ms ticks
+  for (int i = 0; i < 3; ++i) r.Step();
+  EXPECT_FALSE(r.dut().last_tick().joining);
+  EXPECT_EQ(r.dut().last_tick().role, "RoleAttacker");  // nobody else: it takes the kick
+}
+
+// ... or less, once every teammate of its team has been heard.
+TEST(RobotTest, ARobotThatHearsEveryTeammateDecidesAtOnce) {
+  OneRobot r(2, scenarios::FieldPlayerManifest(), {0.0, 0.0, 0.0}, {1.0, 0.0}, [](RobotSetup* s) {
+    s->join_wait.reset();
+    s->world.team_size = 2;
+    s->world.goalkeeper = -1;
+  });
+  wisdom::WorldInfo mate;
+  mate.team = "cyan";
+  mate.robot = 3;
+  mate.running = true;
+  mate.pose = {-3.0, 2.0, 0.0};
+  int joining = 0;
+  for (int i = 0; i < 20 && (i == 0 || r.dut().last_tick().joining); ++i) {
+    ++mate.sequence;
+    r.network().Endpoint(3)->Publish(mate);
+    joining += r.Step().joining ? 1 : 0;
+  }
+  EXPECT_FALSE(r.dut().last_tick().joining);
+  EXPECT_LE(joining, 2);  // the network's 10 ms latency
+  EXPECT_FALSE(r.dut().last_tick().role.empty());
 }
 
 // The referee's STOP is obeyed in the tick it is taken: zero wheel speed.

@@ -76,7 +76,9 @@ class Robot::Impl {
         tick_clock_(clock != nullptr ? clock->Now() : wisdom::Time{0}),
         world_(setup.world, &tick_clock_),
         body_(BodyConfigOf(setup), devices),
-        world_info_period_(setup.world_info_period) {
+        world_info_period_(setup.world_info_period),
+        join_wait_(setup.join_wait.value_or(setup.world.teammate_timeout)),
+        joining_(!setup.manifest.empty() && setup.world.team_size > 1) {
     if (channel == nullptr) throw std::invalid_argument("Robot: no team channel");
     if (clock == nullptr) throw std::invalid_argument("Robot: no clock");
     RegisterVocabulary(
@@ -112,15 +114,21 @@ class Robot::Impl {
     atlas::FillTeamSituation(world_, &memory_, &team);
     if (pin_) pin_(&team);
 
-    // Decide: the nets (or the commanded action) step every marked action.
-    if (executor_) {
+    // Decide: the nets (or the commanded action) step every marked action;
+    // a robot that has just started listens for its team first.
+    r.joining = Joining(now);
+    if (r.joining) {
+      r.role.clear();
+      r.behavior.clear();
+      r.actions.clear();
+    } else if (executor_) {
       Decide(now);
     } else {
       StepCommand(now);
     }
     // The referee's STOP binds in every tick: a behaviour that commands no
     // motion (sending STOPPED, say) halts the base rather than coasting.
-    const bool stopped = world_.referee().play_state() == wisdom::PlayState::kStopped;
+    const bool stopped = r.joining || world_.referee().play_state() == wisdom::PlayState::kStopped;
     body_.Actuate(now, stopped ? atlas::MotionKind::kHalt : atlas::MotionKind::kStop);
 
     // Tell the team: now and then, and at once when what it decides on changes.
@@ -144,6 +152,19 @@ class Robot::Impl {
     r.commander_status = body_.host().commander_status();
     Record(r);
     return r;
+  }
+
+  // Whether the robot still listens for its team (RobotSetup::join_wait):
+  // from its first tick until every teammate was heard or the wait is over.
+  bool Joining(wisdom::Time now) {
+    if (!joining_) return false;
+    if (!first_tick_) first_tick_ = now;
+    int heard = 0;
+    for (const auto& [number, record] : world_.teammates()) heard += world_.IsFresh(record) ? 1 : 0;
+    if (heard + 1 >= world_.config().team_size || now - *first_tick_ >= join_wait_) {
+      joining_ = false;
+    }
+    return joining_;
   }
 
   void TakeInputs(TickReport* r) {
@@ -292,6 +313,9 @@ class Robot::Impl {
   wisdom::WorldInfo published_;
   wisdom::Duration world_info_period_;
   wisdom::Time published_at_{0};
+  const wisdom::Duration join_wait_;
+  bool joining_;
+  std::optional<wisdom::Time> first_tick_;
 
   // Reused every tick.
   std::vector<wisdom::WorldInfo> infos_;

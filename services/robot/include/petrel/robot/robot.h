@@ -30,6 +30,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -65,6 +66,15 @@ struct RobotSetup {
   /// teams use 10-30 Hz with a 1 s timeout): two fifths of the WorldInfo
   /// traffic of 50 Hz ticks.
   wisdom::Duration world_info_period{0};
+  /// A robot that starts (or restarts, mid-game) cannot know its teammates
+  /// before their WorldInfo arrives; a role it took meanwhile, and fixed for a
+  /// set piece, could double one a teammate holds (two takers of one free
+  /// kick). So its nets first decide once it has heard every teammate of the
+  /// team, or after this long, whichever comes first; until then it senses,
+  /// publishes and halts. Empty (the default): the world model's
+  /// teammate_timeout, past which an unheard teammate counts as absent anyway.
+  /// Robots without nets, or alone in their team, decide at once.
+  std::optional<wisdom::Duration> join_wait;
 };
 
 /// One running primitive action.
@@ -87,6 +97,7 @@ struct TickReport {
   int referee_commands = 0;     ///< taken this tick
   int commitment_messages = 0;  ///< taken this tick
   int messages_sent = 0;        ///< commitment messages published this tick
+  bool joining = false;         ///< listening for its team before deciding (RobotSetup::join_wait)
 };
 
 /// What the robot did since it was made, for its summary.
