@@ -216,6 +216,32 @@ bool RolesFixedNow(const WorldModel& world, PredicateMemory* memory) {
          world.commitment().active();
 }
 
+namespace {
+
+// An active teammate publishes RoleAttacker now.
+bool TeammateAttacks(const WorldModel& world) {
+  for (const TeammateRecord* r : world.ActiveTeammates()) {
+    if (r->info.role == RoleName(Role::kAttacker)) return true;
+  }
+  return false;
+}
+
+// A decision this robot takes alone while the team's roles are fixed (it
+// joined during a set piece, or found the ball after the fixing) does not take
+// the attacker's role from a teammate that holds it: the teammate's role is
+// fixed too and would not yield, and two robots would take the set piece. It
+// ranks second to the ball behind the attacker instead (so it may receive).
+RoleDecision Alone(const WorldModel& world, RoleDecision decision) {
+  if (decision.role == Role::kAttacker && TeammateAttacks(world)) {
+    decision.role = Role::kSupporter;
+    decision.closest_to_ball = false;
+    decision.second_closest_to_ball = true;
+  }
+  return decision;
+}
+
+}  // namespace
+
 const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory) {
   // The live ranking runs every time, fixed or not, so its pairwise memory is
   // current when fixing ends.
@@ -234,13 +260,20 @@ const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory)
     // Fixing starts: keep the decision of the last evaluation before it (the
     // one the robot started the pass or set piece with), unless there was none
     // lately; the world may have moved since the fixing event.
+    // Without one the robot has just joined (started, restarted, or came back
+    // into play) and decides alone.
     constexpr Duration kLiveHorizon = Seconds(1.0);
-    if (!lock.has_live || now - lock.live_time > kLiveHorizon) lock.decision = live;
+    if (!lock.has_live || now - lock.live_time > kLiveHorizon) lock.decision = Alone(world, live);
     lock.active = true;
     lock.without_ball = !world.OwnKnowsBall();
     lock.episode = world.referee().episode();
-  } else if (!in_commitment && ((lock.without_ball && world.OwnKnowsBall()) ||
-                                lock.episode != world.referee().episode())) {
+  } else if (!in_commitment && lock.without_ball && world.OwnKnowsBall() &&
+             lock.episode == world.referee().episode()) {
+    lock.decision = Alone(world, live);
+    lock.without_ball = false;
+  } else if (!in_commitment && lock.episode != world.referee().episode()) {
+    // A new episode fixes the roles again for everyone at once: the
+    // teammates' published roles are the old episode's.
     lock.decision = live;
     lock.without_ball = !world.OwnKnowsBall();
     lock.episode = world.referee().episode();

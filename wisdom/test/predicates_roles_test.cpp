@@ -354,6 +354,74 @@ TEST(RolesTeamTest, ARobotThatFindsTheBallIsEvaluatedAgainOnce) {
   EXPECT_TRUE(dut.Eval("ShouldIGo"));
 }
 
+// A robot restarted during our free kick sees the ball nearer than the taker
+// (which may not see it, kicking alone): it must not become a second taker;
+// the taker's role is fixed and does not yield.
+TEST(RolesTeamTest, ARobotThatJoinsDuringASetPieceLeavesTheAttackerItsRole) {
+  TestTeam team(3);
+  Robot& taker = team.robot(2);
+  Robot& newcomer = team.robot(3);
+  const Vec2 ball{2.0, 0.0};
+  taker.Place({0.5, 0.0, 0.0});
+  newcomer.Place({6.0, 0.0, 3.14});
+  taker.See(ball);
+  team.ShareWorldInfo();
+  ASSERT_TRUE(taker.Eval("ShouldIGo"));
+  team.Referee(RefereeCommandKind::kFreeKick, testing::kOurTeam);
+  ASSERT_TRUE(taker.Eval("ShouldITakeFoul"));
+  taker.world.mutable_own()->role = RoleName(Role::kAttacker);
+
+  // The newcomer starts 2 s later, nearer the ball than the taker, which lost
+  // sight of it; its first evaluation is inside the set piece.
+  team.Advance(2.0);
+  newcomer.Place({2.5, 0.0, 3.14});
+  newcomer.See(ball);
+  taker.Blind();
+  team.ShareWorldInfo();
+  EXPECT_TRUE(newcomer.Eval("ClosestToBall"));  // live, it would attack
+  EXPECT_FALSE(newcomer.Eval("ShouldIGo"));
+  EXPECT_FALSE(newcomer.Eval("ShouldITakeFoul"));
+  EXPECT_TRUE(newcomer.Eval("ShouldISupport"));
+  EXPECT_TRUE(newcomer.Eval("ShouldIReceiveFoul"));  // second, behind the taker
+  EXPECT_TRUE(taker.Eval("ShouldITakeFoul"));
+
+  // Without a teammate in the attacker's role the newcomer takes it.
+  TestTeam alone(3);
+  Robot& first = alone.robot(3);
+  alone.robot(2).Place({-6.0, 0.0, 0.0});
+  alone.Referee(RefereeCommandKind::kFreeKick, testing::kOurTeam);
+  alone.Advance(2.0);
+  first.Place({2.5, 0.0, 3.14});
+  first.See(ball);
+  alone.ShareWorldInfo();
+  EXPECT_TRUE(first.Eval("ShouldITakeFoul"));
+}
+
+// The same for a robot that finds the ball after the roles were fixed while a
+// teammate that saw it attacks.
+TEST(RolesTeamTest, ARobotThatFindsTheBallLeavesATeammateItsAttackerRole) {
+  TestTeam team(3);
+  Robot& taker = team.robot(2);
+  Robot& searcher = team.robot(3);
+  const Vec2 ball{2.0, 0.0};
+  taker.Place({5.0, 0.0, 3.14});
+  searcher.Place({-6.0, 0.0, 0.0});
+  taker.See(ball);
+  team.ShareWorldInfo();
+  team.Referee(RefereeCommandKind::kCorner, testing::kOurTeam);
+  ASSERT_TRUE(taker.Eval("ShouldITakeFoul"));
+  ASSERT_FALSE(searcher.Eval("ShouldIGo"));
+  taker.world.mutable_own()->role = RoleName(Role::kAttacker);
+  team.Advance(1.0);
+  searcher.Place({1.5, 0.0, 0.0});
+  searcher.See(ball);
+  taker.Blind();
+  team.ShareWorldInfo();
+  EXPECT_TRUE(searcher.Eval("ClosestToBall"));
+  EXPECT_FALSE(searcher.Eval("ShouldIGo"));
+  EXPECT_TRUE(taker.Eval("ShouldIGo"));
+}
+
 TEST(RolesTeamTest, RolesAreFixedWhileInACommitmentButNotForOthers) {
   TestTeam team(4);
   Robot& attacker = team.robot(2);
