@@ -162,6 +162,12 @@ void Subprocess::Terminate(std::chrono::milliseconds grace) {
   kill(-pid_, SIGKILL);
 }
 
+void Subprocess::Kill() {
+  if (pid_ <= 0 || exit_code_) return;
+  kill(-pid_, SIGKILL);
+  Wait(std::chrono::milliseconds(5000));
+}
+
 std::string BinPath(const std::string& name) {
 #ifdef PETREL_BIN_DIR
   return std::string(PETREL_BIN_DIR) + "/" + name;

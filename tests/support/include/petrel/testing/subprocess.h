@@ -36,6 +36,9 @@ class Subprocess {
   /// Sends SIGTERM to the child's process group, then SIGKILL if the child has
   /// not exited after @p grace; whatever is left in the group is killed.
   void Terminate(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
+  /// A crash: SIGKILL to the child's process group at once (no chance to say
+  /// goodbye on the network), then reaps it.
+  void Kill();
 
   pid_t pid() const { return pid_; }
   /// Every stdout line read so far.
