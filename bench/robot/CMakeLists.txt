@@ -15,10 +15,12 @@ if(PETREL_BUILD_TESTS AND PETREL_BUILD_SIM)
                        RUN_SERIAL TRUE)
 endif()
 
-# commitment_bench: static-pass commitment attempts between robot processes in
-# network namespaces with packet loss (docs/measurements-robot.md). The suite's
-# short run: a few attempts at 30 % loss; it needs root and is skipped (77)
-# without it.
+# commitment_bench: commitment attempts between robot processes in network
+# namespaces with packet loss, and crashes (docs/measurements-robot.md). The
+# suite's short runs: a few static attempts at 30 % loss, two dynamic ones, and
+# two crashes (R2 killed after its COMMITTED and after R1's); each exits 1 when
+# a bound of the protocol is broken or too few attempts commit. They need root
+# and are skipped (77) without it.
 if(PETREL_BUILD_TESTS AND PETREL_BUILD_SIM)
   petrel_add_executable(commitment_bench SOURCES commitment_bench.cpp NO_INSTALL
     DEPS petrel::comms petrel_test_subprocess CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -27,8 +29,16 @@ if(PETREL_BUILD_TESTS AND PETREL_BUILD_SIM)
   target_compile_definitions(commitment_bench PRIVATE PETREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(commitment_bench simworld petrel-robot)
   add_test(NAME commitment_bench_smoke
-           COMMAND commitment_bench --robots 2 --attempts 3 --loss 30 --domain 156 --json)
-  set_tests_properties(commitment_bench_smoke PROPERTIES LABELS multiprocess TIMEOUT 300
-                       RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+           COMMAND commitment_bench --robots 2 --attempts 3 --loss 30 --min-established 0.6
+                   --domain 156 --json)
+  add_test(NAME commitment_bench_dynamic_smoke
+           COMMAND commitment_bench --kind dynamic --robots 2 --attempts 2 --loss 10
+                   --min-established 0.5 --domain 156 --json)
+  add_test(NAME commitment_bench_crash_smoke
+           COMMAND commitment_bench --crash --crash-first 12 --attempts 2 --min-established 1
+                   --domain 156 --json)
+  set_tests_properties(commitment_bench_smoke commitment_bench_dynamic_smoke
+                       commitment_bench_crash_smoke PROPERTIES
+                       LABELS multiprocess TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
                        RESOURCE_LOCK network_namespaces)
 endif()

@@ -6,14 +6,28 @@
 // at the receiver, discovery included), moves itself into the hub, starts
 // simworld there (the robots' devices; the hub's traffic is not dropped) and
 // one petrel-robot --sim per robot namespace, and is the referee box. Each
-// attempt of the static pass (2.5.1, 3.4.1) is
+// attempt of the static pass (--kind static: 2.5.1, 3.4.1) is
 //
 //     STOP -> our FREEKICK -> the taker's REQUEST ... both committed or not
 //          -> (established: half a second in the relational behaviours) -> STOP
 //
 // and the world needs no scripting between attempts: the ball lies where the
 // taker and the receiver see it (simworld --ball), the game never starts, so
-// nobody kicks and every attempt begins from the same set piece.
+// nobody kicks and every attempt begins from the same set piece. An attempt
+// of the dynamic pass (--kind dynamic: 3.4.2, the short pass after a dropped
+// ball) is
+//
+//     STOP -> DROPPED BALL -> START -> the attacker catches the ball, REQUEST
+//          ... both committed or not -> (half a second) -> STOP
+//
+// where the ball lies (the pass is stopped before the kick, so it stays near
+// the robots): a new dropped ball opens a new short pass (ShortPassConditionsOK).
+//
+// --crash puts a crash attempt before every attempt: the victim (R1 or R2 in
+// turn) is killed with SIGKILL at one of the protocol's steps (kCrashStepNames,
+// in turn), the survivor must leave its relational behaviour within
+// one_sided_bound_s, and the victim is restarted; the ordinary attempt after
+// it shows whether the two commit again.
 //
 // From the hub it sees every robot's commitment messages and WorldInfo (its
 // behaviour, published at once when it changes) and reports:
@@ -34,14 +48,17 @@
 // docs/measurements-robot.md has the figures and the commands.
 #include <fcntl.h>
 #include <sched.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -59,8 +76,17 @@ using nlohmann::json;
 using std::chrono::milliseconds;
 
 constexpr std::chrono::seconds kAttemptWindow{8};
-const char* const kTaker = "BehaviorFoulTaker";
-const char* const kReceiver = "BehaviorFoulReceiver";
+
+// The relational behaviours of R1 and R2 in each kind of pass.
+struct PassKind {
+  const char* taker;
+  const char* receiver;
+  bool confirm;  ///< the static pass has a CONFIRM (step 4); the dynamic one commits at once
+};
+PassKind PassKindOf(const std::string& kind) {
+  if (kind == "dynamic") return {"BehaviorDynamicPassTaker", "BehaviorDynamicPassReceiver", false};
+  return {"BehaviorFoulTaker", "BehaviorFoulReceiver", true};
+}
 
 struct BenchOptions {
   std::string kind = "static";
@@ -71,36 +97,57 @@ struct BenchOptions {
   bool netns = true;
   std::string bin;
   bool json = false;
-  bool verbose = false;  ///< every behaviour change and message on stderr
+  bool verbose = false;          ///< every behaviour change and message on stderr
+  bool crash = false;            ///< every attempt kills a robot at a protocol step (2 robots)
+  int crash_first = 0;           ///< the first crash case (step and victim), 0..15
+  double min_established = 0.0;  ///< below this fraction established, exit 1
 };
+
+// Where a crash attempt kills its victim: the protocol's steps of 2.5.1 as the
+// hub sees them (the message that ends the step has gone out), then inside
+// the relational behaviours.
+constexpr int kCrashSteps = 8;
+const char* const kCrashStepNames[kCrashSteps] = {"1 REQUEST sent",
+                                                  "2 ACCEPT sent",
+                                                  "3 R1 collecting (ACCEPT + 1.5 s)",
+                                                  "4 CONFIRM sent",
+                                                  "5 R2 COMMITTED sent",
+                                                  "6 R1 COMMITTED sent",
+                                                  "7 both relational",
+                                                  "8 committed 0.5 s (mid-pass, before the kick)"};
+
+// Whether @p m ends crash step @p step (1-based), for the steps a message ends.
+bool EndsStep(int step, const wisdom::CommitmentMessage& m) {
+  using wisdom::CommitmentKind;
+  switch (step) {
+    case 1: return m.kind == CommitmentKind::kRequest;
+    case 2: return m.kind == CommitmentKind::kAccept;
+    case 4: return m.kind == CommitmentKind::kConfirm;
+    case 5: return m.kind == CommitmentKind::kCommitted && m.sender != m.requester;
+    case 6: return m.kind == CommitmentKind::kCommitted && m.sender == m.requester;
+    default: return false;
+  }
+}
+bool StepEndsWithMessage(int step) {
+  return step == 1 || step == 2 || step == 4 || step == 5 || step == 6;
+}
 
 // What arrived and when, from the DDS threads.
 class Observations {
  public:
-  explicit Observations(bool verbose) : verbose_(verbose) {}
+  Observations(PassKind kind, bool verbose) : kind_(kind), verbose_(verbose) {}
   void OnWorldInfo(const wisdom::WorldInfo& w) {
     std::lock_guard<std::mutex> lock(mutex_);
     const Clock::time_point now = Clock::now();
     if (verbose_ && behavior_[w.robot] != w.behavior) {
       std::cerr << "robot " << w.robot << ": " << w.role << " / " << w.behavior << "\n";
     }
-    const bool relational = w.behavior == kTaker || w.behavior == kReceiver;
+    const bool relational = w.behavior == kind_.taker || w.behavior == kind_.receiver;
     behavior_[w.robot] = w.behavior;
+    role_[w.robot] = w.role;
     relational_[w.robot] = relational;
-    int in = 0;
-    bool taker = false, receiver = false;
-    for (const auto& [robot, r] : relational_) {
-      in += r ? 1 : 0;
-      taker |= behavior_[robot] == kTaker;
-      receiver |= behavior_[robot] == kReceiver;
-    }
-    if (in == 1 && !one_sided_since_) one_sided_since_ = now;
-    if (in != 1 && one_sided_since_) {
-      one_sided_max_s_ = std::max(one_sided_max_s_, bench::Seconds(now - *one_sided_since_));
-      one_sided_since_.reset();
-    }
-    if (taker && receiver && !both_since_) both_since_ = now;
-    if (!(taker && receiver)) both_since_.reset();
+    last_info_[w.robot] = now;
+    UpdateSides(now);
   }
   void OnCommitment(const wisdom::CommitmentMessage& m) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -108,7 +155,81 @@ class Observations {
       std::cerr << "robot " << m.sender << ": " << wisdom::CommitmentKindName(m.kind) << " to "
                 << m.addressee << " (attempt " << m.attempt << ")\n";
     }
-    kinds_.push_back({Clock::now(), m.kind});
+    messages_.push_back({Clock::now(), m});
+    if (hook_) hook_(m);
+  }
+  /// Runs @p hook on the DDS thread for every commitment message from now on,
+  /// as it arrives (a crash kills from there, at once); nullptr: none.
+  void SetMessageHook(std::function<void(const wisdom::CommitmentMessage&)> hook) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    hook_ = std::move(hook);
+  }
+  /// Whether every robot heard of has a role of its own (a restarted robot
+  /// that does not see its teammates yet takes a role one of them holds).
+  bool RolesDistinct() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::set<std::string> roles;
+    for (const auto& [robot, role] : role_) roles.insert(role);
+    return roles.size() == role_.size();
+  }
+
+  /// A robot that was killed: what it last said no longer counts.
+  void Forget(int robot) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    behavior_.erase(robot);
+    role_.erase(robot);
+    relational_.erase(robot);
+    last_info_.erase(robot);
+    UpdateSides(Clock::now());
+  }
+  /// Whether @p robot published its WorldInfo at or after @p t.
+  bool InfoSince(int robot, Clock::time_point t) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = last_info_.find(robot);
+    return it != last_info_.end() && it->second >= t;
+  }
+  bool IsRelational(int robot) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = relational_.find(robot);
+    return it != relational_.end() && it->second;
+  }
+  /// The requester (R1) and its partner (R2) of the attempt begun at @p t0,
+  /// as far as its messages tell (-1: not known yet).
+  std::pair<int, int> Pair(Clock::time_point t0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    int r1 = -1, r2 = -1;
+    for (const auto& [at, m] : messages_) {
+      if (at < t0) continue;
+      if (m.kind == wisdom::CommitmentKind::kRequest && r1 < 0) r1 = m.sender;
+      if (m.kind == wisdom::CommitmentKind::kAccept && r2 < 0) r2 = m.sender;
+      if (m.kind == wisdom::CommitmentKind::kConfirm) r2 = m.addressee;
+    }
+    return {r1, r2};
+  }
+  /// When crash step @p step (1-based, kCrashStepNames) of the attempt begun
+  /// at @p t0 was reached, if it was.
+  std::optional<Clock::time_point> StepReached(int step, Clock::time_point t0) {
+    using wisdom::CommitmentKind;
+    if (step == 3 || step == 8) {
+      const auto before = StepReached(step - 1, t0);
+      const Clock::duration wait = step == 3 ? milliseconds(1500) : milliseconds(500);
+      if (before && Clock::now() >= *before + wait) return *before + wait;
+      return std::nullopt;
+    }
+    if (step == 7) return BothRelationalSince(t0);
+    const auto [r1, r2] = Pair(t0);
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [at, m] : messages_) {
+      if (at < t0) continue;
+      if ((step == 1 && m.kind == CommitmentKind::kRequest) ||
+          (step == 2 && m.kind == CommitmentKind::kAccept) ||
+          (step == 4 && m.kind == CommitmentKind::kConfirm) ||
+          (step == 5 && m.kind == CommitmentKind::kCommitted && m.sender == r2) ||
+          (step == 6 && m.kind == CommitmentKind::kCommitted && m.sender == r1)) {
+        return at;
+      }
+    }
+    return std::nullopt;
   }
 
   /// When the taker and a receiver were first both relational since @p t0.
@@ -128,12 +249,12 @@ class Observations {
   std::string FailureReason(Clock::time_point t0) {
     std::lock_guard<std::mutex> lock(mutex_);
     std::map<wisdom::CommitmentKind, int> n;
-    for (const auto& [at, kind] : kinds_) {
-      if (at >= t0) ++n[kind];
+    for (const auto& [at, m] : messages_) {
+      if (at >= t0) ++n[m.kind];
     }
     if (n[wisdom::CommitmentKind::kRequest] == 0) return "no_request";
     if (n[wisdom::CommitmentKind::kAccept] == 0) return "no_accept";
-    if (n[wisdom::CommitmentKind::kConfirm] == 0) return "no_confirm";
+    if (kind_.confirm && n[wisdom::CommitmentKind::kConfirm] == 0) return "no_confirm";
     if (n[wisdom::CommitmentKind::kCommitted] < 2) return "no_committed";
     return "not_relational";
   }
@@ -145,6 +266,25 @@ class Observations {
   }
 
  private:
+  // One-sided and both-relational intervals, after a change at @p now.
+  void UpdateSides(Clock::time_point now) {
+    int in = 0;
+    bool taker = false, receiver = false;
+    for (const auto& [robot, r] : relational_) {
+      in += r ? 1 : 0;
+      taker |= behavior_[robot] == kind_.taker;
+      receiver |= behavior_[robot] == kind_.receiver;
+    }
+    if (in == 1 && !one_sided_since_) one_sided_since_ = now;
+    if (in != 1 && one_sided_since_) {
+      one_sided_max_s_ = std::max(one_sided_max_s_, bench::Seconds(now - *one_sided_since_));
+      one_sided_since_.reset();
+    }
+    if (taker && receiver && !both_since_) both_since_ = now;
+    if (!(taker && receiver)) both_since_.reset();
+  }
+
+  const PassKind kind_;
   const bool verbose_;
   std::mutex mutex_;
   std::map<int, std::string> behavior_;
@@ -152,7 +292,10 @@ class Observations {
   std::optional<Clock::time_point> one_sided_since_;
   std::optional<Clock::time_point> both_since_;
   double one_sided_max_s_ = 0.0;
-  std::vector<std::pair<Clock::time_point, wisdom::CommitmentKind>> kinds_;
+  std::map<int, std::string> role_;
+  std::map<int, Clock::time_point> last_info_;
+  std::function<void(const wisdom::CommitmentMessage&)> hook_;
+  std::vector<std::pair<Clock::time_point, wisdom::CommitmentMessage>> messages_;
 };
 
 // The team lab for the length of the run.
@@ -195,9 +338,9 @@ class TeamLab {
 };
 
 int Run(const BenchOptions& o) {
-  if (o.kind != "static") {
-    throw std::runtime_error("--kind " + o.kind +
-                             ": only the static pass is measured so far (expected static)");
+  if (o.crash && (o.robots != 2 || o.kind != "static")) {
+    throw std::runtime_error(
+        "--crash needs --kind static --robots 2 (R1 and R2 of 2.5.1's seven steps)");
   }
   if (!o.netns && o.loss != 0) {
     throw std::runtime_error("--loss needs the namespaces (drop it, or leave out --no-netns)");
@@ -210,11 +353,12 @@ int Run(const BenchOptions& o) {
   const std::string transport = o.netns ? "udp" : "shm";
   const int keeper = o.robots >= 3 ? 0 : -1;  // two robots: both field players
 
-  std::vector<std::unique_ptr<testing::Subprocess>> children;
-  children.push_back(std::make_unique<testing::Subprocess>(std::vector<std::string>{
-      Bin(o.bin, "simworld"), "--robots", std::to_string(o.robots), "--camera", "synthetic",
-      "--rtf", "1", "--domain", std::to_string(o.domain), "--transport", transport, "--sensor-hz",
-      "50", "--ball", o.robots == 2 ? "-4.0,0.5" : "-3.5,0.5"}));
+  testing::Subprocess world({Bin(o.bin, "simworld"), "--robots", std::to_string(o.robots),
+                             "--camera", "synthetic", "--rtf", "1", "--domain",
+                             std::to_string(o.domain), "--transport", transport, "--sensor-hz",
+                             "50", "--ball", o.robots == 2 ? "-4.0,0.5" : "-3.5,0.5"});
+  // How each robot is started (and restarted after a crash), by robot number.
+  std::vector<std::vector<std::string>> robot_argv(static_cast<std::size_t>(o.robots));
   testing::Subprocess poses(
       {Bin(o.bin, "simworld"), "--robots", std::to_string(o.robots), "--print-start-poses"});
   for (int i = 0; i < o.robots; ++i) {
@@ -223,6 +367,7 @@ int Run(const BenchOptions& o) {
     const json p = json::parse(*line);
     const json& pose = p.at("pose");
     const int robot = p.at("robot").get<int>();
+    if (robot < 0 || robot >= o.robots) throw std::runtime_error("simworld: robot out of range");
     std::vector<std::string> argv = {Bin(o.bin, "petrel-robot"),
                                      "--sim",
                                      "--domain",
@@ -243,9 +388,10 @@ int Run(const BenchOptions& o) {
                                      std::to_string(keeper),
                                      "--report",
                                      "0"};
-    if (lab) argv = lab->InRobot(robot, argv);
-    children.push_back(std::make_unique<testing::Subprocess>(argv));
+    robot_argv[static_cast<std::size_t>(robot)] = lab ? lab->InRobot(robot, argv) : argv;
   }
+  std::vector<std::unique_ptr<testing::Subprocess>> robots;
+  for (const auto& argv : robot_argv) robots.push_back(std::make_unique<testing::Subprocess>(argv));
 
   comms::ParticipantConfig pc;
   pc.domain_id = o.domain;
@@ -254,7 +400,8 @@ int Run(const BenchOptions& o) {
   pc.name = "commitment_bench";
   auto participant = comms::Participant::Create(pc);
   auto referee = participant->CreateWriter<wisdom::RefereeCommand>();
-  Observations seen(o.verbose);
+  const bool dynamic = o.kind == "dynamic";
+  Observations seen(PassKindOf(o.kind), o.verbose);
   auto commitments = participant->CreateReader<wisdom::CommitmentMessage>({"cyan", -1});
   commitments->SetListener([&](const wisdom::CommitmentMessage& m) { seen.OnCommitment(m); });
   auto infos = participant->CreateReader<wisdom::WorldInfo>({"cyan", -1});
@@ -278,15 +425,30 @@ int Run(const BenchOptions& o) {
     std::this_thread::sleep_for(std::chrono::duration<double>(s));  // the game's own pace
   };
 
+  const wisdom::CommitmentTimers timers;
+  const double bound_s = wisdom::ToSeconds(timers.committed_wait) + 1.0 + 0.1;
   std::vector<double> establish_s;
   std::map<std::string, int> failed;
-  send(wisdom::RefereeCommandKind::kFirstHalf);
-  for (int attempt = 0; attempt < o.attempts; ++attempt) {
+  // One attempt: STOP, our FREEKICK (static) or DROPPED BALL and START
+  // (dynamic), established or why not. @p at_step, if given, runs while the
+  // attempt waits (a crash attempt kills from there).
+  auto attempt = [&](const std::function<void(Clock::time_point)>& at_step) {
     send(wisdom::RefereeCommandKind::kStop);
     // Every robot out of the last attempt (bounded: the timers end it).
     for (int i = 0; i < 50 && seen.AnyRelational(); ++i) pause(0.1);
     pause(1.0);
-    const Clock::time_point foul_at = send(wisdom::RefereeCommandKind::kFreeKick, "cyan");
+    Clock::time_point foul_at;
+    if (dynamic) {
+      send(wisdom::RefereeCommandKind::kDropBall);
+      pause(2.0);  // everyone keeps its distance from the ball
+      foul_at = send(wisdom::RefereeCommandKind::kStart);
+    } else {
+      foul_at = send(wisdom::RefereeCommandKind::kFreeKick, "cyan");
+    }
+    if (at_step) {
+      at_step(foul_at);
+      return;
+    }
     std::optional<Clock::time_point> both;
     while (!both && Clock::now() - foul_at < kAttemptWindow) {
       pause(0.02);
@@ -298,13 +460,95 @@ int Run(const BenchOptions& o) {
     } else {
       ++failed[seen.FailureReason(foul_at)];
     }
+  };
+
+  json kills = json::array();
+  double survivor_max_s = 0.0;
+  int rejoined = 0;
+  // A crash attempt: wait for the step, SIGKILL the victim (the taker, R1, on
+  // even rounds; the receiver, R2, on odd ones), time how long the survivor
+  // stays in its relational behaviour, restart the victim, wait for it to be
+  // back on the bus; the next (ordinary) attempt tells whether it commits again.
+  auto crash = [&](int step, bool kill_requester, Clock::time_point foul_at) {
+    json k{{"step", kCrashStepNames[step - 1]}, {"victim", kill_requester ? "R1" : "R2"}};
+    // A step a message ends is killed on the DDS thread the moment the hub has
+    // the message (the partner, as fast, may have answered already: the robots
+    // decide a message as it arrives, in under a millisecond); the others from
+    // here, within 10 ms.
+    std::mutex shot_mutex;
+    int victim = -1, survivor = -1;
+    Clock::time_point killed_at;
+    auto shoot = [&](int requester) {                       // under shot_mutex
+      victim = kill_requester ? requester : 1 - requester;  // two robots: 0 and 1
+      survivor = 1 - victim;
+      kill(-robots[static_cast<std::size_t>(victim)]->pid(), SIGKILL);
+      killed_at = Clock::now();
+    };
+    if (StepEndsWithMessage(step)) {
+      seen.SetMessageHook([&](const wisdom::CommitmentMessage& m) {
+        std::lock_guard<std::mutex> lock(shot_mutex);
+        if (victim < 0 && EndsStep(step, m)) shoot(m.requester);
+      });
+    }
+    for (bool done = false; !done && Clock::now() - foul_at < kAttemptWindow;) {
+      pause(0.01);
+      std::lock_guard<std::mutex> lock(shot_mutex);
+      if (victim >= 0) {
+        done = true;
+      } else if (!StepEndsWithMessage(step) && seen.StepReached(step, foul_at)) {
+        const int r1 = seen.Pair(foul_at).first;
+        if (r1 >= 0) shoot(r1);
+        done = true;
+      }
+    }
+    seen.SetMessageHook(nullptr);
+    if (victim < 0) {
+      k["reached"] = false;  // lost messages: the step never came
+      kills.push_back(k);
+      return;
+    }
+    robots[static_cast<std::size_t>(victim)]->Kill();  // reaped
+    seen.Forget(victim);
+    // The survivor: out of its relational behaviour within the bound (watched a
+    // second longer than the bound).
+    double relational_s = 0.0;
+    while (Clock::now() - killed_at < std::chrono::duration<double>(bound_s + 1.0)) {
+      if (seen.IsRelational(survivor)) relational_s = bench::Seconds(Clock::now() - killed_at);
+      pause(0.01);
+    }
+    survivor_max_s = std::max(survivor_max_s, relational_s);
+    robots[static_cast<std::size_t>(victim)] =
+        std::make_unique<testing::Subprocess>(robot_argv[static_cast<std::size_t>(victim)]);
+    const Clock::time_point restarted_at = Clock::now();
+    bool back = false;
+    while (!back && Clock::now() - restarted_at < std::chrono::seconds(60)) {
+      pause(0.05);
+      // Back: on the bus, and the team sees it (no two robots in one role).
+      back = seen.InfoSince(victim, restarted_at) && seen.RolesDistinct();
+    }
+    rejoined += back ? 1 : 0;
+    k["reached"] = true;
+    k["survivor_relational_s"] = relational_s;
+    k["rejoin_s"] = back ? json(bench::Seconds(Clock::now() - restarted_at)) : json(nullptr);
+    kills.push_back(k);
+  };
+
+  send(wisdom::RefereeCommandKind::kFirstHalf);
+  for (int a = 0; a < o.attempts; ++a) {
+    if (o.crash) {
+      const int c = a + o.crash_first;
+      const int step = c % kCrashSteps + 1;
+      const bool kill_requester = (c / kCrashSteps) % 2 == 0;
+      attempt([&](Clock::time_point foul_at) { crash(step, kill_requester, foul_at); });
+    }
+    attempt(nullptr);
   }
   send(wisdom::RefereeCommandKind::kStop);
   pause(3.0);  // the last teardown counts for one_sided too
   send(wisdom::RefereeCommandKind::kEndGame);
-  for (auto& c : children) c->Terminate();
+  for (auto& r : robots) r->Terminate();
+  world.Terminate();
 
-  const wisdom::CommitmentTimers timers;
   json out{{"kind", o.kind},
            {"robots", o.robots},
            {"attempts", o.attempts},
@@ -313,11 +557,28 @@ int Run(const BenchOptions& o) {
            {"established", establish_s.size()},
            {"failed", failed},
            {"one_sided_max_s", seen.OneSidedMaxS()},
-           {"one_sided_bound_s", wisdom::ToSeconds(timers.committed_wait) + 1.0 + 0.1},
+           {"one_sided_bound_s", bound_s},
            {"establish_p50_s", Percentile(establish_s, 0.5)},
            {"establish_p99_s", Percentile(establish_s, 0.99)}};
+  if (o.crash) {
+    out["crashes"] = kills;
+    out["crash_survivor_max_s"] = survivor_max_s;
+    out["crash_rejoined"] = rejoined;
+  }
   std::cout << (o.json ? out.dump() : out.dump(2)) << std::endl;
-  return 0;
+
+  // The protocol's guarantees: a broken one is a failed run (after the figures).
+  int reached = 0;
+  for (const json& k : kills) reached += k.at("reached").get<bool>() ? 1 : 0;
+  std::vector<std::string> broken;
+  if (seen.OneSidedMaxS() > bound_s) broken.push_back("one_sided_max_s above one_sided_bound_s");
+  if (survivor_max_s > bound_s) broken.push_back("a crash survivor stayed committed too long");
+  if (rejoined < reached) broken.push_back("a restarted robot did not come back");
+  if (static_cast<double>(establish_s.size()) < o.min_established * o.attempts) {
+    broken.push_back("established below --min-established");
+  }
+  for (const std::string& b : broken) std::cerr << "commitment_bench: " << b << "\n";
+  return broken.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -325,10 +586,12 @@ int Run(const BenchOptions& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "commitment_bench: static-pass commitment attempts between petrel-robot processes over DDS, "
+      "commitment_bench: commitment attempts between petrel-robot processes over DDS, "
       "with packet loss in network namespaces (docs/measurements-robot.md)"};
   petrel::BenchOptions o;
-  app.add_option("--kind", o.kind, "static (the dynamic pass is not measured yet)")
+  app.add_option(
+         "--kind", o.kind,
+         "static (a free kick, 2.5.1) or dynamic (a short pass after a dropped ball, 3.4.2)")
       ->check(CLI::IsMember({"static", "dynamic"}));
   app.add_option("--robots", o.robots, "robots of the team (2-5; 3 or more: robot 0 keeps goal)")
       ->check(CLI::Range(2, 5));
@@ -340,6 +603,15 @@ int main(int argc, char** argv) {
   bool no_netns = false;
   app.add_flag("--no-netns", no_netns, "no namespaces, no loss: shared memory on this host");
   app.add_flag("--json", o.json, "one JSON line");
+  app.add_flag("--crash", o.crash,
+               "before every attempt, a crash attempt: SIGKILL R1 or R2 at one of the protocol's "
+               "steps (in turn), restart it (2 robots)");
+  app.add_option("--crash-first", o.crash_first,
+                 "with --crash: the first case (0-7: R1 killed at step 1-8; 8-15: R2)")
+      ->check(CLI::Range(0, 15));
+  app.add_option("--min-established", o.min_established,
+                 "exit 1 when fewer attempts than this fraction were established (0-1)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--verbose", o.verbose, "print every behaviour change and message on stderr");
   CLI11_PARSE(app, argc, argv);
   o.netns = !no_netns;
