@@ -3,7 +3,7 @@
 // runs when chosen; `Run*` return the process exit code.
 
 #include <CLI/CLI.hpp>
-
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -23,6 +23,7 @@ struct ReachOptions {
   bool open_predicates = false;
   bool progress = false;
   bool no_liveness = false;
+  std::size_t deadlock_examples = 10;  ///< deadlock markings to print (0: all)
 };
 void AddReachCommand(CLI::App* app, ReachOptions* options);
 int RunReach(const ReachOptions& options);

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -36,6 +37,8 @@ void AddReachCommand(CLI::App* app, ReachOptions* options) {
   cmd->add_flag("--progress", options->progress,
                 "Report progress on stderr (the default when stderr is a terminal)");
   cmd->add_flag("--no-liveness", options->no_liveness, "Skip the liveness pass");
+  cmd->add_option("--deadlock-examples", options->deadlock_examples,
+                  "How many deadlock markings to print (0: all; default 10)");
 }
 
 int RunReach(const ReachOptions& options) {
@@ -45,6 +48,9 @@ int RunReach(const ReachOptions& options) {
   reach.max_states = options.max_states;
   reach.open_predicates = options.open_predicates;
   reach.check_liveness = !options.no_liveness;
+  reach.max_deadlock_examples = options.deadlock_examples == 0
+                                    ? std::numeric_limits<std::size_t>::max()
+                                    : options.deadlock_examples;
   const bool tty = isatty(fileno(stderr)) != 0;
   bool reported = false;
   if (options.progress || tty) {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 namespace {
@@ -100,6 +101,44 @@ TEST(PnetReachTest, PrintsTheIssueKeysAsJson) {
   EXPECT_EQ(j["live"], false);
   EXPECT_EQ(j["complete"], true);
   EXPECT_EQ(r.err, "");  // no progress unless asked (stderr is not a terminal)
+}
+
+// Four independent two-way choices: 2^4 = 16 deadlocks, more than the default 10 examples.
+std::string SixteenDeadlocks() {
+  std::string pnml = "<pnml><net id=\"choices\" type=\"P/T net\">\n";
+  std::string arcs;
+  for (int i = 0; i < 4; ++i) {
+    const std::string n = std::to_string(i);
+    pnml += "<place id=\"p" + n + "\"><initialMarking><value>1</value></initialMarking></place>\n";
+    for (const char* side : {"a", "b"}) {
+      const std::string place = side + n;
+      pnml += "<place id=\"" + place + "\"/><transition id=\"t" + place + "\"/>\n";
+      arcs += "<arc id=\"in" + place + "\" source=\"p" + n + "\" target=\"t" + place + "\"/>\n";
+      arcs += "<arc id=\"out" + place + "\" source=\"t" + place + "\" target=\"" + place + "\"/>\n";
+    }
+  }
+  return pnml + arcs + "</net></pnml>\n";
+}
+
+TEST(PnetReachTest, PrintsEveryDeadlockOnRequest) {
+  const std::string net = Write("choices.xml", SixteenDeadlocks());
+  const Result all = Pnet("reach --json --no-liveness --deadlock-examples 0 " + net);
+  ASSERT_EQ(all.status, 0) << all.err;
+  const nlohmann::json j = nlohmann::json::parse(all.out);
+  EXPECT_EQ(j["states"], 81);
+  ASSERT_EQ(j["deadlocks"]["count"], 16);
+  ASSERT_EQ(j["deadlocks"]["examples"].size(), 16u);
+  std::set<std::string> distinct;
+  for (const auto& m : j["deadlocks"]["examples"]) distinct.insert(m.dump());
+  EXPECT_EQ(distinct.size(), 16u);
+  const Result two = Pnet("reach --json --no-liveness --deadlock-examples 2 " + net);
+  ASSERT_EQ(two.status, 0) << two.err;
+  const nlohmann::json k = nlohmann::json::parse(two.out);
+  EXPECT_EQ(k["deadlocks"]["count"], 16);
+  ASSERT_EQ(k["deadlocks"]["examples"].size(), 2u);
+  EXPECT_EQ(k["deadlocks"]["examples"][0], j["deadlocks"]["examples"][0]);  // in search order
+  const Result fixed = Pnet("reach --json --no-liveness " + net);
+  EXPECT_EQ(nlohmann::json::parse(fixed.out)["deadlocks"]["examples"].size(), 10u);
 }
 
 TEST(PnetReachTest, VerifiesABehaviourWithOpenPredicates) {
