@@ -783,6 +783,106 @@ def world(c, r1, r2):
         c.add("WORLD:freeze", ["WORLD=live"], ["WORLD=frozen"])
 
 
+# ---------------------------------------------------------------- overview figure
+
+def group_of(place):
+    """The node of the overview a place belongs to."""
+    if place.startswith("CH:"):
+        return place
+    if place.startswith(("R1/", "R2/")):
+        return place.split(":")[0]
+    if place.startswith(("OUTCOME:", "EVER:")):
+        return None
+    return place.split("=")[0].split(".")[0]
+
+
+def owner_of(name):
+    if name.startswith(("R1/", "R2/")):
+        return name.split(":")[0]
+    kind = name.split(":")[0]
+    return {"DELIVER": "channel", "LOSE": "channel"}.get(kind, kind)
+
+
+def overview_dot(c):
+    """Who reads and changes what in the composed net: the robots' net instances
+    (nested as they run), the components, the channel; one edge per kind of use."""
+    changes, reads, nested = set(), set(), set()
+    for name, ins, outs in c.transitions:
+        owner = owner_of(name)
+        if owner in ("channel", "SAMPLE", "STALE", "TIMER", "WORLD"):
+            for p in set(ins) | set(outs):
+                g = group_of(p)
+                if g and g.startswith("CH:"):
+                    continue
+                if owner == "channel":
+                    continue
+                (reads if ins.count(p) == outs.count(p) else changes).add((owner, g))
+            if owner == "channel":
+                for p in ins:
+                    if p.startswith("CH:"):
+                        for q in outs:
+                            if q.startswith("W"):
+                                changes.add((p, group_of(q)))
+            continue
+        for p in set(ins) | set(outs):
+            g = group_of(p)
+            if g is None or g == owner:
+                continue
+            if g.startswith(("R1/", "R2/")):
+                if g.startswith(owner + "/") and p in outs:
+                    nested.add((owner, g))
+                continue
+            if g.startswith("CH:"):
+                changes.add((owner, g))
+            elif ins.count(p) == outs.count(p):
+                reads.add((owner, g))
+            else:
+                changes.add((owner, g))
+    changes -= {(a, b) for a, b in changes if (b, a) in nested}
+    reads -= changes
+    changes = {(("world" if a == "WORLD" else a), b) for a, b in changes
+               if b not in ("WORLD", None)}
+    reads = {(("world" if a == "WORLD" else a), b) for a, b in reads if b not in ("WORLD", None)}
+    nodes = {n for e in changes | reads | nested for n in e}
+    out = ["digraph composition {",
+           "  rankdir=LR; newrank=true; nodesep=0.15; ranksep=0.5; labelloc=b;",
+           '  label="grey diamond: runs (macro, relational behaviour); solid: changes or '
+           'sends; dashed: is read by (predicates, flags). W: wisdom commitment state, S: '
+           'protocol timer, V: view of the partner\'s WorldInfo, K1: FoulTaken, REF: referee";',
+           "  node [fontname=Helvetica fontsize=10]; edge [fontname=Helvetica fontsize=9];"]
+    for robot, label in (("R1", "R1: the taker (TakeFoul)"),
+                         ("R2", "R2: the receiver (ReceiveFoul)")):
+        out.append('  subgraph cluster_%s { label="%s"; labelloc=t; style=rounded;' % (robot, label))
+        for n in sorted(nodes):
+            if n.startswith(robot + "/"):
+                out.append('    "%s" [shape=box label="%s"];' % (n, n.split("/")[-1]))
+        for comp in ("W", "S", "V"):
+            if comp + robot[1] in nodes:
+                out.append('    "%s%s" [shape=ellipse style=filled fillcolor="#e8f0ff"];'
+                           % (comp, robot[1]))
+        out.append("  }")
+    out.append('  subgraph cluster_channel { label="channel (deliver, delay, lose)"; labelloc=t; '
+               'style=dashed;')
+    for n in sorted(nodes):
+        if n.startswith("CH:"):
+            out.append('    "%s" [shape=circle label="%s" fontsize=8 width=0.8 fixedsize=true];'
+                       % (n, n[3:].replace(":", "\\n")))
+    out.append("  }")
+    for n in sorted(nodes):
+        if n in ("K1", "BALL", "REF"):
+            out.append('  "%s" [shape=ellipse style=filled fillcolor="#fff3d6"];' % n)
+        elif n in ("SAMPLE", "STALE", "TIMER", "world"):
+            out.append('  "%s" [shape=box style="rounded,filled" fillcolor="#eeeeee"];' % n)
+    for a, b in sorted(nested):
+        out.append('  "%s" -> "%s" [style=bold color="#888888" arrowhead=odiamond];' % (a, b))
+    for a, b in sorted(changes):
+        out.append('  "%s" -> "%s";' % (a, b))
+    for a, b in sorted(reads):
+        out.append('  "%s" -> "%s" [style=dashed color="#3a6ea5"];' % (b, a))
+    out.append("}")
+    return "\n".join(out) + "\n"
+
+
 # ---------------------------------------------------------------- PNML out
 
 def write_pnml(c, path, name):
@@ -844,6 +944,8 @@ def classify(c, r1, r2, result):
             (k["designed"] if designed else k["bad_ends"]).append(m)
         if at(m, rel1) != at(m, rel2):
             k["one_sided"].append(m)
+        elif at(m, rel1) and not live:
+            k["both_waiting"].append(m)  # both in the relational behaviour, for the world
         if not live:
             continue
         # (c): the protocol's outcome, both committed (2.5.1) or not.
@@ -887,6 +989,9 @@ def run(args):
         c, r1, r2 = compose(mode, nets_dir, dropped, args.reorder_without_loss)
         path = os.path.join(args.out, "static_pass_%s.pnml" % mode)
         write_pnml(c, path, "StaticPass_" + mode)
+        if args.figure and mode == "lossy":
+            with open(args.figure, "w") as f:
+                f.write(overview_dot(c))
         t1 = time.time()
         proc = subprocess.run([args.pnet, "reach", path, "--json", "--no-liveness",
                                "--deadlock-examples", "0", "--max-states",
@@ -911,6 +1016,7 @@ def run(args):
         if mode == "lossy":
             f["frozen_world_deadlocks"] = len(k["frozen_only"])
             f["one_sided_deadlocks"] = len(k["one_sided"])
+            f["both_relational_frozen"] = len(k["both_waiting"])
         f["outcomes"] = k["outcomes"]
         f["establishment_outcomes"] = k["nets_outcomes"]
         f["never_enabled"] = len(c.unfired)
@@ -958,6 +1064,8 @@ def main():
                     help="compose without this transition (a deliberately broken variant)")
     ap.add_argument("--reorder-without-loss", action="store_true",
                     help="the lossless channel may reorder messages too (not FIFO)")
+    ap.add_argument("--figure", metavar="FILE.dot",
+                    help="also write the overview of the lossy composition (Graphviz)")
     ap.add_argument("--max-states", type=int, default=5000000)
     ap.add_argument("--verbose", type=int, default=0, metavar="N",
                     help="print N example markings of each kind on stderr")
