@@ -15,8 +15,12 @@ add_test(NAME protocol_model_check COMMAND ${model_check} ${PROJECT_BINARY_DIR})
 set_tests_properties(protocol_model_check PROPERTIES LABELS unit TIMEOUT 300
                      ENVIRONMENT "PNET=$<TARGET_FILE:pnet>;PYTHON=${Python3_EXECUTABLE}")
 
+# The exit status is echoed so that the output shows it: the test passes only on
+# a failed (b) and exit status 1.
+set(broken --drop ReceiveFoul:event.PartnerStoppedCommitment --drop ReceiveFoul:T5)
+string(REPLACE ";" " " broken "${broken}")
 add_test(NAME protocol_model_check_catches_one_sided
-         COMMAND sh -c "\"$0\" \"$1\" --drop ReceiveFoul:event.PartnerStoppedCommitment --drop ReceiveFoul:T5; echo \"exit status $?\""
+         COMMAND sh -c "\"$0\" \"$1\" ${broken}; echo \"exit status $?\""
                  ${model_check} ${PROJECT_BINARY_DIR}/broken)
 set_tests_properties(protocol_model_check_catches_one_sided PROPERTIES LABELS unit TIMEOUT 300
                      ENVIRONMENT "PNET=$<TARGET_FILE:pnet>;PYTHON=${Python3_EXECUTABLE}"

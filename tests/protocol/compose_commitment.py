@@ -774,11 +774,11 @@ def world(c, r1, r2):
     c.add("WORLD:ball_kicked", [taker.p("action.Kick2Foul"), "BALL=held"] + live,
           [taker.p("action.Kick2Foul"), "BALL=kicked"] + live)
     # BehaviorFoulTakerAlone, abstracted: after START the taker kicks alone
-    # and raises FoulTaken.
+    # and raises FoulTaken, before the set-piece timer expires (TakeFoul, which
+    # ticks before it, leaves it in the tick the timer expires: T9).
     alone = r1.p("action.BehaviorFoulTakerAlone")
-    for ref in ("started", "expiring"):
-        c.add("WORLD:kick_alone@%s" % ref, [alone, "REF=" + ref, "K1=0"] + live,
-              [alone, "REF=" + ref, "K1=1"] + live)
+    c.add("WORLD:kick_alone", [alone, "REF=started", "K1=0"] + live,
+          [alone, "REF=started", "K1=1"] + live)
     if mode == "lossy":
         c.add("WORLD:freeze", ["WORLD=live"], ["WORLD=frozen"])
 
@@ -852,7 +852,8 @@ def overview_dot(c):
            "  node [fontname=Helvetica fontsize=10]; edge [fontname=Helvetica fontsize=9];"]
     for robot, label in (("R1", "R1: the taker (TakeFoul)"),
                          ("R2", "R2: the receiver (ReceiveFoul)")):
-        out.append('  subgraph cluster_%s { label="%s"; labelloc=t; style=rounded;' % (robot, label))
+        out.append('  subgraph cluster_%s { label="%s"; labelloc=t; style=rounded;'
+                   % (robot, label))
         for n in sorted(nodes):
             if n.startswith(robot + "/"):
                 out.append('    "%s" [shape=box label="%s"];' % (n, n.split("/")[-1]))
@@ -933,6 +934,7 @@ def classify(c, r1, r2, result):
     moves = world_moves(c)
     k = collections.defaultdict(list)
     outcomes, nets_outcomes = collections.Counter(), collections.Counter()
+    episodes = collections.Counter()
     for m in result["deadlocks"]["examples"]:
         live = not any(all(at(m, p) for p in ins) for ins in moves)
         if not live:
@@ -959,8 +961,15 @@ def classify(c, r1, r2, result):
         nets_outcomes["%s/%s" % (n1, n2)] += 1
         if n1 != n2:
             k["nets_disagree"].append(m)
+        # What the roots (TakeFoul, ReceiveFoul) returned: the set piece's outcome.
+        e1 = "reached" if at(m, r1.p("GOAL_REACHED")) else "not"
+        e2 = "reached" if at(m, r2.p("GOAL_REACHED")) else "not"
+        episodes["%s/%s" % (e1, e2)] += 1
+        if e1 != e2 and o1 and o2:
+            k["episode_disagree"].append(m)
     k["outcomes"] = dict(sorted(outcomes.items()))
     k["nets_outcomes"] = dict(sorted(nets_outcomes.items()))
+    k["episodes"] = dict(sorted(episodes.items()))
     return k
 
 
@@ -978,6 +987,9 @@ def run(args):
     for d in args.drop:
         net, label = d.split(":", 1)
         dropped[net].append(label)
+    if not os.access(args.pnet, os.X_OK):
+        sys.stderr.write("model check: no pnet at %s (build the target pnet)\n" % args.pnet)
+        return 2
     os.makedirs(args.out, exist_ok=True)
     report = collections.OrderedDict()
     figures = collections.OrderedDict()
@@ -1019,6 +1031,8 @@ def run(args):
             f["both_relational_frozen"] = len(k["both_waiting"])
         f["outcomes"] = k["outcomes"]
         f["establishment_outcomes"] = k["nets_outcomes"]
+        f["set_piece_outcomes"] = k["episodes"]
+        f["committed_set_piece_disagree"] = len(k["episode_disagree"])
         f["never_enabled"] = len(c.unfired)
         f["compose_seconds"] = round(t1 - t0, 2)
         f["reach_seconds"] = round(t2 - t1, 2)
@@ -1033,11 +1047,15 @@ def run(args):
                     mode, len(k["one_sided"]), json.dumps(short(k["one_sided"][0]))))
         else:
             report["agree_without_loss"] = not k["disagree"]
+            # Informational (docs/protocol-model-check.md, finding 5): both
+            # committed, yet TakeFoul and ReceiveFoul return different ends.
+            report["set_pieces_agree_without_loss"] = not k["episode_disagree"]
             if k["disagree"]:
                 failures.append("(c) %s: %d ends where only one robot committed, e.g. %s" % (
                     mode, len(k["disagree"]), json.dumps(short(k["disagree"][0]))))
         if args.verbose:
-            for name in ("bad_ends", "one_sided", "disagree", "nets_disagree"):
+            for name in ("bad_ends", "one_sided", "disagree", "nets_disagree",
+                         "episode_disagree"):
                 for m in k[name][:args.verbose]:
                     sys.stderr.write("%s %s: %s\n" % (mode, name, json.dumps(short(m))))
     out = collections.OrderedDict([("states", total_states), ("deadlocks", bad),
