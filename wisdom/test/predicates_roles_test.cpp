@@ -354,72 +354,64 @@ TEST(RolesTeamTest, ARobotThatFindsTheBallIsEvaluatedAgainOnce) {
   EXPECT_TRUE(dut.Eval("ShouldIGo"));
 }
 
-// A robot restarted during our free kick sees the ball nearer than the taker
-// (which may not see it, kicking alone): it must not become a second taker;
-// the taker's role is fixed and does not yield.
-TEST(RolesTeamTest, ARobotThatJoinsDuringASetPieceLeavesTheAttackerItsRole) {
-  TestTeam team(3);
-  Robot& taker = team.robot(2);
-  Robot& newcomer = team.robot(3);
-  const Vec2 ball{2.0, 0.0};
-  taker.Place({0.5, 0.0, 0.0});
-  newcomer.Place({6.0, 0.0, 3.14});
+// Robot 2 of @p team sees @p ball from @p pose when our set piece @p kind
+// fixes the roles: it takes it and publishes RoleAttacker. Robot 3 is away.
+void FixTakerAttacking(TestTeam* team, RefereeCommandKind kind, Pose2D pose, Vec2 ball) {
+  Robot& taker = team->robot(2);
+  taker.Place(pose);
+  team->robot(3).Place({-6.0, 0.0, 0.0});
   taker.See(ball);
-  team.ShareWorldInfo();
-  ASSERT_TRUE(taker.Eval("ShouldIGo"));
-  team.Referee(RefereeCommandKind::kFreeKick, testing::kOurTeam);
+  team->ShareWorldInfo();
+  team->Referee(kind, testing::kOurTeam);
   ASSERT_TRUE(taker.Eval("ShouldITakeFoul"));
   taker.world.mutable_own()->role = RoleName(Role::kAttacker);
+}
 
-  // The newcomer starts 2 s later, nearer the ball than the taker, which lost
-  // sight of it; its first evaluation is inside the set piece.
-  team.Advance(2.0);
-  newcomer.Place({2.5, 0.0, 3.14});
-  newcomer.See(ball);
-  taker.Blind();
-  team.ShareWorldInfo();
+// @p seconds later robot 3 sees @p ball from @p pose, nearer than the taker,
+// which has lost sight of it (kicking alone, say).
+void ComesNearerThanTheTaker(TestTeam* team, double seconds, Pose2D pose, Vec2 ball) {
+  team->Advance(seconds);
+  team->robot(3).Place(pose);
+  team->robot(3).See(ball);
+  team->robot(2).Blind();
+  team->ShareWorldInfo();
+}
+
+// A robot restarted during our free kick (its first evaluation is inside the
+// set piece) must not become a second taker: the taker's role is fixed and
+// does not yield.
+TEST(RolesTeamTest, ARobotThatJoinsDuringASetPieceLeavesTheAttackerItsRole) {
+  TestTeam team(3);
+  const Vec2 ball{2.0, 0.0};
+  FixTakerAttacking(&team, RefereeCommandKind::kFreeKick, {0.5, 0.0, 0.0}, ball);
+  ComesNearerThanTheTaker(&team, 2.0, {2.5, 0.0, 3.14}, ball);
+  Robot& newcomer = team.robot(3);
   EXPECT_TRUE(newcomer.Eval("ClosestToBall"));  // live, it would attack
   EXPECT_FALSE(newcomer.Eval("ShouldIGo"));
   EXPECT_FALSE(newcomer.Eval("ShouldITakeFoul"));
   EXPECT_TRUE(newcomer.Eval("ShouldISupport"));
   EXPECT_TRUE(newcomer.Eval("ShouldIReceiveFoul"));  // second, behind the taker
-  EXPECT_TRUE(taker.Eval("ShouldITakeFoul"));
+  EXPECT_TRUE(team.robot(2).Eval("ShouldITakeFoul"));
 
   // Without a teammate in the attacker's role the newcomer takes it.
   TestTeam alone(3);
-  Robot& first = alone.robot(3);
-  alone.robot(2).Place({-6.0, 0.0, 0.0});
   alone.Referee(RefereeCommandKind::kFreeKick, testing::kOurTeam);
-  alone.Advance(2.0);
-  first.Place({2.5, 0.0, 3.14});
-  first.See(ball);
-  alone.ShareWorldInfo();
-  EXPECT_TRUE(first.Eval("ShouldITakeFoul"));
+  ComesNearerThanTheTaker(&alone, 2.0, {2.5, 0.0, 3.14}, ball);
+  EXPECT_TRUE(alone.robot(3).Eval("ShouldITakeFoul"));
 }
 
-// The same for a robot that finds the ball after the roles were fixed while a
+// The same for a robot that was fixed without the ball and finds it while a
 // teammate that saw it attacks.
 TEST(RolesTeamTest, ARobotThatFindsTheBallLeavesATeammateItsAttackerRole) {
   TestTeam team(3);
-  Robot& taker = team.robot(2);
-  Robot& searcher = team.robot(3);
   const Vec2 ball{2.0, 0.0};
-  taker.Place({5.0, 0.0, 3.14});
-  searcher.Place({-6.0, 0.0, 0.0});
-  taker.See(ball);
-  team.ShareWorldInfo();
-  team.Referee(RefereeCommandKind::kCorner, testing::kOurTeam);
-  ASSERT_TRUE(taker.Eval("ShouldITakeFoul"));
+  FixTakerAttacking(&team, RefereeCommandKind::kCorner, {5.0, 0.0, 3.14}, ball);
+  Robot& searcher = team.robot(3);
   ASSERT_FALSE(searcher.Eval("ShouldIGo"));
-  taker.world.mutable_own()->role = RoleName(Role::kAttacker);
-  team.Advance(1.0);
-  searcher.Place({1.5, 0.0, 0.0});
-  searcher.See(ball);
-  taker.Blind();
-  team.ShareWorldInfo();
+  ComesNearerThanTheTaker(&team, 1.0, {1.5, 0.0, 0.0}, ball);
   EXPECT_TRUE(searcher.Eval("ClosestToBall"));
   EXPECT_FALSE(searcher.Eval("ShouldIGo"));
-  EXPECT_TRUE(taker.Eval("ShouldIGo"));
+  EXPECT_TRUE(team.robot(2).Eval("ShouldIGo"));
 }
 
 TEST(RolesTeamTest, RolesAreFixedWhileInACommitmentButNotForOthers) {
