@@ -36,7 +36,9 @@
 //    kAttemptWindow of the FREEKICK; establish_p50_s / _p99_s from FREEKICK to
 //    that moment (the taker's 3 s collection window included);
 //  - failed: why not, from the messages of the attempt (no_request,
-//    no_accept, no_confirm, no_committed, not_relational);
+//    no_accept, no_confirm, no_committed, not_relational), or no_team: the
+//    robots did not hear each other within kTeamWait at STOP before it
+//    (team_wait_max_s: the longest wait for that, discovery under loss);
 //  - one_sided_max_s: the longest time exactly one robot was in a relational
 //    behaviour (committed, its partner not), over the whole run, teardowns at
 //    STOP included; one_sided_bound_s is the protocol's bound for it
@@ -65,6 +67,7 @@
 #include "bench_common.h"
 #include "petrel/comms/participant.h"
 #include "petrel/wisdom/commitment.h"
+#include "petrel/wisdom/roles.h"
 
 namespace petrel {
 namespace {
@@ -76,6 +79,8 @@ using nlohmann::json;
 using std::chrono::milliseconds;
 
 constexpr std::chrono::seconds kAttemptWindow{8};
+// How long an attempt waits at STOP for the team to form (TeamFormed).
+constexpr std::chrono::seconds kTeamWait{20};
 
 // The relational behaviours of R1 and R2 in each kind of pass.
 struct PassKind {
@@ -171,6 +176,20 @@ class Observations {
     std::set<std::string> roles;
     for (const auto& [robot, role] : role_) roles.insert(role);
     return roles.size() == role_.size();
+  }
+
+  /// Whether the @p robots robots form a team: each publishes a role and
+  /// exactly one of them RoleAttacker. At STOP the roles are live and every
+  /// robot sees the ball, so two attackers mean two robots that do not hear
+  /// each other yet (discovery under loss, a restart).
+  bool TeamFormed(int robots) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    int attackers = 0, with_role = 0;
+    for (const auto& [robot, role] : role_) {
+      with_role += role.empty() ? 0 : 1;
+      attackers += role == wisdom::RoleName(wisdom::Role::kAttacker) ? 1 : 0;
+    }
+    return with_role == robots && attackers == 1;
   }
 
   /// A robot that was killed: what it last said no longer counts.
@@ -429,6 +448,7 @@ int Run(const BenchOptions& o) {
   const double bound_s = wisdom::ToSeconds(timers.committed_wait) + 1.0 + 0.1;
   std::vector<double> establish_s;
   std::map<std::string, int> failed;
+  double team_wait_max_s = 0.0;
   // One attempt: STOP, our FREEKICK (static) or DROPPED BALL and START
   // (dynamic), established or why not. @p at_step, if given, runs while the
   // attempt waits (a crash attempt kills from there).
@@ -437,6 +457,16 @@ int Run(const BenchOptions& o) {
     // Every robot out of the last attempt (bounded: the timers end it).
     for (int i = 0; i < 50 && seen.AnyRelational(); ++i) pause(0.1);
     pause(1.0);
+    // The pass conditions include a team whose robots hear each other; loss
+    // slows discovery at the start and after a restart. Waited for (the wait
+    // is reported), an attempt without it fails as no_team.
+    const Clock::time_point wait_from = Clock::now();
+    while (!seen.TeamFormed(o.robots) && Clock::now() - wait_from < kTeamWait) pause(0.05);
+    team_wait_max_s = std::max(team_wait_max_s, bench::Seconds(Clock::now() - wait_from));
+    if (!seen.TeamFormed(o.robots)) {
+      ++failed["no_team"];
+      return;
+    }
     Clock::time_point foul_at;
     if (dynamic) {
       send(wisdom::RefereeCommandKind::kDropBall);
@@ -559,7 +589,8 @@ int Run(const BenchOptions& o) {
            {"one_sided_max_s", seen.OneSidedMaxS()},
            {"one_sided_bound_s", bound_s},
            {"establish_p50_s", Percentile(establish_s, 0.5)},
-           {"establish_p99_s", Percentile(establish_s, 0.99)}};
+           {"establish_p99_s", Percentile(establish_s, 0.99)},
+           {"team_wait_max_s", team_wait_max_s}};
   if (o.crash) {
     out["crashes"] = kills;
     out["crash_survivor_max_s"] = survivor_max_s;
