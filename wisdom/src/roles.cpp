@@ -36,7 +36,12 @@ struct Candidate {
   BallTier tier = BallTier::kUnknown;
   double ball_distance = 0.0;
   double goal_distance = 0.0;
+  bool attacks = false;  ///< publishes RoleAttacker now
 };
+
+bool PublishesAttacker(const WorldInfo& info) {
+  return info.role == RoleName(Role::kAttacker);
+}
 
 // Somebody holds the ball: this robot or an active teammate says so.
 bool BallHeld(const WorldModel& world) {
@@ -108,6 +113,7 @@ std::vector<Candidate> Others(const WorldModel& world, const std::optional<TeamB
     if (world.IsGoalkeeper(r->info.robot)) continue;
     out.push_back(MakeCandidate(world, r->info.robot, r->info.pose, world.TeammateKnowsBall(*r),
                                 team_ball.has_value(), ball));
+    out.back().attacks = PublishesAttacker(r->info);
   }
   return out;
 }
@@ -148,6 +154,13 @@ BallRank RankByBall(const WorldModel& world, PredicateMemory* memory) {
       ahead = o.tier < me.tier;
       memory->ball_ahead[o.robot] = ahead;
     } else {
+      // A pair without an order yet (a robot started, restarted or came back)
+      // takes it from the roles the two publish, so both robots start from
+      // the same order: the one attacking is ahead. Compared afresh within
+      // the margin, each would find itself nearer by its own estimate.
+      if (memory->ball_ahead.count(o.robot) == 0 && o.attacks != PublishesAttacker(world.own())) {
+        memory->ball_ahead[o.robot] = o.attacks;
+      }
       ahead = AheadWithHysteresis(o.ball_distance, me.ball_distance,
                                   world.thresholds().ball_rank_margin, o.robot, me.robot,
                                   &memory->ball_ahead);
@@ -221,7 +234,7 @@ namespace {
 // An active teammate publishes RoleAttacker now.
 bool TeammateAttacks(const WorldModel& world) {
   for (const TeammateRecord* r : world.ActiveTeammates()) {
-    if (r->info.role == RoleName(Role::kAttacker)) return true;
+    if (PublishesAttacker(r->info)) return true;
   }
   return false;
 }

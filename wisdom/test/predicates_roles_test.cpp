@@ -414,6 +414,40 @@ TEST(RolesTeamTest, ARobotThatFindsTheBallLeavesATeammateItsAttackerRole) {
   EXPECT_TRUE(team.robot(2).Eval("ShouldIGo"));
 }
 
+// A restarted robot has no pairwise order yet. Within the ranking's margin a
+// fresh comparison would make it a second attacker beside one whose order
+// says it is still ahead; it takes the order from the roles published.
+TEST(RolesTeamTest, ARestartedRobotTakesTheBallOrderFromThePublishedRoles) {
+  TestTeam team(3);
+  Robot& attacker = team.robot(2);
+  Robot& restarted = team.robot(3);
+  const Vec2 ball{0.0, 0.0};
+  attacker.Place({-1.0, 0.0, 0.0});
+  restarted.Place({2.0, 0.0, 3.14});
+  attacker.See(ball);
+  restarted.See(ball);
+  team.ShareWorldInfo();
+  ASSERT_TRUE(attacker.Eval("ShouldIGo"));
+  ASSERT_FALSE(restarted.Eval("ShouldIGo"));
+  attacker.world.mutable_own()->role = RoleName(Role::kAttacker);
+  restarted.world.mutable_own()->role = RoleName(Role::kSupporter);
+
+  // Robot 3 restarts and comes 0.1 m nearer the ball than the attacker.
+  restarted.memory = PredicateMemory{};
+  restarted.world.mutable_own()->role.clear();
+  restarted.Place({0.9, 0.0, 3.14});
+  team.Advance(0.5);
+  team.ShareWorldInfo();
+  EXPECT_TRUE(attacker.Eval("ShouldIGo"));
+  EXPECT_FALSE(restarted.Eval("ShouldIGo"));
+  // Beyond the margin the order changes for both.
+  restarted.Place({0.5, 0.0, 3.14});
+  team.Advance(0.1);
+  team.ShareWorldInfo();
+  EXPECT_FALSE(attacker.Eval("ShouldIGo"));
+  EXPECT_TRUE(restarted.Eval("ShouldIGo"));
+}
+
 TEST(RolesTeamTest, RolesAreFixedWhileInACommitmentButNotForOthers) {
   TestTeam team(4);
   Robot& attacker = team.robot(2);
