@@ -276,10 +276,16 @@ const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory)
     // Without one the robot has just joined (started, restarted, or came back
     // into play) and decides alone.
     constexpr Duration kLiveHorizon = Seconds(1.0);
-    if (!lock.has_live || now - lock.live_time > kLiveHorizon) lock.decision = Alone(world, live);
+    lock.alone = !lock.has_live || now - lock.live_time > kLiveHorizon;
+    if (lock.alone) lock.decision = Alone(world, live);
     lock.active = true;
     lock.without_ball = !world.OwnKnowsBall();
     lock.episode = world.referee().episode();
+  } else if (!in_commitment && lock.alone && lock.decision.role == Role::kAttacker &&
+             TeammateAttacks(world) && lock.episode == world.referee().episode()) {
+    // Joined before it heard its teammates (discovery can outlast the join
+    // wait): it yields when it hears the attacker.
+    lock.decision = Alone(world, lock.decision);
   } else if (!in_commitment && lock.without_ball && world.OwnKnowsBall() &&
              lock.episode == world.referee().episode()) {
     lock.decision = Alone(world, live);
@@ -288,6 +294,7 @@ const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory)
     // A new episode fixes the roles again for everyone at once: the
     // teammates' published roles are the old episode's.
     lock.decision = live;
+    lock.alone = false;
     lock.without_ball = !world.OwnKnowsBall();
     lock.episode = world.referee().episode();
   }

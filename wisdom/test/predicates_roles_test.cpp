@@ -400,6 +400,25 @@ TEST(RolesTeamTest, ARobotThatJoinsDuringASetPieceLeavesTheAttackerItsRole) {
   EXPECT_TRUE(alone.robot(3).Eval("ShouldITakeFoul"));
 }
 
+// A restarted robot may decide before discovery lets it hear the taker (the
+// join wait is over): it yields when the taker's WorldInfo arrives.
+TEST(RolesTeamTest, ARobotThatJoinedBeforeItHeardTheTakerYieldsWhenItDoes) {
+  TestTeam team(3);
+  const Vec2 ball{2.0, 0.0};
+  FixTakerAttacking(&team, RefereeCommandKind::kFreeKick, {0.5, 0.0, 0.0}, ball);
+  Robot& newcomer = team.robot(3);
+  team.Advance(2.0);
+  newcomer.Place({2.5, 0.0, 3.14});
+  newcomer.See(ball);
+  team.ShareWorldInfo({2});  // the taker is not heard yet
+  ASSERT_TRUE(newcomer.Eval("ShouldITakeFoul"));
+  team.Advance(0.1);
+  team.ShareWorldInfo();
+  EXPECT_FALSE(newcomer.Eval("ShouldITakeFoul"));
+  EXPECT_TRUE(newcomer.Eval("ShouldIReceiveFoul"));
+  EXPECT_TRUE(team.robot(2).Eval("ShouldITakeFoul"));
+}
+
 // The same for a robot that was fixed without the ball and finds it while a
 // teammate that saw it attacks.
 TEST(RolesTeamTest, ARobotThatFindsTheBallLeavesATeammateItsAttackerRole) {
