@@ -43,6 +43,10 @@ bool PublishesAttacker(const WorldInfo& info) {
   return info.role == RoleName(Role::kAttacker);
 }
 
+// Longer than a role handover, in which the new attacker publishes its role a
+// sample or two before the old one publishes its new one.
+constexpr Duration kAttackConflictTime = Seconds(0.5);
+
 // Somebody holds the ball: this robot or an active teammate says so.
 bool BallHeld(const WorldModel& world) {
   if (world.own().has_ball) return true;
@@ -126,7 +130,8 @@ Candidate Me(const WorldModel& world, const std::optional<TeamBall>& team_ball,
 
 // Forgets the pairwise order of robots that are no longer candidates, so a
 // robot coming back is ranked afresh.
-void Prune(const std::vector<Candidate>& others, std::map<int, bool>* ahead) {
+template <typename Value>
+void Prune(const std::vector<Candidate>& others, std::map<int, Value>* ahead) {
   std::set<int> present;
   for (const Candidate& c : others) present.insert(c.robot);
   for (auto it = ahead->begin(); it != ahead->end();) {
@@ -144,6 +149,8 @@ BallRank RankByBall(const WorldModel& world, PredicateMemory* memory) {
   const Candidate me = Me(world, team_ball, ball);
   const auto others = Others(world, team_ball, ball);
   Prune(others, &memory->ball_ahead);
+  Prune(others, &memory->both_attack_since);
+  const bool i_attack = PublishesAttacker(world.own());
   out.tier = me.tier;
   if (me.tier != BallTier::kUnknown) out.distance = me.ball_distance;
   for (const Candidate& o : others) {
@@ -158,8 +165,23 @@ BallRank RankByBall(const WorldModel& world, PredicateMemory* memory) {
       // takes it from the roles the two publish, so both robots start from
       // the same order: the one attacking is ahead. Compared afresh within
       // the margin, each would find itself nearer by its own estimate.
-      if (memory->ball_ahead.count(o.robot) == 0 && o.attacks != PublishesAttacker(world.own())) {
+      if (memory->ball_ahead.count(o.robot) == 0 && o.attacks != i_attack) {
         memory->ball_ahead[o.robot] = o.attacks;
+      }
+      // Two robots whose estimates differ can each find itself ahead by more
+      // than the margin while the other does not, and keep it: two attackers
+      // for as long as they stand within the margin (at STOP, for good). Both
+      // see the conflict in the roles published; when it outlasts a handover
+      // (one robot's role a sample behind) both take the same order, the
+      // lower robot number ahead, and the margin applies from there.
+      if (o.attacks && i_attack) {
+        const auto [since, fresh] = memory->both_attack_since.emplace(o.robot, world.now());
+        if (!fresh && world.now() - since->second >= kAttackConflictTime) {
+          memory->ball_ahead[o.robot] = o.robot < me.robot;
+          memory->both_attack_since.erase(since);
+        }
+      } else {
+        memory->both_attack_since.erase(o.robot);
       }
       ahead = AheadWithHysteresis(o.ball_distance, me.ball_distance,
                                   world.thresholds().ball_rank_margin, o.robot, me.robot,

@@ -467,6 +467,38 @@ TEST(RolesTeamTest, ARestartedRobotTakesTheBallOrderFromThePublishedRoles) {
   EXPECT_TRUE(restarted.Eval("ShouldIGo"));
 }
 
+// Two robots that each found themselves ahead (their estimates differ) and
+// stand within the margin would both attack for good; seen in the roles they
+// publish, the conflict ends with the same order on both sides.
+TEST(RolesTeamTest, TwoAttackersWithinTheMarginSettleOnOne) {
+  TestTeam team(3);
+  Robot& low = team.robot(2);
+  Robot& high = team.robot(3);
+  const Vec2 ball{0.0, 0.0};
+  low.Place({-1.0, 0.0, 0.0});
+  high.Place({1.1, 0.0, 3.14});
+  low.See(ball);
+  high.See(ball);
+  team.ShareWorldInfo();
+  low.memory.ball_ahead[3] = false;  // each ahead by its own history
+  high.memory.ball_ahead[2] = false;
+  ASSERT_TRUE(low.Eval("ShouldIGo"));
+  ASSERT_TRUE(high.Eval("ShouldIGo"));
+  for (Robot* r : {&low, &high}) r->world.mutable_own()->role = RoleName(Role::kAttacker);
+  team.ShareWorldInfo();
+  EXPECT_TRUE(low.Eval("ShouldIGo"));  // a handover's overlap: nothing changes yet
+  EXPECT_TRUE(high.Eval("ShouldIGo"));
+  team.Advance(0.6);
+  team.ShareWorldInfo();
+  EXPECT_TRUE(low.Eval("ShouldIGo"));
+  EXPECT_FALSE(high.Eval("ShouldIGo"));
+  high.world.mutable_own()->role = RoleName(Role::kSupporter);
+  team.Advance(0.1);
+  team.ShareWorldInfo();
+  EXPECT_TRUE(low.Eval("ShouldIGo"));
+  EXPECT_FALSE(high.Eval("ShouldIGo"));
+}
+
 TEST(RolesTeamTest, RolesAreFixedWhileInACommitmentButNotForOthers) {
   TestTeam team(4);
   Robot& attacker = team.robot(2);

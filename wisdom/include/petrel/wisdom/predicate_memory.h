@@ -54,8 +54,9 @@ struct PredicateMemory {
   RoleDecision roles;                  ///< EvaluateRoles() of that evaluation
 
   //---- ranking and roles ---------------------------------------------------------
-  std::map<int, bool> ball_ahead;  ///< teammate -> ahead of this robot in the ball ranking
-  std::map<int, bool> goal_ahead;  ///< teammate -> ahead of this robot in the goal ranking
+  std::map<int, bool> ball_ahead;         ///< teammate -> ahead of this robot in the ball ranking
+  std::map<int, Time> both_attack_since;  ///< teammate -> since when it and we publish RoleAttacker
+  std::map<int, bool> goal_ahead;         ///< teammate -> ahead of this robot in the goal ranking
   RoleLock role_lock;
 
   //---- the ball ----------------------------------------------------------------
