@@ -499,6 +499,39 @@ TEST(RolesTeamTest, TwoAttackersWithinTheMarginSettleOnOne) {
   EXPECT_FALSE(high.Eval("ShouldIGo"));
 }
 
+// Two robots fixed as attackers (their estimates differed when the free kick
+// came) would both take it; the higher number yields once the conflict
+// outlasts a handover, and receives.
+TEST(RolesTeamTest, TwoFixedAttackersSettleOnTheLowerNumber) {
+  TestTeam team(3);
+  Robot& low = team.robot(2);
+  Robot& high = team.robot(3);
+  const Vec2 ball{0.0, 0.0};
+  low.Place({-1.0, 0.0, 0.0});
+  high.Place({1.1, 0.0, 3.14});
+  low.See(ball);
+  high.See(ball);
+  team.ShareWorldInfo();
+  low.memory.ball_ahead[3] = false;
+  high.memory.ball_ahead[2] = false;
+  ASSERT_TRUE(low.Eval("ShouldIGo"));
+  ASSERT_TRUE(high.Eval("ShouldIGo"));
+  team.Referee(RefereeCommandKind::kFreeKick, testing::kOurTeam);
+  for (Robot* r : {&low, &high}) r->world.mutable_own()->role = RoleName(Role::kAttacker);
+  team.ShareWorldInfo();
+  for (int tick = 0; tick < 5; ++tick) {  // a handover's overlap: nothing changes yet
+    EXPECT_TRUE(low.Eval("ShouldITakeFoul")) << tick;
+    EXPECT_TRUE(high.Eval("ShouldITakeFoul")) << tick;
+    team.Advance(0.1);
+    team.ShareWorldInfo();
+  }
+  team.Advance(0.1);
+  team.ShareWorldInfo();
+  EXPECT_TRUE(low.Eval("ShouldITakeFoul"));
+  EXPECT_FALSE(high.Eval("ShouldITakeFoul"));
+  EXPECT_TRUE(high.Eval("ShouldIReceiveFoul"));
+}
+
 TEST(RolesTeamTest, RolesAreFixedWhileInACommitmentButNotForOthers) {
   TestTeam team(4);
   Robot& attacker = team.robot(2);
