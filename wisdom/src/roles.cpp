@@ -150,12 +150,35 @@ BallRank RankByBall(const WorldModel& world, PredicateMemory* memory) {
   const auto others = Others(world, team_ball, ball);
   Prune(others, &memory->ball_ahead);
   Prune(others, &memory->both_attack_since);
+  for (auto it = memory->yielded_to.begin(); it != memory->yielded_to.end();) {
+    const bool present = std::any_of(others.begin(), others.end(),
+                                     [&](const Candidate& c) { return c.robot == *it; });
+    it = present ? std::next(it) : memory->yielded_to.erase(it);
+  }
   const bool i_attack = PublishesAttacker(world.own());
   out.tier = me.tier;
   if (me.tier != BallTier::kUnknown) out.distance = me.ball_distance;
   for (const Candidate& o : others) {
+    // Two robots whose estimates differ (localization above all) can each
+    // rank itself ahead of the other, margin or not, and keep it: two
+    // attackers for good. Both see the conflict in the roles published; when
+    // it outlasts a handover (the new attacker's role out a sample before the
+    // old one's) the higher robot number yields and ranks the other ahead for
+    // as long as the other publishes RoleAttacker.
+    if (o.attacks && i_attack && o.robot < me.robot) {
+      const auto [since, fresh] = memory->both_attack_since.emplace(o.robot, world.now());
+      if (!fresh && world.now() - since->second >= kAttackConflictTime) {
+        memory->yielded_to.insert(o.robot);
+      }
+    } else {
+      memory->both_attack_since.erase(o.robot);
+    }
+    if (!o.attacks) memory->yielded_to.erase(o.robot);
     bool ahead;
-    if (o.tier != me.tier || me.tier == BallTier::kUnknown) {
+    if (memory->yielded_to.count(o.robot) != 0) {
+      ahead = true;
+      memory->ball_ahead[o.robot] = true;
+    } else if (o.tier != me.tier || me.tier == BallTier::kUnknown) {
       // Tiers order robots outright; the pairwise memory takes the order it
       // gives, so the margin applies from there when the tiers meet again.
       ahead = o.tier < me.tier;
@@ -167,21 +190,6 @@ BallRank RankByBall(const WorldModel& world, PredicateMemory* memory) {
       // the margin, each would find itself nearer by its own estimate.
       if (memory->ball_ahead.count(o.robot) == 0 && o.attacks != i_attack) {
         memory->ball_ahead[o.robot] = o.attacks;
-      }
-      // Two robots whose estimates differ can each find itself ahead by more
-      // than the margin while the other does not, and keep it: two attackers
-      // for as long as they stand within the margin (at STOP, for good). Both
-      // see the conflict in the roles published; when it outlasts a handover
-      // (one robot's role a sample behind) both take the same order, the
-      // lower robot number ahead, and the margin applies from there.
-      if (o.attacks && i_attack) {
-        const auto [since, fresh] = memory->both_attack_since.emplace(o.robot, world.now());
-        if (!fresh && world.now() - since->second >= kAttackConflictTime) {
-          memory->ball_ahead[o.robot] = o.robot < me.robot;
-          memory->both_attack_since.erase(since);
-        }
-      } else {
-        memory->both_attack_since.erase(o.robot);
       }
       ahead = AheadWithHysteresis(o.ball_distance, me.ball_distance,
                                   world.thresholds().ball_rank_margin, o.robot, me.robot,

@@ -467,36 +467,44 @@ TEST(RolesTeamTest, ARestartedRobotTakesTheBallOrderFromThePublishedRoles) {
   EXPECT_TRUE(restarted.Eval("ShouldIGo"));
 }
 
-// Two robots that each found themselves ahead (their estimates differ) and
-// stand within the margin would both attack for good; seen in the roles they
-// publish, the conflict ends with the same order on both sides.
-TEST(RolesTeamTest, TwoAttackersWithinTheMarginSettleOnOne) {
+// Two robots whose estimates disagree (one is mislocalized: it sees the ball
+// 0.8 m from where the other does) each rank themselves ahead, beyond the
+// margin: two attackers for good. Seen in the roles they publish, the higher
+// number yields, for as long as the other attacks.
+TEST(RolesTeamTest, TwoAttackersWhoseEstimatesDisagreeSettleOnOne) {
   TestTeam team(3);
   Robot& low = team.robot(2);
   Robot& high = team.robot(3);
-  const Vec2 ball{0.0, 0.0};
   low.Place({-1.0, 0.0, 0.0});
   high.Place({1.1, 0.0, 3.14});
-  low.See(ball);
-  high.See(ball);
+  low.See({0.0, 0.0});
+  high.See({0.8, 0.0});
   team.ShareWorldInfo();
-  low.memory.ball_ahead[3] = false;  // each ahead by its own history
-  high.memory.ball_ahead[2] = false;
   ASSERT_TRUE(low.Eval("ShouldIGo"));
   ASSERT_TRUE(high.Eval("ShouldIGo"));
   for (Robot* r : {&low, &high}) r->world.mutable_own()->role = RoleName(Role::kAttacker);
-  team.ShareWorldInfo();
-  EXPECT_TRUE(low.Eval("ShouldIGo"));  // a handover's overlap: nothing changes yet
-  EXPECT_TRUE(high.Eval("ShouldIGo"));
-  team.Advance(0.6);
-  team.ShareWorldInfo();
-  EXPECT_TRUE(low.Eval("ShouldIGo"));
-  EXPECT_FALSE(high.Eval("ShouldIGo"));
-  high.world.mutable_own()->role = RoleName(Role::kSupporter);
+  for (int tick = 0; tick < 5; ++tick) {  // a handover's overlap: nothing changes yet
+    team.ShareWorldInfo();
+    EXPECT_TRUE(low.Eval("ShouldIGo")) << tick;
+    EXPECT_TRUE(high.Eval("ShouldIGo")) << tick;
+    team.Advance(0.1);
+  }
   team.Advance(0.1);
   team.ShareWorldInfo();
   EXPECT_TRUE(low.Eval("ShouldIGo"));
   EXPECT_FALSE(high.Eval("ShouldIGo"));
+  high.world.mutable_own()->role = RoleName(Role::kSupporter);
+  for (int tick = 0; tick < 10; ++tick) {  // and it stays so
+    team.Advance(0.1);
+    team.ShareWorldInfo();
+    EXPECT_TRUE(low.Eval("ShouldIGo")) << tick;
+    EXPECT_FALSE(high.Eval("ShouldIGo")) << tick;
+  }
+  // When the attacker gives the role up, the other ranks by its own estimate again.
+  low.world.mutable_own()->role = RoleName(Role::kSupporter);
+  team.Advance(0.1);
+  team.ShareWorldInfo();
+  EXPECT_TRUE(high.Eval("ShouldIGo"));
 }
 
 // Two robots fixed as attackers (their estimates differed when the free kick

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "petrel/wisdom/clock.h"
 #include "petrel/wisdom/geometry.h"
@@ -57,7 +58,8 @@ struct PredicateMemory {
   //---- ranking and roles ---------------------------------------------------------
   std::map<int, bool> ball_ahead;         ///< teammate -> ahead of this robot in the ball ranking
   std::map<int, Time> both_attack_since;  ///< teammate -> since when it and we publish RoleAttacker
-  std::map<int, bool> goal_ahead;         ///< teammate -> ahead of this robot in the goal ranking
+  std::set<int> yielded_to;  ///< teammates this robot yielded the attacker's role to (RankByBall)
+  std::map<int, bool> goal_ahead;  ///< teammate -> ahead of this robot in the goal ranking
   RoleLock role_lock;
 
   //---- the ball ----------------------------------------------------------------
