@@ -440,8 +440,13 @@ def static_accept():
                   "While waiting for CONFIRM or REJECT, R1's STOPPED (it withdrew its "
                   "request: no acceptor reached it in time) ends the attempt silently first "
                   "(priority 5): the confirm timer runs only while an answer may still come.",
-                  "A STOP while R2 waits for CONFIRM or COMMITTED ends the attempt with "
-                  "STOPPED at once (as on R1's side); a failed Send (`...Failed`) as a timer.",
+                  "A STOP while R2 waits for CONFIRM ends the attempt with STOPPED at once "
+                  "(as on R1's side). While R2 waits for R1's COMMITTED it does not: R1 may be "
+                  "committed already, its COMMITTED (or STOPPED) on the way, and leaving would "
+                  "end the attempt for R2 alone (docs/protocol-model-check.md); R2 stands "
+                  "meanwhile, ReceiveFoul breaks the commitment at once when it is made, and "
+                  "the timer ends the wait if nothing comes. A failed Send (`...Failed`) ends "
+                  "it as a timer.",
                   "A REJECT ends the attempt silently; a timer that expires ends it with "
                   "STOPPED to R1 (step 7: \"sends the messages to R1 that the commitment "
                   "wasn't successful\", and at step 5 too, so R1 need not time out)."])
@@ -467,7 +472,6 @@ def static_accept():
     net.event("CommittedSent", [committed], [wait_committed])
     _failed(net, committed, stopped)
     net.t([wait_committed], [abandon], ["PartnerStoppedCommitment"], priority=4)
-    net.t([wait_committed], [stopped], ["!PartnerStoppedCommitment", "GameIsStopped"], priority=3)
     net.t([wait_committed], ["GOAL_REACHED"], ["CommittedReceived"], priority=2)
     net.t([wait_committed], [stopped], ["CommittedTimeExpired"], priority=1)
     net.event("StoppedSent", [stopped], ["GOAL_NOT_REACHED"])
