@@ -17,7 +17,8 @@ set_tests_properties(protocol_model_check PROPERTIES LABELS unit TIMEOUT 300
 
 # The exit status is echoed so that the output shows it: the test passes only on
 # a failed (b) and exit status 1.
-set(broken --drop ReceiveFoul:event.PartnerStoppedCommitment --drop ReceiveFoul:T5)
+set(broken --compositions lossy --drop ReceiveFoul:event.PartnerStoppedCommitment
+           --drop ReceiveFoul:T5)
 string(REPLACE ";" " " broken "${broken}")
 add_test(NAME protocol_model_check_catches_one_sided
          COMMAND sh -c "\"$0\" \"$1\" ${broken}; echo \"exit status $?\""

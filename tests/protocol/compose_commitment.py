@@ -204,6 +204,9 @@ ROBOT_ACTIONS = {1: TEAM_ACTIONS - {"SendStaticPassAccept", "SendReady2Receive"}
                  2: TEAM_ACTIONS - {"SendStaticPassRequest", "SendConfirm"}}
 # Steps that restart the protocol timer (Commitment::last_step_). SendStopped
 # and Abandon restart it too, but no predicate reads it once the attempt is over.
+# The phases whose predicates read the timer: RequestTimeExpired,
+# ConfirmTimeExpired, CommittedTimeExpired.
+TIMED_PHASES = ("Requesting", "Accepted", "AwaitingCommitted")
 TIMER_ACTIONS = {"SendStaticPassRequest", "SendStaticPassAccept", "SendConfirm",
                  "SendCommitted"}
 
@@ -258,7 +261,7 @@ def components(mode):
     comps["W2"] = w_states(2)
     comps["S1"] = ["fresh", "expired"]
     comps["S2"] = ["fresh", "expired"]
-    comps["REF"] = ["announced", "started", "expiring"]
+    comps["REF"] = ["announced", "started", "expiring", "stopped"]
     views = [(c, f, s) for c in ("none", "0", "1", "absent") for f in (0, 1) for s in (0, 1)]
     comps["V1"] = views
     comps["V2"] = views
@@ -314,7 +317,7 @@ def fplace(field, value):
 
 # ---------------------------------------------------------------- predicates
 
-CONSTANT = {"GameIsStopped": False, "OurPenalty": False, "PenaltyTaken": False,
+CONSTANT = {"OurPenalty": False, "PenaltyTaken": False,
             "OnlyRobotRunning": False, "IsAtTakeFoulPosition": True,
             "IsAtReceiveFoulPosition": True}
 
@@ -322,8 +325,9 @@ CONSTANT = {"GameIsStopped": False, "OurPenalty": False, "PenaltyTaken": False,
 def pred_deps(robot, name):
     w, s, v = "W%d" % robot, "S%d" % robot, "V%d" % robot
     table = {
-        "GameIsStarted": {"REF"}, "FoulTimeExpiring": {"REF"}, "HasBall": {"BALL"},
-        "OurFoulTaken": {"K1"} if robot == 1 else {"V2"},
+        "GameIsStarted": {"REF"}, "GameIsStopped": {"REF"}, "FoulTimeExpiring": {"REF"},
+        "HasBall": {"BALL"},
+        "OurFoulTaken": {"K1", "REF"} if robot == 1 else {"V2", "REF"},
         "Ready2ReceiveFoul": {w, v},
         "AcceptReceived": {w}, "RequestTimeExpired": {w, s, "REF"}, "CommittedReceived": {w},
         "CommittedTimeExpired": {w, s}, "ConfirmReceived": {w}, "RejectReceived": {w},
@@ -344,19 +348,24 @@ def pred(robot, name, env):
     s = env.get("S%d" % robot)
     v = env.get("V%d" % robot)
     if name == "GameIsStarted":
-        return env["REF"] != "announced"
+        return env["REF"] in ("started", "expiring")
+    if name == "GameIsStopped":
+        return env["REF"] == "stopped"
     if name == "FoulTimeExpiring":
         return env["REF"] == "expiring"
     if name == "HasBall":
         return env["BALL"] == "held"
-    if name == "OurFoulTaken":
+    if name == "OurFoulTaken":  # the set piece is over after a STOP
+        if env["REF"] == "stopped":
+            return False
         return env["K1"] == 1 if robot == 1 else env["V2"][1] == 1
     if name == "Ready2ReceiveFoul":
         return active(w) and v[1] == 1
     if name == "AcceptReceived":
         return phase(w) == "Requesting" and w.acceptor
     if name == "RequestTimeExpired":
-        return phase(w) == "Requesting" and (s == "expired" or env["REF"] != "announced")
+        return phase(w) == "Requesting" and (s == "expired" or
+                                              env["REF"] in ("started", "expiring"))
     if name == "CommittedReceived":
         return active(w) and w.partner_committed
     if name == "CommittedTimeExpired":
@@ -376,7 +385,9 @@ def pred(robot, name, env):
             return False
         return w.partner_stopped or (phase(w) == "Committed" and v[0] in ("0", "absent"))
     if name == "StopFoulCommitment":
-        return (env["REF"] == "expiring" or pred(robot, "NotCommittedPartner", env)
+        # GameIsStopped or FoulTimeExpiring; a STOP also begins a new episode
+        # (RefereeChangedSinceAttempt).
+        return (env["REF"] in ("expiring", "stopped") or pred(robot, "NotCommittedPartner", env)
                 or pred(robot, "PartnerStoppedCommitment", env))
     if name == "EndCommitmentMe":
         if phase(w) != "Committed" and not w.partner_stopped:
@@ -669,13 +680,14 @@ def all_instances(inst):
         yield from all_instances(c)
 
 
-def compose(mode, nets_dir, dropped, reorder=False):
+def compose(mode, nets_dir, dropped, reorder=False, stop=True):
     comps = components(mode)
     cache = {}
     r1 = instantiate(1, "TakeFoul", "TakeFoul", nets_dir, cache, dropped)
     r2 = instantiate(2, "ReceiveFoul", "ReceiveFoul", nets_dir, cache, dropped)
     c = Composer(mode, comps)
     c.reorder = reorder
+    c.stop = stop
     c.events = {}
     for inst in list(all_instances(r1)) + list(all_instances(r2)):
         for q, a in inst.actions.items():
@@ -746,16 +758,23 @@ def world(c, r1, r2):
     if lossy:
         # teammate_timeout: no sample for 1 s (once per direction): the partner
         # is unknown (NotCommittedPartner), its flags unseen until the next sample.
-        c.emit("STALE:R2>R1", ["V1"], lambda env: None if env["V1"][2] else (
-            {"V1": ("absent", 0, 1)}, []))
-        c.emit("STALE:R1>R2", ["V2"], lambda env: None if env["V2"][2] else (
-            {"V2": ("absent", env["V2"][1], 1)}, []))
+        # Only while the robot is committed: before, the view is not read
+        # (NotCommittedPartner needs Committed, Ready2ReceiveFoul is read in
+        # BehaviorFoulTaker only) and the next sample would restore it.
+        c.emit("STALE:R2>R1", ["V1", "W1"], lambda env: None if env["V1"][2] or phase(
+            env["W1"]) != "Committed" else ({"V1": ("absent", 0, 1)}, []))
+        c.emit("STALE:R1>R2", ["V2", "W2"], lambda env: None if env["V2"][2] or phase(
+            env["W2"]) != "Committed" else ({"V2": ("absent", env["V2"][1], 1)}, []))
     # Protocol timers: "since the last step" expires once started.
     for robot in (1, 2):
         s = "S%d" % robot
         if lossy:
-            c.emit("TIMER:R%d:last_step" % robot, [s], lambda env, s=s: None if env[s] == "expired"
-                   else ({s: "expired"}, []))
+            # Only in the phases whose predicates read it: every step into
+            # them restarts it, so an expiry elsewhere is never seen.
+            w = "W%d" % robot
+            c.emit("TIMER:R%d:last_step" % robot, [s, w], lambda env, s=s, w=w: (
+                {s: "expired"}, []) if env[s] == "fresh" and phase(env[w]) in TIMED_PHASES
+                else None)
         elif robot == 1:
             # Without loss only R1's request window (3 s) ends by time; the
             # timeouts never fire before what they wait for arrives.
@@ -768,6 +787,9 @@ def world(c, r1, r2):
     # The referee and the ball.
     c.add("WORLD:START", ["REF=announced"] + live, ["REF=started"] + live)
     c.add("WORLD:FoulTimeExpiring", ["REF=started"] + live, ["REF=expiring"] + live)
+    if c.stop:
+        for ref in ("announced", "started", "expiring"):
+            c.add("WORLD:STOP@" + ref, ["REF=" + ref] + live, ["REF=stopped"] + live)
     taker = [i for i in all_instances(r1) if i.net.name == "BehaviorFoulTaker"][0]
     c.add("WORLD:ball_caught", [taker.p("action.CatchBall"), "BALL=spot"] + live,
           [taker.p("action.CatchBall"), "BALL=held"] + live)
@@ -996,9 +1018,10 @@ def run(args):
     failures = []
     start = time.time()
     total_states, bad, designed = 0, 0, 0
-    for mode in ("lossy", "noloss"):
+    for mode in args.compositions.split(","):
         t0 = time.time()
-        c, r1, r2 = compose(mode, nets_dir, dropped, args.reorder_without_loss)
+        c, r1, r2 = compose(mode, nets_dir, dropped, args.reorder_without_loss,
+                            not args.no_stop)
         path = os.path.join(args.out, "static_pass_%s.pnml" % mode)
         write_pnml(c, path, "StaticPass_" + mode)
         if args.figure and mode == "lossy":
@@ -1064,7 +1087,8 @@ def run(args):
     out["compositions"] = figures
     out["never_enabled"] = sorted(set(c.unfired))
     out["variant"] = {"dropped_transitions": args.drop,
-                      "reorder_without_loss": args.reorder_without_loss}
+                      "reorder_without_loss": args.reorder_without_loss,
+                      "stop": not args.no_stop}
     out["seconds"] = round(time.time() - start, 2)
     out["ok"] = not failures
     print(json.dumps(out, separators=(",", ":")))
@@ -1084,6 +1108,10 @@ def main():
                     help="the lossless channel may reorder messages too (not FIFO)")
     ap.add_argument("--figure", metavar="FILE.dot",
                     help="also write the overview of the lossy composition (Graphviz)")
+    ap.add_argument("--compositions", default="lossy,noloss",
+                    help="which to check, of lossy (a, b) and noloss (a, c)")
+    ap.add_argument("--no-stop", action="store_true",
+                    help="the referee never sends STOP during the set piece")
     ap.add_argument("--max-states", type=int, default=5000000)
     ap.add_argument("--verbose", type=int, default=0, metavar="N",
                     help="print N example markings of each kind on stderr")
