@@ -269,17 +269,6 @@ bool TeammateAttacks(const WorldModel& world) {
   return false;
 }
 
-// A teammate that publishes RoleAttacker as this robot does and, unless this
-// robot decided alone, has the lower number (the same rule on both sides, so
-// exactly one of two fixed attackers yields).
-bool AttackerToYieldTo(const WorldModel& world, const RoleLock& lock) {
-  if (!lock.alone && !PublishesAttacker(world.own())) return false;
-  for (const TeammateRecord* r : world.ActiveTeammates()) {
-    if (PublishesAttacker(r->info) && (lock.alone || r->info.robot < world.robot())) return true;
-  }
-  return false;
-}
-
 // A decision this robot takes alone while the team's roles are fixed (it
 // joined during a set piece, or found the ball after the fixing) does not take
 // the attacker's role from a teammate that holds it: the teammate's role is
@@ -298,17 +287,13 @@ RoleDecision Alone(const WorldModel& world, RoleDecision decision) {
 
 namespace {
 
-// Whether this fixed attacker should yield to a teammate attacker now: at once
-// when it decided alone, else once the conflict outlasted a handover.
-bool AttackerConflictOutlasted(const WorldModel& world, PredicateMemory* memory) {
-  RoleLock& lock = memory->role_lock;
-  if (!AttackerToYieldTo(world, lock)) {
-    lock.conflict_since.reset();
-    return false;
+// Whether this robot and a lower-numbered teammate have both published
+// RoleAttacker for longer than a handover (RankByBall keeps the times).
+bool AttackerConflictOutlasted(const WorldModel& world, const PredicateMemory& memory) {
+  for (const auto& [robot, since] : memory.both_attack_since) {
+    if (world.now() - since >= kAttackConflictTime) return true;
   }
-  if (lock.alone) return true;
-  if (!lock.conflict_since) lock.conflict_since = world.now();
-  return world.now() - *lock.conflict_since >= kAttackConflictTime;
+  return false;
 }
 
 }  // namespace
@@ -337,19 +322,17 @@ const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory)
     lock.alone = !lock.has_live || now - lock.live_time > kLiveHorizon;
     if (lock.alone) lock.decision = Alone(world, live);
     lock.active = true;
-    lock.conflict_since.reset();
     lock.without_ball = !world.OwnKnowsBall();
     lock.episode = world.referee().episode();
   } else if (!in_commitment && lock.decision.role == Role::kAttacker &&
              lock.episode == world.referee().episode() &&
-             AttackerConflictOutlasted(world, memory)) {
+             (lock.alone ? TeammateAttacks(world) : AttackerConflictOutlasted(world, *memory))) {
     // Two fixed attackers: this one joined before it heard its teammates
     // (discovery can outlast the join wait; the referee's command can come
     // after its first decision), or the two fixed on estimates that differ.
     // Neither would yield on its own; the one that decided alone, else the
     // higher number, does.
     lock.decision = Alone(world, lock.decision);
-    lock.conflict_since.reset();
   } else if (!in_commitment && lock.without_ball && world.OwnKnowsBall() &&
              lock.episode == world.referee().episode()) {
     lock.decision = Alone(world, live);
