@@ -106,6 +106,7 @@ struct BenchOptions {
   bool crash = false;            ///< every attempt kills a robot at a protocol step (2 robots)
   int crash_first = 0;           ///< the first crash case (step and victim), 0..15
   double min_established = 0.0;  ///< below this fraction established, exit 1
+  int progress = 0;              ///< every this many attempts, the figures so far on stderr
 };
 
 // Where a crash attempt kills its victim: the protocol's steps of 2.5.1 as the
@@ -563,6 +564,28 @@ int Run(const BenchOptions& o) {
     kills.push_back(k);
   };
 
+  // The run's figures after @p attempts_done ordinary attempts.
+  const auto figures = [&](int attempts_done) {
+    json out{{"kind", o.kind},
+             {"robots", o.robots},
+             {"attempts", attempts_done},
+             {"loss", o.loss / 100.0},
+             {"netns", o.netns},
+             {"established", establish_s.size()},
+             {"failed", failed},
+             {"one_sided_max_s", seen.OneSidedMaxS()},
+             {"one_sided_bound_s", bound_s},
+             {"establish_p50_s", Percentile(establish_s, 0.5)},
+             {"establish_p99_s", Percentile(establish_s, 0.99)},
+             {"team_wait_max_s", team_wait_max_s}};
+    if (o.crash) {
+      out["crashes"] = kills;
+      out["crash_survivor_max_s"] = survivor_max_s;
+      out["crash_rejoined"] = rejoined;
+    }
+    return out;
+  };
+
   send(wisdom::RefereeCommandKind::kFirstHalf);
   for (int a = 0; a < o.attempts; ++a) {
     if (o.crash) {
@@ -572,6 +595,10 @@ int Run(const BenchOptions& o) {
       attempt([&](Clock::time_point foul_at) { crash(step, kill_requester, foul_at); });
     }
     attempt(nullptr);
+    if (o.progress > 0 && (a + 1) % o.progress == 0 && a + 1 < o.attempts) {
+      // A long run's figures so far (the same keys), so a run cut short still says something.
+      std::cerr << "commitment_bench: progress " << figures(a + 1).dump() << std::endl;
+    }
   }
   send(wisdom::RefereeCommandKind::kStop);
   pause(3.0);  // the last teardown counts for one_sided too
@@ -579,23 +606,7 @@ int Run(const BenchOptions& o) {
   for (auto& r : robots) r->Terminate();
   world.Terminate();
 
-  json out{{"kind", o.kind},
-           {"robots", o.robots},
-           {"attempts", o.attempts},
-           {"loss", o.loss / 100.0},
-           {"netns", o.netns},
-           {"established", establish_s.size()},
-           {"failed", failed},
-           {"one_sided_max_s", seen.OneSidedMaxS()},
-           {"one_sided_bound_s", bound_s},
-           {"establish_p50_s", Percentile(establish_s, 0.5)},
-           {"establish_p99_s", Percentile(establish_s, 0.99)},
-           {"team_wait_max_s", team_wait_max_s}};
-  if (o.crash) {
-    out["crashes"] = kills;
-    out["crash_survivor_max_s"] = survivor_max_s;
-    out["crash_rejoined"] = rejoined;
-  }
+  const json out = figures(o.attempts);
   std::cout << (o.json ? out.dump() : out.dump(2)) << std::endl;
 
   // The protocol's guarantees: a broken one is a failed run (after the figures).
@@ -634,6 +645,9 @@ int main(int argc, char** argv) {
   bool no_netns = false;
   app.add_flag("--no-netns", no_netns, "no namespaces, no loss: shared memory on this host");
   app.add_flag("--json", o.json, "one JSON line");
+  app.add_option("--progress", o.progress,
+                 "every N attempts, the figures so far as a JSON line on stderr")
+      ->check(CLI::Range(1, 100000));
   app.add_flag("--crash", o.crash,
                "before every attempt, a crash attempt: SIGKILL R1 or R2 at one of the protocol's "
                "steps (in turn), restart it (2 robots)");
