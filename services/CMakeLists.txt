@@ -4,6 +4,7 @@ add_subdirectory(common)   # shared helpers of the services (not installed as a 
 add_subdirectory(bus)      # petrel-bus: listen, publish, relay on the bus from a shell
 add_subdirectory(refbox)   # petrel-refbox: referee scripts and the MSL RefBox on the bus
 add_subdirectory(robot)    # petrel-robot: one robot of a team, one process
+add_subdirectory(view)     # petrel-view: a live view of a match in the browser
 if(PETREL_BUILD_SIM)
   add_subdirectory(simworld) # simworld: the MuJoCo world as a service (sim + comms)
 endif()

@@ -42,4 +42,5 @@ if(CLANG_FORMAT_EXECUTABLE)
 endif()
 if(PETREL_BUILD_SIM)
   add_subdirectory(sim)  # whole simulated robots against the MuJoCo world over DDS
+  add_subdirectory(view) # petrel-view in a browser on a simulated match
 endif()

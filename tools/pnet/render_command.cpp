@@ -1,10 +1,5 @@
 // pnet render FILE: a Graphviz drawing (dot text, or svg through `dot`).
 
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -13,37 +8,9 @@
 #include "commands.h"
 #include "petrel/cortex/dot_writer.h"
 #include "petrel/cortex/pnml.h"
+#include "petrel/tools/dot_svg.h"
 
 namespace petrel::pnet {
-namespace {
-
-// Runs `dot -Tsvg` on @p dot_text and returns its output.
-std::string RunDot(const std::string& dot_text) {
-  char path[] = "/tmp/pnet-render-XXXXXX";
-  const int fd = mkstemp(path);
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file for dot");
-  {
-    std::ofstream out(path);
-    out << dot_text;
-  }
-  close(fd);
-  const std::string command = std::string("dot -Tsvg '") + path + "' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) {
-    std::remove(path);
-    throw std::runtime_error("cannot run dot (is Graphviz installed?)");
-  }
-  std::string svg;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) svg.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  std::remove(path);
-  if (status != 0) throw std::runtime_error("dot failed: " + svg);
-  return svg;
-}
-
-}  // namespace
 
 void AddRenderCommand(CLI::App* app, RenderOptions* options) {
   CLI::App* cmd = app->add_subcommand("render", "Draw a net with Graphviz, kinds shown");
@@ -72,7 +39,7 @@ int RunRender(const RenderOptions& options) {
   dot.marking = marking ? &*marking : nullptr;
   dot.legend = !options.no_legend;
   std::string out = cortex::WriteDot(doc.net, dot);
-  if (options.format == "svg") out = RunDot(out);
+  if (options.format == "svg") out = tools::DotToSvg(out);
   if (options.output.empty()) {
     std::cout << out;
   } else {

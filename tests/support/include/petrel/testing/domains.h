@@ -30,6 +30,7 @@ inline constexpr int kWriterTeardown = 19;
 inline constexpr int kWakeup = 20;
 inline constexpr int kDiscoveryNames = 21;
 inline constexpr int kTeamLab = 22;
+// 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
 
 }  // namespace petrel::testing::domains

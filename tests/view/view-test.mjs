@@ -1,0 +1,134 @@
+// tests/view: petrel-view's page in headless Chromium (puppeteer-core) on a
+// running simulated match. Every step awaits a condition on the page with a
+// timeout; none sleeps.
+//   node view-test.mjs --url URL --robots N --screenshot FILE [--chromium PATH]
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const require = createRequire(join(here, '..', 'js', 'package.json'));
+const puppeteer = require('puppeteer-core');
+
+const { values: args } = parseArgs({
+  options: {
+    url: { type: 'string' },
+    robots: { type: 'string', default: '4' },
+    screenshot: { type: 'string' },
+    chromium: { type: 'string', default: '/usr/bin/chromium' },
+  },
+});
+if (!args.url || !args.screenshot) {
+  console.error('usage: view-test.mjs --url URL --robots N --screenshot FILE [--chromium PATH]');
+  process.exit(2);
+}
+const robots = Number(args.robots);
+
+function step(text) {
+  console.log(`[${(process.uptime()).toFixed(1)} s] ${text}`);
+}
+
+// Awaits @p fn on the page, failing with @p what when @p timeout ms pass.
+async function awaitPage(page, what, fn, timeout, ...fnArgs) {
+  try {
+    return await page.waitForFunction(fn, { timeout, polling: 100 }, ...fnArgs);
+  } catch (e) {
+    throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}`);
+  }
+}
+
+const browser = await puppeteer.launch({
+  executablePath: args.chromium,
+  headless: 'new',
+  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--window-size=1600,1000'],
+  defaultViewport: { width: 1600, height: 1000 },
+});
+let failed = false;
+let page = null;
+try {
+  page = await browser.newPage();
+  page.on('pageerror', (e) => { console.error(`page error: ${e.message}`); failed = true; });
+  await page.goto(args.url, { waitUntil: 'load' });
+  step(`opened ${args.url}`);
+
+  await awaitPage(page, 'the field lines', () => document.querySelectorAll('#field .line').length > 10,
+                  10000);
+  await awaitPage(page, `${robots} robots on the field`,
+                  (n) => document.querySelectorAll('#robots .robot').length >= n, 30000, robots);
+  step('robots drawn');
+  await awaitPage(page, 'the true ball', () =>
+    document.getElementById('ball').getAttribute('visibility') === 'visible', 10000);
+  step('ball drawn');
+
+  // Robots move: some robot is 10 cm from where it was first drawn.
+  const before = await page.evaluate(() => Object.fromEntries(
+    [...document.querySelectorAll('#robots .robot')].map((g) => [g.id, [+g.dataset.x, +g.dataset.y]])));
+  await awaitPage(page, 'a robot to move 0.1 m', (start) => {
+    for (const g of document.querySelectorAll('#robots .robot')) {
+      const p = start[g.id];
+      if (p && Math.hypot(+g.dataset.x - p[0], +g.dataset.y - p[1]) > 0.1) return true;
+    }
+    return false;
+  }, 30000, before);
+  step('robots move');
+  const ball = await page.evaluate(() => {
+    const b = document.getElementById('ball');
+    return [+b.dataset.x, +b.dataset.y];
+  });
+  await awaitPage(page, 'the ball to move 0.05 m', (start) => {
+    const b = document.getElementById('ball');
+    return Math.hypot(+b.dataset.x - start[0], +b.dataset.y - start[1]) > 0.05;
+  }, 30000, ball);
+  step('ball moves');
+
+  // The referee's state is shown.
+  await awaitPage(page, 'the referee state', () =>
+    document.getElementById('referee').dataset.command !== '', 10000);
+
+  // Select a robot by clicking it: its nets are drawn, with their marking.
+  await page.click('#robots .robot');
+  await awaitPage(page, 'a selected robot', () => window.petrelView.selected !== '', 5000);
+  const selected = await page.evaluate(() => window.petrelView.selected);
+  step(`selected ${selected}`);
+  await awaitPage(page, 'the selected robot\'s three nets drawn', () =>
+    document.querySelectorAll('#nets .net[data-loaded="true"]').length >= 3, 30000);
+  await awaitPage(page, 'marked places with tokens', () =>
+    [...document.querySelectorAll('#nets .net')].some((d) => +d.dataset.marked > 0) &&
+    document.querySelectorAll('#nets g.node.marked text.tokens').length > 0, 15000);
+  const marking = await page.evaluate(() =>
+    [...document.querySelectorAll('#nets .net')].map((d) => `${d.dataset.net}: ${d.dataset.marking}`));
+  step(`marking: ${marking.join(' | ')}`);
+  // The marking changes as the robot plays (the match runs on); at least it exists.
+  try {
+    await page.waitForFunction((m) => [...document.querySelectorAll('#nets .net')]
+      .map((d) => `${d.dataset.net}: ${d.dataset.marking}`).join('|') !== m.join('|'),
+    { timeout: 10000, polling: 100 }, marking);
+    step('marking changed');
+  } catch (e) {
+    step('marking did not change in 10 s (it exists, with tokens)');
+  }
+
+  // A malformed message is answered with an error, and the page stays connected.
+  await page.evaluate(() => window.petrelView.socket.send('not json'));
+  await awaitPage(page, 'an error reply to "not json"', () =>
+    window.petrelView.errors.some((e) => e.includes('bad message')), 5000);
+  await awaitPage(page, 'the page still connected', () =>
+    window.petrelView.socket.readyState === WebSocket.OPEN, 1000);
+  step('malformed message answered with an error');
+
+  await page.screenshot({ path: args.screenshot });
+  step(`screenshot ${args.screenshot}`);
+  if (failed) throw new Error('the page threw an error');
+} catch (e) {
+  console.error(`FAILED: ${e.message}`);
+  failed = true;
+  if (page) {
+    const shot = args.screenshot.replace(/\.png$/, '') + '-failed.png';
+    await page.screenshot({ path: shot }).catch(() => {});
+    console.error(`the page as it was: ${shot}`);
+  }
+} finally {
+  await browser.close();
+}
+process.exit(failed ? 1 : 0);
