@@ -193,6 +193,59 @@ static_assert(static_cast<int>(idl::REFEREE_IS_ALIVE) + 1 == wisdom::kNumReferee
 static_assert(static_cast<int>(idl::REFEREE_DROP_BALL) ==
               static_cast<int>(wisdom::RefereeCommandKind::kDropBall));
 
+void ToIdl(const wisdom::NetStateMessage& in, idl::NetState* out) {
+  PutString(in.team, &out->team(), "NetState.team");
+  out->robot(PutRobot(in.robot, "NetState.robot"));
+  out->sequence_number(in.sequence_number);
+  out->stamp_ns(in.stamp.count());
+  out->tick(in.tick);
+  CheckBound(in.nets, wisdom::kMaxNetStateNets, "NetState.nets");
+  out->nets().resize(in.nets.size());
+  for (std::size_t i = 0; i < in.nets.size(); ++i) {
+    const wisdom::RunningNetState& net = in.nets[i];
+    idl::RunningNet& o = out->nets()[i];
+    PutString(net.path, &o.path(), "NetState.nets[].path");
+    PutString(net.net, &o.net(), "NetState.nets[].net");
+    CheckBound(net.marked, wisdom::kMaxMarkedPlaces, "NetState.nets[].marked");
+    o.marked().resize(net.marked.size());
+    for (std::size_t k = 0; k < net.marked.size(); ++k) {
+      PutString(net.marked[k].place, &o.marked()[k].place(), "NetState.nets[].marked[].place");
+      o.marked()[k].tokens(net.marked[k].tokens);
+    }
+    o.marked_dropped(net.marked_dropped);
+    CheckBound(net.fired, wisdom::kMaxFiredTransitions, "NetState.nets[].fired");
+    o.fired().resize(net.fired.size());
+    for (std::size_t k = 0; k < net.fired.size(); ++k) {
+      PutString(net.fired[k], &o.fired()[k], "NetState.nets[].fired[]");
+    }
+    o.fired_dropped(net.fired_dropped);
+  }
+}
+
+void FromIdl(const idl::NetState& in, wisdom::NetStateMessage* out) {
+  out->team = in.team().to_string();
+  out->robot = in.robot();
+  out->sequence_number = in.sequence_number();
+  out->stamp = wisdom::Time(in.stamp_ns());
+  out->tick = in.tick();
+  out->nets.resize(in.nets().size());
+  for (std::size_t i = 0; i < in.nets().size(); ++i) {
+    const idl::RunningNet& net = in.nets()[i];
+    wisdom::RunningNetState& o = out->nets[i];
+    o.path = net.path().to_string();
+    o.net = net.net().to_string();
+    o.marked.resize(net.marked().size());
+    for (std::size_t k = 0; k < net.marked().size(); ++k) {
+      o.marked[k].place = net.marked()[k].place().to_string();
+      o.marked[k].tokens = net.marked()[k].tokens();
+    }
+    o.marked_dropped = net.marked_dropped();
+    o.fired.resize(net.fired().size());
+    for (std::size_t k = 0; k < net.fired().size(); ++k) o.fired[k] = net.fired()[k].to_string();
+    o.fired_dropped = net.fired_dropped();
+  }
+}
+
 //-------------------------------- devices --------------------------------
 
 void ToIdl(const wisdom::WheelVelocityCommand& in, idl::WheelVelocityCommand* out) {

@@ -6,6 +6,8 @@
 #include "CommitmentPubSubTypes.h"
 #include "Devices.h"
 #include "DevicesPubSubTypes.h"
+#include "NetState.h"
+#include "NetStatePubSubTypes.h"
 #include "Referee.h"
 #include "RefereePubSubTypes.h"
 #include "Sim.h"
@@ -15,6 +17,7 @@
 #include "petrel/comms/sim_messages.h"
 #include "petrel/wisdom/commitment_message.h"
 #include "petrel/wisdom/device_messages.h"
+#include "petrel/wisdom/net_state_message.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -40,6 +43,8 @@ void ToIdl(const wisdom::CameraFrame& in, idl::CameraFrame* out);
 void FromIdl(const idl::CameraFrame& in, wisdom::CameraFrame* out);
 void ToIdl(const wisdom::CameraDetections& in, idl::CameraDetections* out);
 void FromIdl(const idl::CameraDetections& in, wisdom::CameraDetections* out);
+void ToIdl(const wisdom::NetStateMessage& in, idl::NetState* out);
+void FromIdl(const idl::NetState& in, wisdom::NetStateMessage* out);
 void ToIdl(const SimClockTick& in, idl::SimClock* out);
 void FromIdl(const idl::SimClock& in, SimClockTick* out);
 void ToIdl(const GroundTruth& in, idl::GroundTruth* out);
@@ -63,6 +68,7 @@ PETREL_WIRE_TYPE(wisdom::BallHandlerCommand, BallHandlerCommand);
 PETREL_WIRE_TYPE(wisdom::OdometryReading, OdometryReading);
 PETREL_WIRE_TYPE(wisdom::CameraFrame, CameraFrame);
 PETREL_WIRE_TYPE(wisdom::CameraDetections, CameraDetections);
+PETREL_WIRE_TYPE(wisdom::NetStateMessage, NetState);
 PETREL_WIRE_TYPE(SimClockTick, SimClock);
 PETREL_WIRE_TYPE(GroundTruth, GroundTruth);
 #undef PETREL_WIRE_TYPE

@@ -86,6 +86,14 @@ TopicQos QosOf(TopicId id) {
       // acknowledgements of a reliable stream (a tenth of a robot's CPU).
       break;
     case TopicId::kGroundTruth: break;
+    case TopicId::kNetState:
+      // On change, a few times a second: every change matters to a recording,
+      // and a view that joins late gets each robot's current state at once.
+      q.reliable = true;
+      q.transient_local = true;
+      q.writer_depth = 8;
+      q.reader_depth = 32;
+      break;
   }
   return q;
 }

@@ -6,6 +6,7 @@ TeamBus::TeamBus(const ParticipantConfig& config)
     : participant_(Participant::Create(config)),
       world_info_out_(participant_->CreateWriter<wisdom::WorldInfo>()),
       commitment_out_(participant_->CreateWriter<wisdom::CommitmentMessage>()),
+      net_state_out_(participant_->CreateWriter<wisdom::NetStateMessage>()),
       world_info_in_(participant_->CreateReader<wisdom::WorldInfo>()),
       commitment_in_(participant_->CreateReader<wisdom::CommitmentMessage>()),
       referee_in_(participant_->CreateReader<wisdom::RefereeCommand>()) {}
@@ -37,6 +38,10 @@ void TeamBus::Publish(wisdom::CommitmentMessage message) {
   message.sequence = ++commitment_sequence_;
   message.stamp = StampOr(message.stamp, config);
   commitment_out_->Write(message);
+}
+
+void TeamBus::Publish(const wisdom::NetStateMessage& state) {
+  net_state_out_->Write(state);
 }
 
 std::size_t TeamBus::TakeWorldInfo(std::vector<wisdom::WorldInfo>* out) {

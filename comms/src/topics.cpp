@@ -20,6 +20,7 @@ const std::array<TopicInfo, kNumTopics>& AllTopics() {
        TopicScope::kDevices},
       {TopicId::kSimClock, "petrel/SimClock", "sim_clock", TopicScope::kSim},
       {TopicId::kGroundTruth, "petrel/GroundTruth", "ground_truth", TopicScope::kSim},
+      {TopicId::kNetState, "petrel/NetState", "net_state", TopicScope::kTeam},
   }};
   return kTopics;
 }

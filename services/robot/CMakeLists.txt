@@ -9,6 +9,7 @@ petrel_add_library(robot
   SOURCES
     src/event_relay.cpp
     src/local_team_network.cpp
+    src/net_state_collector.cpp
     src/robot.cpp
     src/team_actions.cpp
     src/vocabulary.cpp

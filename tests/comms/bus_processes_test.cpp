@@ -96,6 +96,7 @@ TEST(BusProcessesTest, EveryTopicTypeCrossesProcesses) {
   ExpectCrosses<wisdom::CameraDetections>(in.get(), out.get());
   ExpectCrosses<comms::SimClockTick>(in.get(), out.get());
   ExpectCrosses<comms::GroundTruth>(in.get(), out.get());
+  ExpectCrosses<wisdom::NetStateMessage>(in.get(), out.get());
 }
 
 //----------------------------------------------------------------------------

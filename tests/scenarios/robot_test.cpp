@@ -100,6 +100,56 @@ TEST(RobotTest, StopsUntilRunningThenDefendsAndPublishesItsRole) {
   EXPECT_EQ(r.dut().record().ticks, 4u);
 }
 
+// The nets' state goes out on change, at most every net_state_period: the
+// running nets outermost first, their marked places by name, the firings since
+// the previous message.
+TEST(RobotTest, PublishesItsRunningNetsMarkingsAndFiringsAtMostEveryPeriod) {
+  OneRobot r(2, scenarios::FieldPlayerManifest(), {-8.0, 1.0, 0.0}, {8.5, 0.0});
+  r.dut().mutable_body()->set_running(false);
+  r.Step();                                      // RoleStop
+  ASSERT_EQ(r.network().net_state_count(), 1u);  // the first change goes out at once
+  const wisdom::NetStateMessage first = r.network().net_states().at(2);
+  EXPECT_EQ(first.team, "cyan");
+  EXPECT_EQ(first.robot, 2);
+  EXPECT_EQ(first.sequence_number, 1u);
+  EXPECT_EQ(first.tick, 1u);
+  ASSERT_GE(first.nets.size(), 2u);
+  EXPECT_EQ(first.nets[0].path, "TacticBase");
+  EXPECT_EQ(first.nets[0].net, "TacticBase");
+  const auto stop =
+      std::find_if(first.nets.begin(), first.nets.end(),
+                   [](const wisdom::RunningNetState& n) { return n.net == "RoleStop"; });
+  ASSERT_NE(stop, first.nets.end());
+  EXPECT_EQ(stop->path.rfind("TacticBase/", 0), 0u);
+  for (const wisdom::RunningNetState& n : first.nets) {
+    EXPECT_FALSE(n.marked.empty()) << n.path;  // a running net holds a token somewhere
+    for (const wisdom::MarkedPlace& p : n.marked) EXPECT_GT(p.tokens, 0u);
+  }
+  r.dut().mutable_body()->set_running(true);
+  for (int i = 0; i < 5; ++i) r.Step();  // 0.1 s: within the 0.2 s period
+  EXPECT_EQ(r.network().net_state_count(), 1u);
+  for (int i = 0; i < 10; ++i) r.Step();  // the role changed: out after the period
+  ASSERT_EQ(r.network().net_state_count(), 2u);
+  const wisdom::NetStateMessage& second = r.network().net_states().at(2);
+  EXPECT_EQ(second.sequence_number, 2u);
+  bool defender = false;
+  bool fired = false;
+  for (const wisdom::RunningNetState& n : second.nets) {
+    defender = defender || n.net == "RoleDefender";
+    fired = fired || !n.fired.empty();
+  }
+  EXPECT_TRUE(defender);
+  EXPECT_TRUE(fired);  // the switch from RoleStop fired transitions
+  EXPECT_EQ(r.dut().record().net_states_sent, 2u);
+}
+
+TEST(RobotTest, SendsNoNetStateWhenItsPeriodIsZero) {
+  OneRobot r(2, scenarios::FieldPlayerManifest(), {-8.0, 1.0, 0.0}, {8.5, 0.0},
+             [](RobotSetup* s) { s->net_state_period = wisdom::Duration{0}; });
+  for (int i = 0; i < 5; ++i) r.Step();
+  EXPECT_EQ(r.network().net_state_count(), 0u);
+}
+
 TEST(RobotTest, AloneAtOurFreeKickRequestsGivesUpAndTakesItAlone) {
   OneRobot r(2, scenarios::FieldPlayerManifest(), {0.0, 0.0, 0.0}, {1.0, 0.0});
   r.network().Referee(Referee(RefereeCommandKind::kStop, "", 1));

@@ -373,6 +373,48 @@ void from_json(const json& j, CameraDetections& v) {
       .Done();
 }
 
+void to_json(json& j, const MarkedPlace& v) {
+  j = {{"place", v.place}, {"tokens", v.tokens}};
+}
+void from_json(const json& j, MarkedPlace& v) {
+  StrictObject(j, "MarkedPlace").Get("place", &v.place).Get("tokens", &v.tokens).Done();
+}
+
+void to_json(json& j, const RunningNetState& v) {
+  j = {{"path", v.path},     {"net", v.net},
+       {"marked", v.marked}, {"marked_dropped", v.marked_dropped},
+       {"fired", v.fired},   {"fired_dropped", v.fired_dropped}};
+}
+void from_json(const json& j, RunningNetState& v) {
+  StrictObject(j, "RunningNetState")
+      .Get("path", &v.path)
+      .Get("net", &v.net)
+      .Get("marked", &v.marked)
+      .Get("marked_dropped", &v.marked_dropped)
+      .Get("fired", &v.fired)
+      .Get("fired_dropped", &v.fired_dropped)
+      .Done();
+}
+
+void to_json(json& j, const NetStateMessage& v) {
+  j = {{"team", v.team},
+       {"robot", v.robot},
+       {"sequence_number", v.sequence_number},
+       {"stamp_ns", v.stamp.count()},
+       {"tick", v.tick},
+       {"nets", v.nets}};
+}
+void from_json(const json& j, NetStateMessage& v) {
+  StrictObject(j, "NetState")
+      .Get("team", &v.team)
+      .Get("robot", &v.robot)
+      .Get("sequence_number", &v.sequence_number)
+      .GetNanos("stamp_ns", &v.stamp)
+      .Get("tick", &v.tick)
+      .Get("nets", &v.nets)
+      .Done();
+}
+
 }  // namespace petrel::wisdom
 
 namespace petrel::comms {

@@ -19,7 +19,7 @@ using Messages =
     ::testing::Types<wisdom::WorldInfo, wisdom::CommitmentMessage, wisdom::RefereeCommand,
                      wisdom::WheelVelocityCommand, wisdom::KickerCommand,
                      wisdom::BallHandlerCommand, wisdom::OdometryReading, wisdom::CameraDetections,
-                     comms::SimClockTick, comms::GroundTruth>;
+                     comms::SimClockTick, comms::GroundTruth, wisdom::NetStateMessage>;
 TYPED_TEST_SUITE(MessageJsonTest, Messages);
 
 TYPED_TEST(MessageJsonTest, RoundTripsEveryField) {

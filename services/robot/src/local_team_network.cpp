@@ -24,6 +24,10 @@ class LocalTeamNetwork::Channel final : public wisdom::TeamChannel {
     d.commitment = std::move(message);
     network_->Send(std::move(d), network_->params_.commitment_loss, &network_->commitment_);
   }
+  void Publish(const wisdom::NetStateMessage& state) override {
+    network_->net_states_[robot_] = state;
+    ++network_->net_state_count_;
+  }
   std::size_t TakeWorldInfo(std::vector<wisdom::WorldInfo>* out) override {
     std::vector<Delivery>& due = network_->scratch_;
     network_->TakeFor(robot_, true, &due);

@@ -9,6 +9,7 @@
 #include "petrel/cortex/hierarchy_manifest.h"
 #include "petrel/cortex/level.h"
 #include "petrel/robot/event_relay.h"
+#include "petrel/robot/net_state_collector.h"
 #include "petrel/robot/vocabulary.h"
 #include "petrel/wisdom/commitment.h"
 #include "petrel/wisdom/predicate_memory.h"
@@ -78,7 +79,8 @@ class Robot::Impl {
         body_(BodyConfigOf(setup), devices),
         world_info_period_(setup.world_info_period),
         join_wait_(setup.join_wait.value_or(setup.world.teammate_timeout)),
-        joining_(!setup.manifest.empty() && setup.world.team_size > 1) {
+        joining_(!setup.manifest.empty() && setup.world.team_size > 1),
+        net_state_period_(setup.net_state_period) {
     if (channel == nullptr) throw std::invalid_argument("Robot: no team channel");
     if (clock == nullptr) throw std::invalid_argument("Robot: no clock");
     RegisterVocabulary(
@@ -90,6 +92,10 @@ class Robot::Impl {
                                                 &vocabulary_.predicates, &vocabulary_.actions));
       executor_ = std::make_unique<cortex::HierarchyExecutor>(*hierarchy_, vocabulary_.predicates,
                                                               vocabulary_.actions, setup.executor);
+      if (net_state_period_.count() > 0) {
+        net_states_ = std::make_unique<NetStateCollector>();
+        net_state_subscription_ = executor_->Subscribe(*net_states_);
+      }
     }
   }
 
@@ -145,6 +151,7 @@ class Robot::Impl {
       published_at_ = now;
       ++record_.world_infos_sent;
     }
+    PublishNetState(now);
     outgoing_ = world_.TakeOutgoingCommitmentMessages();
     for (const wisdom::CommitmentMessage& m : outgoing_) channel_->Publish(m);
     r.messages_sent = static_cast<int>(outgoing_.size());
@@ -152,6 +159,21 @@ class Robot::Impl {
     r.commander_status = body_.host().commander_status();
     Record(r);
     return r;
+  }
+
+  // The nets' state after a change, at most every net_state_period_.
+  void PublishNetState(wisdom::Time now) {
+    if (!net_states_ || !net_states_->changed()) return;
+    if (net_state_at_ && now - *net_state_at_ < net_state_period_) return;
+    net_state_.team = world_.config().team;
+    net_state_.robot = world_.robot();
+    ++net_state_.sequence_number;
+    net_state_.stamp = now;
+    net_state_.tick = ticks_;
+    net_states_->Fill(&net_state_);
+    channel_->Publish(net_state_);
+    net_state_at_ = now;
+    ++record_.net_states_sent;
   }
 
   // Whether the robot still listens for its team (RobotSetup::join_wait):
@@ -316,6 +338,12 @@ class Robot::Impl {
   const wisdom::Duration join_wait_;
   bool joining_;
   std::optional<wisdom::Time> first_tick_;
+  const wisdom::Duration net_state_period_;
+  // Null when the robot runs no nets or sends no NetState.
+  std::unique_ptr<NetStateCollector> net_states_;
+  cortex::Subscription net_state_subscription_;
+  wisdom::NetStateMessage net_state_;
+  std::optional<wisdom::Time> net_state_at_;
 
   // Reused every tick.
   std::vector<wisdom::WorldInfo> infos_;

@@ -134,4 +134,22 @@ comms::GroundTruth Sample<comms::GroundTruth>(int seed) {
   return g;
 }
 
+template <>
+wisdom::NetStateMessage Sample<wisdom::NetStateMessage>(int seed) {
+  wisdom::NetStateMessage m;
+  m.team = "cyan";
+  m.robot = 2 + seed;
+  m.sequence_number = 40 + seed;
+  m.stamp = Time(7000 + seed);
+  m.tick = 300 + seed;
+  m.nets = {{"TacticBase", "TacticBase", {{"RoleAttacker", 1}}, 0, {"t_attack"}, 0},
+            {"TacticBase/RoleAttacker",
+             "RoleAttacker",
+             {{"p1", 1}, {"not.HasBall", 2}},
+             3,
+             {"t1", "t2"},
+             4 + static_cast<std::uint32_t>(seed)}};
+  return m;
+}
+
 }  // namespace petrel::testing

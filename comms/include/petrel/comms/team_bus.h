@@ -29,6 +29,8 @@ class TeamBus final : public wisdom::TeamChannel {
   void Publish(wisdom::WorldInfo info) override;
   /// Publishes @p message after setting team, sender, sequence and stamp as above.
   void Publish(wisdom::CommitmentMessage message) override;
+  /// Publishes @p state as it is (the robot sets its identity and stamp).
+  void Publish(const wisdom::NetStateMessage& state) override;
 
   /// Moves teammates' WorldInfo received since the last call to @p out.
   std::size_t TakeWorldInfo(std::vector<wisdom::WorldInfo>* out) override;
@@ -56,6 +58,7 @@ class TeamBus final : public wisdom::TeamChannel {
   std::unique_ptr<Participant> participant_;
   std::unique_ptr<Writer<wisdom::WorldInfo>> world_info_out_;
   std::unique_ptr<Writer<wisdom::CommitmentMessage>> commitment_out_;
+  std::unique_ptr<Writer<wisdom::NetStateMessage>> net_state_out_;
   std::unique_ptr<Reader<wisdom::WorldInfo>> world_info_in_;
   std::unique_ptr<Reader<wisdom::CommitmentMessage>> commitment_in_;
   std::unique_ptr<Reader<wisdom::RefereeCommand>> referee_in_;

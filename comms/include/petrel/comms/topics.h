@@ -11,6 +11,7 @@
 #include "petrel/comms/sim_messages.h"
 #include "petrel/wisdom/commitment_message.h"
 #include "petrel/wisdom/device_messages.h"
+#include "petrel/wisdom/net_state_message.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -38,8 +39,9 @@ enum class TopicId {
   kCameraDetections,
   kSimClock,
   kGroundTruth,
+  kNetState,
 };
-inline constexpr int kNumTopics = 11;
+inline constexpr int kNumTopics = 12;
 
 /// Static description of a topic.
 struct TopicInfo {
@@ -77,6 +79,7 @@ PETREL_COMMS_TOPIC(wisdom::CameraFrame, kCameraFrame);
 PETREL_COMMS_TOPIC(wisdom::CameraDetections, kCameraDetections);
 PETREL_COMMS_TOPIC(SimClockTick, kSimClock);
 PETREL_COMMS_TOPIC(GroundTruth, kGroundTruth);
+PETREL_COMMS_TOPIC(wisdom::NetStateMessage, kNetState);
 #undef PETREL_COMMS_TOPIC
 
 /// The partition name of @p scope for (team, robot), e.g. "petrel/team/cyan".

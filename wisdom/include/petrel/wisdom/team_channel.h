@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "petrel/wisdom/commitment_message.h"
+#include "petrel/wisdom/net_state_message.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -24,6 +25,9 @@ class TeamChannel {
   /// Sends @p message to the teammates (every teammate hears it; the receivers
   /// keep what is addressed to them, as wisdom::Commitment does).
   virtual void Publish(CommitmentMessage message) = 0;
+  /// Sends what the robot's nets are doing, for recordings and views (no
+  /// teammate reads it; Take* never returns it).
+  virtual void Publish(const NetStateMessage& state) = 0;
 
   /// Moves the teammates' WorldInfo received since the last call to the end
   /// of @p out (never the robot's own); returns how many.

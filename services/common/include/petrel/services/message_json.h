@@ -11,6 +11,7 @@
 #include "petrel/comms/topics.h"
 #include "petrel/wisdom/commitment_message.h"
 #include "petrel/wisdom/device_messages.h"
+#include "petrel/wisdom/net_state_message.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
@@ -43,6 +44,12 @@ void to_json(nlohmann::json& j, const Detection& v);
 void from_json(const nlohmann::json& j, Detection& v);
 void to_json(nlohmann::json& j, const CameraDetections& v);
 void from_json(const nlohmann::json& j, CameraDetections& v);
+void to_json(nlohmann::json& j, const MarkedPlace& v);
+void from_json(const nlohmann::json& j, MarkedPlace& v);
+void to_json(nlohmann::json& j, const RunningNetState& v);
+void from_json(const nlohmann::json& j, RunningNetState& v);
+void to_json(nlohmann::json& j, const NetStateMessage& v);
+void from_json(const nlohmann::json& j, NetStateMessage& v);
 }  // namespace petrel::wisdom
 
 namespace petrel::comms {
@@ -74,6 +81,7 @@ decltype(auto) VisitTopicType(comms::TopicId topic, Fn&& fn) {
     case comms::TopicId::kCameraDetections: return fn(wisdom::CameraDetections{});
     case comms::TopicId::kSimClock: return fn(comms::SimClockTick{});
     case comms::TopicId::kGroundTruth: return fn(comms::GroundTruth{});
+    case comms::TopicId::kNetState: return fn(wisdom::NetStateMessage{});
   }
   return fn(wisdom::WorldInfo{});
 }

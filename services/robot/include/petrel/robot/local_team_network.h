@@ -63,6 +63,10 @@ class LocalTeamNetwork {
   };
   const Counts& world_info_counts() const { return world_info_; }
   const Counts& commitment_counts() const { return commitment_; }
+  /// The newest NetStateMessage of each robot (nobody on the team reads
+  /// them: what a recorder would have), and how many were published.
+  const std::map<int, wisdom::NetStateMessage>& net_states() const { return net_states_; }
+  std::uint64_t net_state_count() const { return net_state_count_; }
 
  private:
   class Channel;
@@ -80,6 +84,8 @@ class LocalTeamNetwork {
   std::vector<Delivery> queue_;
   std::vector<Delivery> scratch_;
   Counts world_info_, commitment_;
+  std::map<int, wisdom::NetStateMessage> net_states_;
+  std::uint64_t net_state_count_ = 0;
 };
 
 }  // namespace petrel::robot

@@ -75,6 +75,11 @@ struct RobotSetup {
   /// teammate_timeout, past which an unheard teammate counts as absent anyway.
   /// Robots without nets, or alone in their team, decide at once.
   std::optional<wisdom::Duration> join_wait;
+  /// The robot's NetStateMessage (its running nets' markings and the
+  /// transitions fired since the previous one) goes out after a change, at
+  /// most this often: for recordings and the live view; nobody on the team
+  /// reads it. 0 turns it off. Robots without nets send none.
+  wisdom::Duration net_state_period = wisdom::Seconds(0.2);
 };
 
 /// One running primitive action.
@@ -112,6 +117,7 @@ struct RobotRecord {
   int commitments = 0;  ///< attempts that reached Committed
   double has_ball_s = 0.0;
   std::uint64_t world_infos_sent = 0;
+  std::uint64_t net_states_sent = 0;
 };
 
 class Robot {

@@ -8,6 +8,7 @@
 #include "petrel/comms/sim_messages.h"
 #include "petrel/wisdom/commitment_message.h"
 #include "petrel/wisdom/device_messages.h"
+#include "petrel/wisdom/net_state_message.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/world_info.h"
 
