@@ -1,6 +1,7 @@
 # services: the executables that wire the libraries into processes.
 # One folder per service, each with its own CMakeLists.txt.
 add_subdirectory(common)   # shared helpers of the services (not installed as a library)
+add_subdirectory(mcap)     # petrel::mcap: MCAP recording files (no DDS; zstd, lz4)
 add_subdirectory(bus)      # petrel-bus: listen, publish, relay on the bus from a shell
 add_subdirectory(refbox)   # petrel-refbox: referee scripts and the MSL RefBox on the bus
 add_subdirectory(robot)    # petrel-robot: one robot of a team, one process
