@@ -2,6 +2,10 @@
 // chunking, order, files cut at any byte, corrupt files, FormatInfo.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <filesystem>
@@ -278,6 +282,28 @@ TEST(McapTruncated, EveryCutYieldsTheMessagesOfTheCompleteChunks) {
   EXPECT_FALSE(whole->truncated());
   EXPECT_EQ(whole->info().messages, messages_at.back());
   EXPECT_EQ(whole->channels().size(), 4u);
+}
+
+TEST(McapTruncated, SigkillAfterFlushLosesNothingWrittenBefore) {
+  const std::string path = TempPath("killed.mcap");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    auto w = Writer::Open(path, {});
+    const auto c = w->AddChannel(0, "/a", "text");
+    for (std::uint32_t i = 0; i < 40; ++i) Put(*w, c, i, i);
+    w->Flush();
+    for (std::uint32_t i = 40; i < 50; ++i) Put(*w, c, i, i);  // in the open chunk: lost
+    std::raise(SIGKILL);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  auto r = Reader::Open(path);
+  EXPECT_TRUE(r->truncated());
+  EXPECT_EQ(r->info().messages, 40u);
+  EXPECT_EQ(r->channels().at(1).topic, "/a");
+  EXPECT_EQ(All(*r).size(), 40u);
 }
 
 TEST(McapErrors, NotMcapNamesThePathAndWhatWasFound) {
