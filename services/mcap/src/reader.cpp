@@ -95,8 +95,8 @@ struct Reader::Impl {
     return path + ": record at offset " + std::to_string(offset);
   }
 
-  // The record at `offset`: its opcode and a decoder of its content, or
-  // nullopt-like false when it does not fit in the file.
+  // The opcode and content length of the record at `offset`; false when the
+  // record does not fit in the file (a file cut off there).
   bool RecordAt(std::uint64_t offset, std::uint8_t* op, std::uint64_t* length) const {
     if (offset > size || size - offset < format::kRecordPrefix) return false;
     Decoder d(data + offset, format::kRecordPrefix, offset, Where(offset));
