@@ -54,6 +54,7 @@ LiveFeed::LiveFeed(const LiveFeedOptions& options) : options_(options) {
     readers_.push_back(reader);
   };
   listen(wisdom::WorldInfo{}, every_team, true);
+  listen(wisdom::NetStateMessage{}, every_team, false);  // each change, at most 5 Hz a robot
   listen(wisdom::RefereeCommand{}, comms::EndpointOptions{}, false);
   listen(comms::GroundTruth{}, comms::EndpointOptions{}, true);
   flusher_ = std::thread([this] { FlushLoop(); });

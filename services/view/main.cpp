@@ -19,6 +19,7 @@
 #include "petrel/services/shutdown_signal.h"
 #include "petrel/wisdom/field_geometry.h"
 #include "petrel/wisdom/field_markings.h"
+#include "recording_feed.h"
 #include "view_server.h"
 
 namespace petrel::view {
@@ -102,11 +103,12 @@ int main(int argc, char** argv) {
     view::NetDrawings nets(nets_dir);
     std::unique_ptr<view::Feed> feed;
     if (!mcap.empty()) {
-      std::cerr << "petrel-view: --mcap: recordings are not supported yet by this build\n";
-      return 2;
+      // Channels in JSON play; CDR ones need a decoder (none in this build yet).
+      feed = std::make_unique<view::RecordingFeed>(mcap, nullptr, live.rate_hz);
+    } else {
+      live.bus = bus;
+      feed = std::make_unique<view::LiveFeed>(live);
     }
-    live.bus = bus;
-    feed = std::make_unique<view::LiveFeed>(live);
     view::ViewServer server(server_options, feed.get(), &nets,
                             view::FieldJson(wisdom::FieldGeometry{}));
     std::cout << nlohmann::json{{"event", "listening"},

@@ -14,7 +14,8 @@ const view = {
   truth: null,        // the newest GroundTruth sample
   referee: [],        // every RefereeCommand sample, in order
   selected: '',
-  start_ns: 0, end_ns: 0, t_ns: 0, playing: false, speed: 1,
+  start_ns: 0, end_ns: 0, t_ns: 0, playing: false, speed: 1,  // a recording's playback
+  timeMessages: 0,    // playback times heard
   socket: null,
   errors: [],         // the server's error replies
   dirty: true,
@@ -127,8 +128,8 @@ function drawRobot(r) {
   let b = document.getElementById(`belief-${r.key}`);
   if (!b) {
     b = el('g', { id: `belief-${r.key}`, class: 'belief-mark' }, document.getElementById('beliefs'));
-    el('circle', { class: 'belief', r: view.field.ball_radius * 1.2, 'stroke-width': 0.02 }, b);
-    const label = el('text', { class: 'belief-label', 'font-size': 0.2, x: 0.14, y: -0.1 }, b);
+    el('circle', { class: 'belief', r: view.field.ball_radius * 2.2, 'stroke-width': 0.05 }, b);
+    const label = el('text', { class: 'belief-label', 'font-size': 0.2, x: 0.26, y: -0.15 }, b);
     label.textContent = `${r.team[0]}${r.robot}`;
   }
   const ball = r.info.ball;
@@ -366,6 +367,7 @@ function onControl(m) {
       reset();
       break;
     case 'time':
+      ++view.timeMessages;
       view.t_ns = m.t_ns;
       view.playing = m.playing;
       view.speed = m.speed;
