@@ -7,10 +7,12 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "feed.h"
 #include "live_feed.h"
@@ -119,8 +121,12 @@ int main(int argc, char** argv) {
                                 {"nets", nets.Names().size()}}
                      .dump()
               << std::endl;
+    std::atomic<bool> stop_drawing{false};
+    std::thread drawer([&] { nets.DrawAll(stop_drawing); });
     while (!shutdown.WaitFor(std::chrono::milliseconds(500))) {
     }
+    stop_drawing = true;
+    drawer.join();
     server.Stop();
     feed->Stop();
   } catch (const std::exception& e) {

@@ -63,6 +63,17 @@ std::optional<std::string> NetDrawings::Svg(const std::string& name) {
   return svg_cache_.emplace(it->second, std::move(svg)).first->second;
 }
 
+void NetDrawings::DrawAll(const std::atomic<bool>& stop) {
+  for (const Entry& entry : entries_) {
+    if (stop) return;
+    try {
+      Svg(entry.net.name());
+    } catch (const std::exception& e) {
+      std::cerr << "petrel-view: warning: drawing " << entry.file << ": " << e.what() << "\n";
+    }
+  }
+}
+
 std::optional<nlohmann::json> NetDrawings::Places(const std::string& name) const {
   const auto it = by_name_.find(name);
   if (it == by_name_.end()) return std::nullopt;

@@ -5,6 +5,7 @@
 /// draws the live marking), and the map from place names to the drawing's
 /// node names (`p<index>`, the `<title>` of each node in Graphviz's SVG).
 
+#include <atomic>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -32,6 +33,10 @@ class NetDrawings {
   /// {"net", "file", "places": [{"node": "p0", "id", "name"}...]} of the net
   /// @p name; nullopt if there is none. Thread-safe.
   std::optional<nlohmann::json> Places(const std::string& name) const;
+  /// Draws every net not drawn yet (Graphviz takes a while for the large
+  /// ones), so that the page need not wait; returns early once @p stop is set.
+  /// A net that fails to draw is reported on stderr and left for Svg().
+  void DrawAll(const std::atomic<bool>& stop);
 
  private:
   struct Entry {

@@ -117,6 +117,8 @@ try {
     window.petrelView.socket.readyState === WebSocket.OPEN, 1000);
   step('malformed message answered with an error');
 
+  await awaitPage(page, 'every net drawn', () =>
+    [...document.querySelectorAll('#nets .net')].every((d) => d.dataset.loaded === 'true'), 20000);
   await page.screenshot({ path: args.screenshot });
   step(`screenshot ${args.screenshot}`);
   if (failed) throw new Error('the page threw an error');
