@@ -7,6 +7,7 @@ petrel_add_library(comms
     src/fault_injection.cpp
     src/participant.cpp
     src/qos.cpp
+    src/recording.cpp
     src/team_bus.cpp
     src/topics.cpp
   PUBLIC_DEPS petrel::wisdom

@@ -34,3 +34,16 @@ target_include_directories(petrel_idl SYSTEM PUBLIC
 target_link_libraries(petrel_idl PUBLIC fastcdr fastrtps)
 install(TARGETS petrel_idl EXPORT petrelTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${idl_inputs} DESTINATION ${CMAKE_INSTALL_DATADIR}/petrel/idl)
+
+# The IDL text itself, for recordings (MCAP's `omgidl` schemas): one
+# {"File.idl", R"(text)"} entry per file, included by comms/src/recording.cpp.
+# Written at configure time; editing an IDL file re-runs CMake.
+set(idl_text_entries "")
+foreach(name IN LISTS PETREL_IDL_FILES)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl text)
+  string(APPEND idl_text_entries "{\"${name}.idl\", R\"petrelidl(${text})petrelidl\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/idl_text.inc.new "${idl_text_entries}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/idl_text.inc.new ${gen_dir}/idl_text.inc COPYONLY)

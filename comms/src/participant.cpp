@@ -168,7 +168,8 @@ std::vector<DiscoveryServerAddress> ParseDiscoveryServers(const std::string& lis
   return out;
 }
 
-ParticipantCore::ParticipantCore(const ParticipantConfig& config)
+ParticipantCore::ParticipantCore(const ParticipantConfig& config,
+                                 dds::DomainParticipantListener* listener)
     : config_(config),
       clock_(config.clock != nullptr ? config.clock : &wisdom::SteadyClock::Instance()) {
   if (config_.domain_id < 0 || config_.domain_id > 232) {
@@ -193,7 +194,10 @@ ParticipantCore::ParticipantCore(const ParticipantConfig& config)
   ConfigureTransport(config_, &qos);
   if (config_.discovery == Discovery::kServer) ConfigureDiscoveryServer(config_, &qos);
 
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos);
+  // Discovery callbacks come whatever the mask; an empty mask leaves every
+  // data and status event to the endpoints' own listeners.
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config_.domain_id), qos,
+                                             listener, dds::StatusMask::none());
   if (participant_ == nullptr) {
     throw CommsError("Fast DDS refused to create participant '" + config_.name + "' on domain " +
                      std::to_string(config_.domain_id) +

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -19,7 +20,9 @@ namespace petrel::comms::internal {
 
 class ParticipantCore {
  public:
-  explicit ParticipantCore(const ParticipantConfig& config);
+  /// @p listener (nullable) hears discovery from the participant's creation on.
+  explicit ParticipantCore(const ParticipantConfig& config,
+                           eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
   ~ParticipantCore();
   ParticipantCore(const ParticipantCore&) = delete;
   ParticipantCore& operator=(const ParticipantCore&) = delete;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "petrel/comms/recording.h"
+
 namespace petrel::services::internal {
 
 using nlohmann::json;
@@ -482,3 +484,15 @@ void from_json(const json& j, GroundTruth& v) {
 }
 
 }  // namespace petrel::comms
+
+namespace petrel::services {
+
+nlohmann::json SampleJsonFromCdr(std::string_view dds_topic_name, const std::uint8_t* cdr,
+                                 std::size_t size) {
+  return VisitTopicType(comms::FindTopic(dds_topic_name).id, [&](auto sample) {
+    using T = decltype(sample);
+    return nlohmann::json(comms::DecodeCdr<T>(cdr, size));
+  });
+}
+
+}  // namespace petrel::services

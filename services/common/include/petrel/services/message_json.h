@@ -86,4 +86,11 @@ decltype(auto) VisitTopicType(comms::TopicId topic, Fn&& fn) {
   return fn(wisdom::WorldInfo{});
 }
 
+/// The JSON form of a sample of the Petrel topic @p dds_topic_name (e.g.
+/// "petrel/WorldInfo"; a short name works too) from its CDR bytes, as a
+/// recording keeps them. @throws std::invalid_argument for an unknown topic,
+/// comms::CommsError for bytes that are not a sample of its type.
+nlohmann::json SampleJsonFromCdr(std::string_view dds_topic_name, const std::uint8_t* cdr,
+                                 std::size_t size);
+
 }  // namespace petrel::services
