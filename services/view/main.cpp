@@ -18,6 +18,7 @@
 #include "live_feed.h"
 #include "net_drawings.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
 #include "petrel/wisdom/field_geometry.h"
 #include "petrel/wisdom/field_markings.h"
@@ -105,8 +106,8 @@ int main(int argc, char** argv) {
     view::NetDrawings nets(nets_dir);
     std::unique_ptr<view::Feed> feed;
     if (!mcap.empty()) {
-      // Channels in JSON play; CDR ones need a decoder (none in this build yet).
-      feed = std::make_unique<view::RecordingFeed>(mcap, nullptr, live.rate_hz);
+      feed =
+          std::make_unique<view::RecordingFeed>(mcap, &services::SampleJsonFromCdr, live.rate_hz);
     } else {
       live.bus = bus;
       feed = std::make_unique<view::LiveFeed>(live);

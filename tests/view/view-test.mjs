@@ -3,6 +3,7 @@
 // timeout; none sleeps.
 //   node view-test.mjs --url URL --robots N --screenshot FILE [--chromium PATH]
 import { createRequire } from 'node:module';
+import { connect } from 'node:net';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
@@ -116,6 +117,32 @@ try {
   await awaitPage(page, 'the page still connected', () =>
     window.petrelView.socket.readyState === WebSocket.OPEN, 1000);
   step('malformed message answered with an error');
+
+  // Clients that go away at any moment: half a request, a WebSocket closed
+  // abruptly after its handshake, a page closed while it streams. The server
+  // serves on, and this page keeps hearing it.
+  const { hostname, port } = new URL(args.url);
+  const rawClient = (text) => new Promise((resolve) => {
+    const socket = connect(Number(port), hostname, () => {
+      socket.write(text, () => { socket.destroy(); resolve(); });
+    });
+    socket.on('error', resolve);
+  });
+  await rawClient('GET /field.json HTTP/1.1\r\nHost: x\r\nConn');
+  await rawClient('GET /ws HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n' +
+                  'Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n');
+  const other = await browser.newPage();
+  await other.goto(args.url, { waitUntil: 'load' });
+  await other.waitForFunction(() => window.petrelView && window.petrelView.messages > 10,
+                              { timeout: 10000, polling: 50 });
+  await other.close();
+  const heard = await page.evaluate(() => window.petrelView.messages);
+  await awaitPage(page, 'messages after other clients went away', (n) =>
+    window.petrelView.messages > n + 20 && window.petrelView.socket.readyState === WebSocket.OPEN,
+  10000, heard);
+  const field = await page.evaluate(async () => (await fetch('field.json')).ok);
+  if (!field) throw new Error('the server no longer serves /field.json');
+  step('clients that went away at any moment: the server serves on');
 
   await awaitPage(page, 'every net drawn', () =>
     [...document.querySelectorAll('#nets .net')].every((d) => d.dataset.loaded === 'true'), 20000);

@@ -18,6 +18,7 @@ const view = {
   timeMessages: 0,    // playback times heard
   socket: null,
   errors: [],         // the server's error replies
+  messages: 0,        // messages heard
   dirty: true,
 };
 window.petrelView = view;  // for tests and the console
@@ -266,6 +267,16 @@ function applyMarking(div, net) {
   }
   div.dataset.marked = marked;
   div.dataset.marking = marking;
+  // Keep a marked place in sight when the drawing is taller than its box.
+  const first = div.querySelector('g.node.marked');
+  const drawing = div.querySelector('.drawing');
+  if (first && drawing.scrollHeight > drawing.clientHeight) {
+    const box = drawing.getBoundingClientRect();
+    const at = first.getBoundingClientRect();
+    if (at.top < box.top || at.bottom > box.bottom) {
+      drawing.scrollTop += at.top - box.top - drawing.clientHeight / 2;
+    }
+  }
   div.querySelector('.fired').textContent = fired ? `fired: ${fired}` : '';
 }
 
@@ -400,6 +411,7 @@ function connect() {
   socket.onopen = () => { status.textContent = 'connected'; status.className = 'connection up'; };
   socket.onmessage = (event) => {
     const m = JSON.parse(event.data);
+    ++view.messages;
     if (m.type) onControl(m);
     else onSample(m);
   };
