@@ -29,8 +29,9 @@ class RecordingFeed : public Feed {
  public:
   /// Reads @p path. Channels encoded "json" are parsed as JSON; "cdr" ones
   /// through @p cdr_to_json (services::SampleJsonFromCdr; nullable: then a
-  /// recording with CDR channels is refused). @throws std::runtime_error naming the file and what is wrong
-  /// (not MCAP, corrupt, no channel of the four topics, undecodable sample).
+  /// recording with CDR channels is refused).
+  /// @throws std::runtime_error naming the file and what is wrong (not MCAP,
+  /// corrupt, no channel of the four topics, a sample that does not decode).
   RecordingFeed(const std::string& path, CdrToJson cdr_to_json, double rate_hz);
   ~RecordingFeed() override;
 
