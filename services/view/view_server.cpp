@@ -298,9 +298,13 @@ class ViewServer::Impl {
   Impl(const ViewServerOptions& options, Feed* feed, NetDrawings* nets, nlohmann::json field)
       : context_{feed, nets, options.web_dir, field.dump()}, acceptor_(ioc_) {
     beast::error_code ec;
-    const auto address = net::ip::make_address(options.host, ec);
-    if (ec) throw std::runtime_error("--host: '" + options.host + "' is not an IP address");
-    const tcp::endpoint endpoint(address, static_cast<unsigned short>(options.port));
+    tcp::resolver resolver(ioc_);
+    const auto found =
+        resolver.resolve(options.host, std::to_string(options.port), tcp::resolver::passive, ec);
+    if (ec || found.empty()) {
+      throw std::runtime_error("--host: cannot resolve '" + options.host + "': " + ec.message());
+    }
+    const tcp::endpoint endpoint = found.begin()->endpoint();
     acceptor_.open(endpoint.protocol(), ec);
     if (!ec) acceptor_.set_option(net::socket_base::reuse_address(true), ec);
     if (!ec) acceptor_.bind(endpoint, ec);
