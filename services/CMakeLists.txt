@@ -3,6 +3,7 @@
 add_subdirectory(common)   # shared helpers of the services (not installed as a library)
 add_subdirectory(mcap)     # petrel::mcap: MCAP recording files (no DDS; zstd, lz4)
 add_subdirectory(bus)      # petrel-bus: listen, publish, relay on the bus from a shell
+add_subdirectory(record)   # petrel-record, petrel-replay: the bus into MCAP files and back
 add_subdirectory(refbox)   # petrel-refbox: referee scripts and the MSL RefBox on the bus
 add_subdirectory(robot)    # petrel-robot: one robot of a team, one process
 if(PETREL_BUILD_SIM)

@@ -393,8 +393,13 @@ class DomainTap::Impl final : public dds::DomainParticipantListener {
       try {
         Read(p);
       } catch (const std::exception& e) {
-        Notice("error:" + p.writer.topic_name, std::string("cannot read ") + p.writer.topic_name +
-                                                   " in '" + p.writer.partition + "': " + e.what());
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          writers_.erase(p.guid);
+        }
+        Notice("error:" + p.writer.topic_name + "|" + p.writer.partition,
+               std::string("cannot read ") + p.writer.topic_name + " in '" + p.writer.partition +
+                   "': " + e.what());
       }
     }
   }
@@ -448,8 +453,8 @@ class DomainTap::Impl final : public dds::DomainParticipantListener {
     // waits for the recorder rather than losing a sample to it.
     q.history().kind = dds::KEEP_ALL_HISTORY_QOS;
     q.resource_limits().max_samples = 100000;
-    q.resource_limits().max_instances = 1000;
-    q.resource_limits().max_samples_per_instance = 100000;
+    q.resource_limits().max_instances = 64;  // a keyed topic: one instance per robot
+    q.resource_limits().max_samples_per_instance = 1000;
     q.deadline().period = eprosima::fastrtps::c_TimeInfinite;
     q.lifespan().duration = eprosima::fastrtps::c_TimeInfinite;
     reader->reader = reader->subscriber->create_datareader(dds_topic, q, reader.get(),

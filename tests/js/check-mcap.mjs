@@ -6,6 +6,10 @@
 // line: schemas, channels (with their message counts), messages, time_ordered
 // (log times nondecreasing as the reader yields them), start_ns, end_ns (as
 // decimal strings: nanoseconds do not fit a double), indexed.
+// --decode: also decodes every message with its schema's IDL (OMG IDL parsed
+// by @foxglove/omgidl-parser, CDR read by @foxglove/omgidl-serialization, as
+// Foxglove does) and adds decoded, decode_errors and first (the first decoded
+// message per topic) to the line.
 // --expect: a JSON object with any of those keys (channels: a list of partial
 // channels matched by topic; topics: {topic: count}); exits 1 naming every
 // mismatch.
@@ -13,6 +17,8 @@ import { open, readFile } from "node:fs/promises";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { decompress as zstdDecompress } from "fzstd";
 import lz4 from "lz4js";
+import { parseIDL } from "@foxglove/omgidl-parser";
+import { MessageReader } from "@foxglove/omgidl-serialization";
 
 const decompressHandlers = {
   zstd: (buffer, size) => zstdDecompress(buffer, new Uint8Array(Number(size))),
@@ -27,8 +33,11 @@ function usage(message) {
 const args = process.argv.slice(2);
 let file;
 let expect;
+let decode = false;
 for (let i = 0; i < args.length; ++i) {
-  if (args[i] === "--expect") {
+  if (args[i] === "--decode") {
+    decode = true;
+  } else if (args[i] === "--expect") {
     if (i + 1 >= args.length) usage("--expect needs a JSON object");
     try {
       expect = JSON.parse(args[++i]);
@@ -54,6 +63,7 @@ class Tally {
     this.end = undefined;
   }
   add(message) {
+    if (this.decoder) this.decoder(message);
     const t = message.logTime;
     if (this.last !== undefined && t < this.last) this.ordered = false;
     this.last = t;
@@ -61,6 +71,42 @@ class Tally {
     if (this.end === undefined || t > this.end) this.end = t;
     ++this.count;
     this.perChannel.set(message.channelId, (this.perChannel.get(message.channelId) ?? 0) + 1);
+  }
+}
+
+// Decodes messages with their channel's schema: counts them, keeps the
+// first few errors and the first message of each topic.
+class Decoder {
+  constructor(schemas, channels) {
+    this.schemas = schemas;
+    this.channels = channels;
+    this.readers = new Map();  // schema id -> MessageReader
+    this.decoded = 0;
+    this.errors = [];
+    this.first = {};
+  }
+  decode(message) {
+    const channel = this.channels.get(message.channelId);
+    try {
+      const schema = this.schemas.get(channel.schemaId);
+      if (schema.encoding !== "omgidl" || channel.messageEncoding !== "cdr") {
+        throw new Error(`schema ${schema.encoding}, messages ${channel.messageEncoding}`);
+      }
+      let reader = this.readers.get(schema.id);
+      if (!reader) {
+        const text = new TextDecoder().decode(schema.data);
+        reader = new MessageReader(schema.name, parseIDL(text));
+        this.readers.set(schema.id, reader);
+      }
+      const value = reader.readMessage(message.data);
+      ++this.decoded;
+      if (!(channel.topic in this.first)) {
+        this.first[channel.topic] = JSON.parse(
+          JSON.stringify(value, (k, v) => (typeof v === "bigint" ? String(v) : v)));
+      }
+    } catch (e) {
+      if (this.errors.length < 5) this.errors.push(`${channel?.topic}: ${e.message}`);
+    }
   }
 }
 
@@ -78,6 +124,10 @@ async function readIndexed(path) {
     };
     const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
     const tally = new Tally();
+    if (decode) {
+      tally.decoding = new Decoder(reader.schemasById, reader.channelsById);
+      tally.decoder = (m) => tally.decoding.decode(m);
+    }
     for await (const message of reader.readMessages()) tally.add(message);
     return { schemas: reader.schemasById, channels: reader.channelsById, tally };
   } finally {
@@ -91,6 +141,10 @@ async function readStream(path) {
   const schemas = new Map();
   const channels = new Map();
   const tally = new Tally();
+  if (decode) {
+    tally.decoding = new Decoder(schemas, channels);
+    tally.decoder = (m) => tally.decoding.decode(m);
+  }
   for (let record; (record = reader.nextRecord()); ) {
     if (record.type === "Schema") schemas.set(record.id, record);
     else if (record.type === "Channel") channels.set(record.id, record);
@@ -130,6 +184,11 @@ const summary = {
   end_ns: String(tally.end ?? 0n),
   indexed,
 };
+if (tally.decoding) {
+  summary.decoded = tally.decoding.decoded;
+  summary.decode_errors = tally.decoding.errors;
+  summary.first = tally.decoding.first;
+}
 console.log(JSON.stringify(summary));
 
 if (expect === undefined) process.exit(0);
