@@ -105,23 +105,23 @@ int main(int argc, char** argv) {
     server_options.web_dir = view::ResolveWebDir(web_option);
     view::NetDrawings nets(nets_dir);
     std::unique_ptr<view::Feed> feed;
+    nlohmann::json listening = {{"event", "listening"}};
     if (!mcap.empty()) {
-      feed =
+      auto recording =
           std::make_unique<view::RecordingFeed>(mcap, &services::SampleJsonFromCdr, live.rate_hz);
+      listening["samples"] = recording->size();
+      feed = std::move(recording);
     } else {
       live.bus = bus;
       feed = std::make_unique<view::LiveFeed>(live);
     }
     view::ViewServer server(server_options, feed.get(), &nets,
                             view::FieldJson(wisdom::FieldGeometry{}));
-    std::cout << nlohmann::json{{"event", "listening"},
-                                {"url", "http://" + server_options.host + ":" +
-                                            std::to_string(server.port()) + "/"},
-                                {"port", server.port()},
-                                {"mode", mcap.empty() ? "live" : "recording"},
-                                {"nets", nets.Names().size()}}
-                     .dump()
-              << std::endl;
+    listening["url"] = "http://" + server_options.host + ":" + std::to_string(server.port()) + "/";
+    listening["port"] = server.port();
+    listening["mode"] = mcap.empty() ? "live" : "recording";
+    listening["nets"] = nets.Names().size();
+    std::cout << listening.dump() << std::endl;
     std::atomic<bool> stop_drawing{false};
     std::thread drawer([&] { nets.DrawAll(stop_drawing); });
     while (!shutdown.WaitFor(std::chrono::milliseconds(500))) {

@@ -160,9 +160,14 @@ RecordingFeed::RecordingFeed(const std::string& path, CdrToJson cdr_to_json, dou
   std::map<std::uint16_t, Wanted> wanted;
   std::set<std::uint16_t> ids;
   for (const auto& [id, channel] : reader->channels()) {
+    // petrel-record names a channel "<partition>/<Topic>" and keeps the DDS
+    // topic in its metadata; other files may name the DDS topic itself.
+    const auto dds_topic = channel.metadata.find("dds_topic");
+    const std::string& name =
+        dds_topic != channel.metadata.end() ? dds_topic->second : channel.topic;
     const comms::TopicInfo* topic = nullptr;
     for (const auto& t : comms::AllTopics()) {
-      if (channel.topic == t.name || channel.topic == t.short_name) topic = &t;
+      if (name == t.name || name == t.short_name) topic = &t;
     }
     if (topic == nullptr) continue;
     const comms::TopicId tid = topic->id;

@@ -4,7 +4,9 @@
 # attacks, so the ball moves), the referee box and
 # petrel-view on their own DDS domain over shared memory, then drives headless
 # Chromium with puppeteer-core (view-test.mjs): robots, ball and a net's
-# marking must appear and move; a screenshot is saved.
+# marking must appear and move; a screenshot is saved. petrel-record records
+# the match meanwhile; then petrel-view --mcap must show the recording
+# (view-recording-test.mjs --recorded; a second screenshot, *-recorded.png).
 #   tests/view/view-test.sh BUILD_DIR DOMAIN SCREENSHOT
 # Exit 77 (skipped) when chromium, node or tests/js/node_modules/puppeteer-core
 # is missing.
@@ -45,6 +47,10 @@ await_line() {
 "$bin/simworld" --per-team $per_team --camera synthetic --rtf 1 --goals --transport shm \
   --sensor-hz 50 --seconds 120 --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 pids+=($!)
+"$bin/petrel-record" --domain "$domain" --transport shm --out "$logs/match.mcap" \
+  > "$logs/record.jsonl" 2> "$logs/record.log" &
+recorder=$!
+pids+=($recorder)
 robots=0
 while read -r line; do
   read -r team robot pose < <(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["team"], d["robot"], ",".join("%.4f" % v for v in d["pose"]))' "$line")
@@ -73,10 +79,26 @@ done
 pids+=($!)
 
 status=0
-NODE_PATH="$root/tests/js/node_modules" node "$here/view-test.mjs" --url "$url" \
-  --chromium "$chromium" --robots "$robots" --screenshot "$screenshot" || status=$?
+node "$here/view-test.mjs" --url "$url" --chromium "$chromium" --robots "$robots" \
+  --screenshot "$screenshot" || status=$?
 if [ $status -ne 0 ]; then
   echo "--- petrel-view's log"
   cat "$logs/view.log"
+  exit $status
 fi
+
+# The match as petrel-record kept it, in petrel-view --mcap.
+kill -INT "$recorder"
+wait "$recorder" || { echo "petrel-record failed:"; cat "$logs/record.log"; exit 1; }
+"$bin/petrel-view" --mcap "$logs/match.mcap" --port 0 > "$logs/view-mcap.jsonl" \
+  2> "$logs/view-mcap.log" &
+pids+=($!)
+await_line "$logs/view-mcap.jsonl" 30 '"event":"listening"' ||
+  { echo "petrel-view --mcap did not listen:"; cat "$logs/view-mcap.log"; exit 1; }
+head -1 "$logs/view-mcap.jsonl"
+url=$(python3 -c 'import json,sys; print(json.loads(open(sys.argv[1]).readline())["url"])' \
+  "$logs/view-mcap.jsonl")
+node "$here/view-recording-test.mjs" --url "$url" --chromium "$chromium" --recorded "$robots" \
+  --screenshot "${screenshot%.png}-recorded.png" || status=$?
+[ $status -eq 0 ] || { echo "--- petrel-view --mcap's log"; cat "$logs/view-mcap.log"; }
 exit $status
