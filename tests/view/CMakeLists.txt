@@ -1,7 +1,9 @@
 # tests/view: petrel-view in headless Chromium on a short simulated match
-# (simworld, two petrel-robot --sim a team, the referee box; domain 136 over
-# shared memory). Skipped (77) without chromium, node or
-# tests/js/node_modules/puppeteer-core (cd tests/js && npm install).
+# (simworld, two petrel-robot --sim a team, the referee box, petrel-record;
+# domain 136 over shared memory), then on the match's recording. Skipped (77)
+# without chromium, node or tests/js/node_modules/puppeteer-core
+# (cd tests/js && npm ci). The executables are built with their targets:
+# petrel-view simworld petrel-robot petrel-refbox petrel-record.
 add_test(NAME view_in_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view-test.sh ${PROJECT_BINARY_DIR} 136
                  ${CMAKE_CURRENT_BINARY_DIR}/view-screenshot.png)
