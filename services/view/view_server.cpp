@@ -7,6 +7,7 @@
 #include <deque>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -172,7 +173,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
 
   void OnWrite(beast::error_code ec, std::size_t) {
     if (ec || closed_) {
-      Close();
+      Close(/*writing=*/false);
       return;
     }
     queue_.pop_front();
@@ -186,7 +187,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
 
   void OnRead(beast::error_code ec, std::size_t) {
     if (ec) {  // closed by the client, or the connection broke
-      Close();
+      Close(/*writing=*/!queue_.empty());
       return;
     }
     const std::string text = beast::buffers_to_string(buffer_.data());
@@ -214,9 +215,11 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
     }
   }
 
-  void Close() {
+  // Stops the stream. While a write is in flight (@p writing) its message,
+  // the queue's front, stays until the write ends.
+  void Close(bool writing) {
     closed_ = true;
-    queue_.clear();
+    queue_.erase(writing ? std::next(queue_.begin()) : queue_.begin(), queue_.end());
     subscription_.reset();
     if (dropped_ > 0) {
       std::cerr << "petrel-view: client :" << peer_ << ": " << dropped_
