@@ -1,3 +1,13 @@
 petrel_add_test(refbox_test SOURCES refbox_test.cpp
                 DEPS petrel_refbox_core petrel::comms petrel_test_support LABELS multiprocess)
 add_dependencies(refbox_test petrel-refbox)
+
+# petrel-record / petrel-replay on a simulated match (domains 23-25); the
+# match's processes want the machine's cores: one test at a time.
+if(PETREL_BUILD_SIM)
+  petrel_add_test(record_replay_test SOURCES record_replay_test.cpp
+                  DEPS petrel::mcap petrel_test_subprocess nlohmann_json::nlohmann_json
+                  LABELS multiprocess TIMEOUT 240 RESOURCE_LOCK sim_match)
+  add_dependencies(record_replay_test petrel-record petrel-replay simworld petrel-robot
+                   petrel-refbox)
+endif()
