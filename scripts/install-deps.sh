@@ -22,10 +22,12 @@ if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   packages+=(nodejs npm)
 fi
 
-# The Node packages of tests/js (@mcap/core, puppeteer-core: never a browser
-# download; the pages' tests use Debian's chromium).
+# The Node packages of tests/js (@mcap/core, Foxglove's omgidl decoder,
+# puppeteer-core: never a browser download; the pages' tests use Debian's
+# chromium). npm ci again whenever the lock file is newer than what it installed.
 install_js() {
-  if [ -d "$repo/tests/js/node_modules/@mcap/core" ]; then
+  local installed="$repo/tests/js/node_modules/.package-lock.json"
+  if [ -f "$installed" ] && [ ! "$repo/tests/js/package-lock.json" -nt "$installed" ]; then
     echo "install-deps: tests/js/node_modules present"
     return 0
   fi
