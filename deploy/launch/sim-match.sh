@@ -10,6 +10,8 @@
 # "loopback"), PETREL_SENSOR_HZ (default 50: odometry and the clock at the
 # robots' control rate, one sample per tick), PETREL_SIMWORLD_ARGS (more
 # simworld options). docs/measurements-robot.md says what each costs.
+# PETREL_RECORD=FILE.mcap records the whole match (petrel-record, every topic;
+# docs/recording.md) and says how to watch it afterwards.
 set -euo pipefail
 build=${1:-build/release}
 domain=${2:-${PETREL_DOMAIN:-0}}
@@ -27,6 +29,15 @@ sensor_hz=${PETREL_SENSOR_HZ:-50}
 
 game_s=$(awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$game")
 echo "match: cyan vs magenta, $per_team robots each, ${game_s} s, domain $domain (logs in $logs)"
+recorder=
+if [ -n "${PETREL_RECORD:-}" ]; then
+  # Before the world: the recording holds the match from its first sample.
+  "$bin/petrel-record" --domain "$domain" --transport "$PETREL_TRANSPORT" --out "$PETREL_RECORD" \
+    --progress 30 > "$logs/record.jsonl" 2> "$logs/record.log" &
+  recorder=$!
+  pids+=($recorder)
+  for _ in $(seq 1 100); do grep -q '"event":"ready"' "$logs/record.jsonl" 2>/dev/null && break; sleep 0.1; done
+fi
 "$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 --goals \
   --transport "$PETREL_TRANSPORT" --sensor-hz "$sensor_hz" ${PETREL_SIMWORLD_ARGS:-} \
   --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
@@ -63,4 +74,22 @@ kill -TERM "$world" 2>/dev/null || true
 wait "$world" || true
 [ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }
 
-python3 "$here/deploy/launch/match_report.py" "$logs" "$per_team"
+report=0
+python3 "$here/deploy/launch/match_report.py" "$logs" "$per_team" || report=$?
+
+if [ -n "$recorder" ]; then
+  kill -INT "$recorder" 2>/dev/null || true
+  wait "$recorder" || true
+  if grep -q '"event":"closed"' "$logs/record.jsonl"; then
+    file=$(cd "$(dirname "$PETREL_RECORD")" && pwd)/$(basename "$PETREL_RECORD")
+    echo
+    echo "recorded: $file ($(du -h "$file" | cut -f1); every topic of the match)"
+    echo "  what it holds:    $bin/petrel-record --info $file"
+    echo "  watch it:         $bin/petrel-view --mcap $file --port 8080, then open http://localhost:8080"
+    echo "  replay it on DDS: $bin/petrel-replay $file --domain $domain --transport $PETREL_TRANSPORT"
+    echo "  Foxglove:         open the file (omgidl schemas: every topic decodes); docs/recording.md"
+  else
+    echo "match: the recorder did not close its file (see $logs/record.log)"
+  fi
+fi
+exit $report
