@@ -27,9 +27,11 @@ command -v node > /dev/null || skip "no node (apt-get install nodejs)"
 
 logs=$(mktemp -d -t petrel-view-test.XXXXXX)
 pids=()
+recorder=
 cleanup() {
+  [ -z "$recorder" ] || kill "$recorder" 2> /dev/null || true
   for p in "${pids[@]}"; do kill "$p" 2> /dev/null || true; done
-  for p in "${pids[@]}"; do wait "$p" 2> /dev/null || true; done
+  for p in "${pids[@]}" $recorder; do wait "$p" 2> /dev/null || true; done
 }
 trap cleanup EXIT
 export PETREL_TRANSPORT=shm
@@ -50,7 +52,6 @@ pids+=($!)
 "$bin/petrel-record" --domain "$domain" --transport shm --out "$logs/match.mcap" \
   > "$logs/record.jsonl" 2> "$logs/record.log" &
 recorder=$!
-pids+=($recorder)
 robots=0
 while read -r line; do
   read -r team robot pose < <(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["team"], d["robot"], ",".join("%.4f" % v for v in d["pose"]))' "$line")
@@ -89,7 +90,8 @@ fi
 
 # The match as petrel-record kept it, in petrel-view --mcap.
 kill -INT "$recorder"
-wait "$recorder" || { echo "petrel-record failed:"; cat "$logs/record.log"; exit 1; }
+wait "$recorder" || { recorder=; echo "petrel-record failed:"; cat "$logs/record.log"; exit 1; }
+recorder=
 "$bin/petrel-view" --mcap "$logs/match.mcap" --port 0 > "$logs/view-mcap.jsonl" \
   2> "$logs/view-mcap.log" &
 pids+=($!)
