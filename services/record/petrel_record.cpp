@@ -15,6 +15,7 @@
 #include "petrel/comms/recording.h"
 #include "petrel/mcap/reader.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
 #include "recording_writer.h"
 
@@ -26,6 +27,9 @@ using nlohmann::json;
 struct RecordOptions {
   std::string out;
   std::string info;
+  std::string dump;
+  double from_s = 0.0;
+  double to_s = 0.0;
   std::vector<std::string> topics;      // short or DDS names; empty: all
   std::vector<std::string> scopes;      // team, referee, devices, sim; empty: all
   std::vector<std::string> partitions;  // globs; empty: all
@@ -87,6 +91,48 @@ int Info(const std::string& path) {
     std::cout << "note: no summary (the recorder did not close the file); read up to the last "
                  "complete chunk\n";
   }
+  return 0;
+}
+
+// Every message of @p path (topic globs of --topic on the MCAP topic or the
+// DDS topic, --from/--to seconds after the first message) as a JSON line:
+// t (seconds after the first message), topic, writer, sample.
+int Dump(const RecordOptions& o) {
+  const std::unique_ptr<mcap::Reader> reader = mcap::Reader::Open(o.dump);
+  const std::uint64_t start = reader->info().start_time;
+  std::set<std::uint16_t> channels;
+  for (const auto& [id, c] : reader->channels()) {
+    bool selected = o.topics.empty();
+    const auto dds = c.metadata.find(kMetaDdsTopic);
+    for (const std::string& t : o.topics) {
+      bool dds_match = dds != c.metadata.end() && fnmatch(t.c_str(), dds->second.c_str(), 0) == 0;
+      for (const comms::TopicInfo& info : comms::AllTopics()) {
+        dds_match = dds_match ||
+                    (dds != c.metadata.end() && t == info.short_name && dds->second == info.name);
+      }
+      selected = selected || fnmatch(t.c_str(), c.topic.c_str(), 0) == 0 || dds_match;
+    }
+    if (selected) channels.insert(id);
+  }
+  const auto at = [&](double s) { return start + static_cast<std::uint64_t>(s * 1e9); };
+  reader->ForEach(
+      [&](const mcap::Message& m) {
+        const mcap::Channel& c = reader->channels().at(m.channel_id);
+        nlohmann::ordered_json line{
+            {"t", static_cast<double>(m.log_time - start) * 1e-9},
+            {"topic", c.topic},
+            {"writer", c.metadata.count(kMetaWriterGuid) ? c.metadata.at(kMetaWriterGuid) : ""}};
+        try {
+          line["sample"] = services::SampleJsonFromCdr(c.metadata.at(kMetaDdsTopic), m.data.data(),
+                                                       m.data.size());
+        } catch (const std::exception& e) {
+          line["error"] = e.what();  // a damaged or foreign message: said, not skipped
+        }
+        std::cout << line.dump() << "\n";
+        return true;
+      },
+      at(o.from_s), o.to_s > 0 ? at(o.to_s) : UINT64_MAX, &channels);
+  std::cout.flush();
   return 0;
 }
 
@@ -162,6 +208,11 @@ int main(int argc, char** argv) {
   petrel::record::RecordOptions o;
   app.add_option("--out,-o", o.out, "the MCAP file to write");
   app.add_option("--info", o.info, "print what a recording holds (like `mcap info`) and exit");
+  app.add_option("--dump", o.dump,
+                 "print a recording's messages as JSON lines (t, topic, writer, sample) and exit; "
+                 "with --topic (globs on MCAP or DDS topics), --from, --to");
+  app.add_option("--from", o.from_s, "--dump: from this many seconds after the first message");
+  app.add_option("--to", o.to_s, "--dump: up to this many seconds after the first message");
   app.add_option("--topic", o.topics, "record only these topics (short or DDS names; repeatable)");
   app.add_option("--scope", o.scopes, "record only these scopes: team, referee, devices, sim");
   app.add_option("--partition", o.partitions,
@@ -180,6 +231,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (!o.info.empty()) return petrel::record::Info(o.info);
+    if (!o.dump.empty()) return petrel::record::Dump(o);
     if (o.out.empty()) throw std::invalid_argument("--out FILE.mcap is required (or --info FILE)");
     return petrel::record::Record(bus, o, &shutdown);
   } catch (const std::exception& e) {
