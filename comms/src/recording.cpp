@@ -38,29 +38,9 @@ namespace {
 
 //-------------------------------- the types --------------------------------
 
-// Calls @p fn with a value of the plain type of @p id.
-template <typename Fn>
-decltype(auto) WithPlainType(TopicId id, Fn&& fn) {
-  switch (id) {
-    case TopicId::kWorldInfo: return fn(wisdom::WorldInfo{});
-    case TopicId::kCommitment: return fn(wisdom::CommitmentMessage{});
-    case TopicId::kRefereeCommand: return fn(wisdom::RefereeCommand{});
-    case TopicId::kWheelVelocityCommand: return fn(wisdom::WheelVelocityCommand{});
-    case TopicId::kKickerCommand: return fn(wisdom::KickerCommand{});
-    case TopicId::kBallHandlerCommand: return fn(wisdom::BallHandlerCommand{});
-    case TopicId::kOdometry: return fn(wisdom::OdometryReading{});
-    case TopicId::kCameraFrame: return fn(wisdom::CameraFrame{});
-    case TopicId::kCameraDetections: return fn(wisdom::CameraDetections{});
-    case TopicId::kSimClock: return fn(SimClockTick{});
-    case TopicId::kGroundTruth: return fn(GroundTruth{});
-    case TopicId::kNetState: return fn(wisdom::NetStateMessage{});
-  }
-  return fn(wisdom::WorldInfo{});
-}
-
 // The generated TopicDataType of @p id's type.
 std::unique_ptr<dds::TopicDataType> GeneratedType(TopicId id) {
-  return WithPlainType(id, [](auto plain) -> std::unique_ptr<dds::TopicDataType> {
+  return VisitTopicType(id, [](auto plain) -> std::unique_ptr<dds::TopicDataType> {
     using Plain = decltype(plain);
     return std::make_unique<typename internal::WireType<Plain>::PubSubType>();
   });

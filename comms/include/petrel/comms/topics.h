@@ -82,6 +82,27 @@ PETREL_COMMS_TOPIC(GroundTruth, kGroundTruth);
 PETREL_COMMS_TOPIC(wisdom::NetStateMessage, kNetState);
 #undef PETREL_COMMS_TOPIC
 
+/// Calls @p fn with a value-initialized sample of the plain type of @p topic
+/// (`fn(wisdom::WorldInfo{})`, ...): the one switch from a topic to its type.
+template <typename Fn>
+decltype(auto) VisitTopicType(TopicId topic, Fn&& fn) {
+  switch (topic) {
+    case TopicId::kWorldInfo: return fn(wisdom::WorldInfo{});
+    case TopicId::kCommitment: return fn(wisdom::CommitmentMessage{});
+    case TopicId::kRefereeCommand: return fn(wisdom::RefereeCommand{});
+    case TopicId::kWheelVelocityCommand: return fn(wisdom::WheelVelocityCommand{});
+    case TopicId::kKickerCommand: return fn(wisdom::KickerCommand{});
+    case TopicId::kBallHandlerCommand: return fn(wisdom::BallHandlerCommand{});
+    case TopicId::kOdometry: return fn(wisdom::OdometryReading{});
+    case TopicId::kCameraFrame: return fn(wisdom::CameraFrame{});
+    case TopicId::kCameraDetections: return fn(wisdom::CameraDetections{});
+    case TopicId::kSimClock: return fn(SimClockTick{});
+    case TopicId::kGroundTruth: return fn(GroundTruth{});
+    case TopicId::kNetState: return fn(wisdom::NetStateMessage{});
+  }
+  return fn(wisdom::WorldInfo{});
+}
+
 /// The partition name of @p scope for (team, robot), e.g. "petrel/team/cyan".
 std::string PartitionFor(TopicScope scope, std::string_view team, int robot);
 

@@ -65,26 +65,7 @@ void from_json(const nlohmann::json& j, GroundTruth& v);
 
 namespace petrel::services {
 
-/// Calls @p fn with a value-initialized sample of the plain type of @p topic
-/// (`fn(wisdom::WorldInfo{})`, ...): a switch over every topic in one place.
-template <typename Fn>
-decltype(auto) VisitTopicType(comms::TopicId topic, Fn&& fn) {
-  switch (topic) {
-    case comms::TopicId::kWorldInfo: return fn(wisdom::WorldInfo{});
-    case comms::TopicId::kCommitment: return fn(wisdom::CommitmentMessage{});
-    case comms::TopicId::kRefereeCommand: return fn(wisdom::RefereeCommand{});
-    case comms::TopicId::kWheelVelocityCommand: return fn(wisdom::WheelVelocityCommand{});
-    case comms::TopicId::kKickerCommand: return fn(wisdom::KickerCommand{});
-    case comms::TopicId::kBallHandlerCommand: return fn(wisdom::BallHandlerCommand{});
-    case comms::TopicId::kOdometry: return fn(wisdom::OdometryReading{});
-    case comms::TopicId::kCameraFrame: return fn(wisdom::CameraFrame{});
-    case comms::TopicId::kCameraDetections: return fn(wisdom::CameraDetections{});
-    case comms::TopicId::kSimClock: return fn(comms::SimClockTick{});
-    case comms::TopicId::kGroundTruth: return fn(comms::GroundTruth{});
-    case comms::TopicId::kNetState: return fn(wisdom::NetStateMessage{});
-  }
-  return fn(wisdom::WorldInfo{});
-}
+using comms::VisitTopicType;  // the one switch from a topic to its type (topics.h)
 
 /// The JSON form of a sample of the Petrel topic @p dds_topic_name (e.g.
 /// "petrel/WorldInfo"; a short name works too) from its CDR bytes, as a
