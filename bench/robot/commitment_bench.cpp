@@ -373,10 +373,27 @@ int Run(const BenchOptions& o) {
   const std::string transport = o.netns ? "udp" : "shm";
   const int keeper = o.robots >= 3 ? 0 : -1;  // two robots: both field players
 
-  testing::Subprocess world({Bin(o.bin, "simworld"), "--robots", std::to_string(o.robots),
-                             "--camera", "synthetic", "--rtf", "1", "--domain",
-                             std::to_string(o.domain), "--transport", transport, "--sensor-hz",
-                             "50", "--ball", o.robots == 2 ? "-4.0,0.5" : "-3.5,0.5"});
+  std::vector<std::string> world_argv{Bin(o.bin, "simworld"),
+                                      "--robots",
+                                      std::to_string(o.robots),
+                                      "--camera",
+                                      "synthetic",
+                                      "--rtf",
+                                      "1",
+                                      "--domain",
+                                      std::to_string(o.domain),
+                                      "--transport",
+                                      transport,
+                                      "--sensor-hz",
+                                      "50",
+                                      "--ball",
+                                      o.robots == 2 ? "-4.0,0.5" : "-3.5,0.5"};
+  // The dynamic pass is played: over hundreds of attempts the ball drifts
+  // and once in a while goes in or out, where no dropped ball can reach it
+  // (every later attempt failed as no_request); the world puts it back, as a
+  // referee would.
+  if (o.kind == "dynamic") world_argv.push_back("--goals");
+  testing::Subprocess world(world_argv);
   // How each robot is started (and restarted after a crash), by robot number.
   std::vector<std::vector<std::string>> robot_argv(static_cast<std::size_t>(o.robots));
   testing::Subprocess poses(
