@@ -100,14 +100,22 @@ try {
   const marking = await page.evaluate(() =>
     [...document.querySelectorAll('#nets .net')].map((d) => `${d.dataset.net}: ${d.dataset.marking}`));
   step(`marking: ${marking.join(' | ')}`);
-  // The marking changes as the robot plays (the match runs on); at least it exists.
+  // The markings move as the robots play: some robot's NetState, as the page
+  // holds it, changes its marked places (required); the selected robot's
+  // drawing follows when its own does (said, not required: it may hold still).
+  const markings = () => [...window.petrelView.robots.values()]
+    .map((r) => JSON.stringify((r.netState?.nets ?? []).map((n) => n.marked))).join('|');
+  const firstMarkings = await page.evaluate(markings);
+  await page.waitForFunction((f, m) => eval(f)() !== m,
+    { timeout: 30000, polling: 100 }, `(${markings.toString()})`, firstMarkings);
+  step('a robot\'s marking changed');
   try {
     await page.waitForFunction((m) => [...document.querySelectorAll('#nets .net')]
       .map((d) => `${d.dataset.net}: ${d.dataset.marking}`).join('|') !== m.join('|'),
     { timeout: 10000, polling: 100 }, marking);
-    step('marking changed');
+    step('the selected robot\'s drawn marking changed');
   } catch (e) {
-    step('marking did not change in 10 s (it exists, with tokens)');
+    step('the selected robot\'s drawn marking did not change in 10 s (it exists, with tokens)');
   }
 
   // A malformed message is answered with an error, and the page stays connected.
