@@ -393,7 +393,10 @@ int Run(const BenchOptions& o) {
   // (every later attempt failed as no_request); the world puts it back, as a
   // referee would.
   if (o.kind == "dynamic") world_argv.push_back("--goals");
-  testing::Subprocess world(world_argv);
+  // Nobody reads the world's and the robots' stdout for the hour a long run
+  // lasts: a full pipe would block them (the world's 5 s log lines filled it
+  // after about an hour; the robots then lost its clock and left).
+  testing::Subprocess world(world_argv, {}, testing::Subprocess::Output::kDiscard);
   // How each robot is started (and restarted after a crash), by robot number.
   std::vector<std::vector<std::string>> robot_argv(static_cast<std::size_t>(o.robots));
   testing::Subprocess poses(
@@ -428,7 +431,10 @@ int Run(const BenchOptions& o) {
     robot_argv[static_cast<std::size_t>(robot)] = lab ? lab->InRobot(robot, argv) : argv;
   }
   std::vector<std::unique_ptr<testing::Subprocess>> robots;
-  for (const auto& argv : robot_argv) robots.push_back(std::make_unique<testing::Subprocess>(argv));
+  for (const auto& argv : robot_argv) {
+    robots.push_back(std::make_unique<testing::Subprocess>(
+        argv, std::map<std::string, std::string>{}, testing::Subprocess::Output::kDiscard));
+  }
 
   comms::ParticipantConfig pc;
   pc.domain_id = o.domain;
@@ -565,8 +571,9 @@ int Run(const BenchOptions& o) {
       pause(0.01);
     }
     survivor_max_s = std::max(survivor_max_s, relational_s);
-    robots[static_cast<std::size_t>(victim)] =
-        std::make_unique<testing::Subprocess>(robot_argv[static_cast<std::size_t>(victim)]);
+    robots[static_cast<std::size_t>(victim)] = std::make_unique<testing::Subprocess>(
+        robot_argv[static_cast<std::size_t>(victim)], std::map<std::string, std::string>{},
+        testing::Subprocess::Output::kDiscard);
     const Clock::time_point restarted_at = Clock::now();
     bool back = false;
     while (!back && Clock::now() - restarted_at < std::chrono::seconds(60)) {

@@ -33,6 +33,8 @@ target_compile_definitions(petrel-robot PRIVATE
 if(PETREL_BUILD_TESTS)
   petrel_add_test(robot_team_actions_test SOURCES test/team_actions_test.cpp
                   DEPS petrel::robot LABELS unit)
+  petrel_add_test(robot_net_state_collector_test SOURCES test/net_state_collector_test.cpp
+                  DEPS petrel::robot LABELS unit)
   petrel_add_test(robot_file_test SOURCES test/robot_file_test.cpp
                   DEPS petrel_robot_service LABELS unit)
 endif()

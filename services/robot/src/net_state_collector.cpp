@@ -3,6 +3,16 @@
 #include <algorithm>
 
 namespace petrel::robot {
+namespace {
+
+// @p name within @p bound characters: its end (the innermost net of a path,
+// a name's distinguishing tail) after "...".
+std::string Fit(const std::string& name, std::size_t bound) {
+  if (name.size() <= bound) return name;
+  return "..." + name.substr(name.size() - (bound - 3));
+}
+
+}  // namespace
 
 NetStateCollector::Running& NetStateCollector::At(const cortex::NetEventContext& where) {
   auto it = running_.find(where.net_path);
@@ -41,8 +51,8 @@ void NetStateCollector::Fill(wisdom::NetStateMessage* out) {
   for (auto& [path, r] : running_) {
     if (out->nets.size() == wisdom::kMaxNetStateNets) break;  // deeper than any team's hierarchy
     wisdom::RunningNetState& n = out->nets.emplace_back();
-    n.path = path;
-    if (r.net != nullptr) n.net = r.net->name();
+    n.path = Fit(path, wisdom::kMaxNetStatePath);
+    if (r.net != nullptr) n.net = Fit(r.net->name(), wisdom::kMaxNetStateNetName);
     for (int p = 0; p < r.marking.num_places(); ++p) {
       const int tokens = r.marking[cortex::PlaceId(p)];
       if (tokens <= 0) continue;
@@ -50,11 +60,14 @@ void NetStateCollector::Fill(wisdom::NetStateMessage* out) {
         ++n.marked_dropped;
         continue;
       }
-      n.marked.push_back({r.net != nullptr ? r.net->place(cortex::PlaceId(p)).name : "",
+      n.marked.push_back({r.net != nullptr
+                              ? Fit(r.net->place(cortex::PlaceId(p)).name, wisdom::kMaxNetStateName)
+                              : "",
                           static_cast<std::uint32_t>(tokens)});
     }
     for (cortex::TransitionId t : r.fired) {
-      n.fired.push_back(r.net != nullptr ? r.net->transition(t).name : "");
+      n.fired.push_back(r.net != nullptr ? Fit(r.net->transition(t).name, wisdom::kMaxNetStateName)
+                                         : "");
     }
     n.fired_dropped = r.fired_dropped;
     r.fired.clear();

@@ -27,7 +27,7 @@ int DecodeStatus(int status) {
 }  // namespace
 
 Subprocess::Subprocess(std::vector<std::string> argv,
-                       const std::map<std::string, std::string>& extra_env) {
+                       const std::map<std::string, std::string>& extra_env, Output output) {
   if (argv.empty()) throw std::runtime_error("Subprocess: empty argv");
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) {
@@ -35,7 +35,11 @@ Subprocess::Subprocess(std::vector<std::string> argv,
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
+  if (output == Output::kDiscard) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  } else {
+    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
+  }
 
   std::map<std::string, std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {

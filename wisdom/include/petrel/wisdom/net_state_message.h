@@ -3,7 +3,8 @@
 /// NetStateMessage: what a robot's running Petri nets are doing (the marked
 /// places of each running net, the transitions fired since the previous
 /// message), for recordings and the live view. Plain data; the bounds are the
-/// wire's (idl/NetState.idl): whatever does not fit is counted, not lost unseen.
+/// wire's (idl/NetState.idl): whatever does not fit is counted, not lost unseen;
+/// a name or path longer than its bound keeps its end, after "...".
 
 #include <cstddef>
 #include <cstdint>
@@ -18,7 +19,7 @@ inline constexpr std::size_t kMaxNetStateNets = 16;
 inline constexpr std::size_t kMaxMarkedPlaces = 64;
 inline constexpr std::size_t kMaxFiredTransitions = 32;
 inline constexpr std::size_t kMaxNetStateName = 95;  ///< a place's or transition's name
-inline constexpr std::size_t kMaxNetStatePath = 127;
+inline constexpr std::size_t kMaxNetStatePath = 255;
 inline constexpr std::size_t kMaxNetStateNetName = 63;
 
 struct MarkedPlace {

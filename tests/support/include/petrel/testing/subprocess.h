@@ -16,10 +16,17 @@ namespace petrel::testing {
 
 class Subprocess {
  public:
+  /// What becomes of the child's stdout.
+  enum class Output {
+    kPipe,     ///< read with ReadLine(); unread, a chatty child fills the pipe and blocks
+    kDiscard,  ///< /dev/null: for children that run for hours unread (benchmarks)
+  };
+
   /// Starts @p argv[0] (a path, or a name looked up in PATH) with @p argv and the environment of
   /// this process plus @p extra_env. @throws std::runtime_error if it cannot be started.
   explicit Subprocess(std::vector<std::string> argv,
-                      const std::map<std::string, std::string>& extra_env = {});
+                      const std::map<std::string, std::string>& extra_env = {},
+                      Output output = Output::kPipe);
   ~Subprocess();
   Subprocess(const Subprocess&) = delete;
   Subprocess& operator=(const Subprocess&) = delete;
