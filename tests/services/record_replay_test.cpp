@@ -173,6 +173,19 @@ TEST_F(RecordReplayTest, AnIndependentReaderDecodesEveryMessage) {
   EXPECT_EQ(got.at("decoded").get<std::uint64_t>(), reader->info().messages);
   EXPECT_TRUE(got.at("decode_errors").empty()) << got.at("decode_errors").dump();
   EXPECT_EQ(got.at("channels").size(), reader->channels().size());
+  EXPECT_EQ(got.at("schemas").size(), reader->schemas().size());
+  for (const json& s : got.at("schemas")) EXPECT_EQ(s.at("encoding"), "omgidl") << s.dump();
+  for (const json& c : got.at("channels")) {
+    EXPECT_EQ(c.at("message_encoding"), "cdr");
+    std::uint64_t ours = 0;
+    for (const auto& [id, count] : reader->info().per_channel) {
+      if (reader->channels().at(id).metadata.at("writer_guid") ==
+          c.at("metadata").at("writer_guid").get<std::string>()) {
+        ours = count;
+      }
+    }
+    EXPECT_EQ(c.at("messages").get<std::uint64_t>(), ours) << c.at("topic");
+  }
   const json& info = got.at("first").at("petrel/team/magenta/WorldInfo");
   EXPECT_EQ(info.at("team"), "magenta");
   const json& nets = got.at("first").at("petrel/team/cyan/NetState").at("nets");
