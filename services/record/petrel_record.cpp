@@ -102,17 +102,7 @@ int Dump(const RecordOptions& o) {
   const std::uint64_t start = reader->info().start_time;
   std::set<std::uint16_t> channels;
   for (const auto& [id, c] : reader->channels()) {
-    bool selected = o.topics.empty();
-    const auto dds = c.metadata.find(kMetaDdsTopic);
-    for (const std::string& t : o.topics) {
-      bool dds_match = dds != c.metadata.end() && fnmatch(t.c_str(), dds->second.c_str(), 0) == 0;
-      for (const comms::TopicInfo& info : comms::AllTopics()) {
-        dds_match = dds_match ||
-                    (dds != c.metadata.end() && t == info.short_name && dds->second == info.name);
-      }
-      selected = selected || fnmatch(t.c_str(), c.topic.c_str(), 0) == 0 || dds_match;
-    }
-    if (selected) channels.insert(id);
+    if (ChannelSelected(c, o.topics)) channels.insert(id);
   }
   const auto at = [&](double s) { return start + static_cast<std::uint64_t>(s * 1e9); };
   reader->ForEach(

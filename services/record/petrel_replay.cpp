@@ -1,7 +1,6 @@
 // petrel-replay: a recording's samples back on a DDS domain, at 1x, Nx or as
 // fast as possible, with the original timing and source timestamps.
 // docs/recording.md.
-#include <fnmatch.h>
 
 #include <chrono>
 #include <iostream>
@@ -43,20 +42,6 @@ const std::string& Meta(const mcap::Channel& c, const char* key) {
   return it->second;
 }
 
-bool Selected(const ReplayOptions& o, const mcap::Channel& c) {
-  if (o.topics.empty()) return true;
-  const std::string& dds = Meta(c, kMetaDdsTopic);
-  for (const std::string& t : o.topics) {
-    if (fnmatch(t.c_str(), c.topic.c_str(), 0) == 0 || fnmatch(t.c_str(), dds.c_str(), 0) == 0) {
-      return true;
-    }
-    for (const comms::TopicInfo& info : comms::AllTopics()) {
-      if (t == info.short_name && dds == info.name) return true;
-    }
-  }
-  return false;
-}
-
 int Replay(const services::BusOptions& bus, const ReplayOptions& o,
            services::ShutdownSignal* shutdown) {
   const std::unique_ptr<mcap::Reader> reader = mcap::Reader::Open(o.file);
@@ -69,7 +54,7 @@ int Replay(const services::BusOptions& bus, const ReplayOptions& o,
   std::map<std::uint16_t, int> writers;  // channel -> writer
   std::set<std::uint16_t> channels;
   for (const auto& [id, c] : reader->channels()) {
-    if (!Selected(o, c)) continue;
+    if (!ChannelSelected(c, o.topics)) continue;
     const mcap::Schema& schema = reader->schemas().at(c.schema_id);
     writers[id] =
         publisher->AddWriter(Meta(c, kMetaDdsTopic), schema.name, Meta(c, kMetaPartition));

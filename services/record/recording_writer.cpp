@@ -1,11 +1,27 @@
 #include "recording_writer.h"
 
+#include <fnmatch.h>
+
 namespace petrel::record {
 
 std::string ChannelTopic(const comms::WriterInfo& writer) {
   const std::string& name = writer.topic_name;
   const std::string last = name.substr(name.rfind('/') + 1);
   return (writer.partition.empty() ? std::string("petrel") : writer.partition) + "/" + last;
+}
+
+bool ChannelSelected(const mcap::Channel& channel, const std::vector<std::string>& patterns) {
+  if (patterns.empty()) return true;
+  const auto dds = channel.metadata.find(kMetaDdsTopic);
+  const bool has_dds = dds != channel.metadata.end();
+  for (const std::string& p : patterns) {
+    if (fnmatch(p.c_str(), channel.topic.c_str(), 0) == 0) return true;
+    if (has_dds && fnmatch(p.c_str(), dds->second.c_str(), 0) == 0) return true;
+    for (const comms::TopicInfo& info : comms::AllTopics()) {
+      if (has_dds && p == info.short_name && dds->second == info.name) return true;
+    }
+  }
+  return false;
 }
 
 RecordingWriter::RecordingWriter(const std::string& path, const mcap::WriterOptions& options)

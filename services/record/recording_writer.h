@@ -10,8 +10,10 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "petrel/comms/recording.h"
+#include "petrel/mcap/types.h"
 #include "petrel/mcap/writer.h"
 
 namespace petrel::record {
@@ -27,6 +29,10 @@ inline constexpr const char* kMetaTypeName = "dds_type";
 inline constexpr const char* kMetaWriterGuid = "writer_guid";
 inline constexpr const char* kMetaReliability = "reliability";
 inline constexpr const char* kMetaDurability = "durability";
+
+/// Whether a recorded channel is one of @p patterns (empty: every channel):
+/// each a glob on its MCAP topic or its DDS topic, or a topic's short name.
+bool ChannelSelected(const mcap::Channel& channel, const std::vector<std::string>& patterns);
 
 /// Thread-safe: the tap's callbacks and a flushing timer may call at once.
 class RecordingWriter {
