@@ -7,14 +7,9 @@
 // into the match. Every step awaits a condition on the page with a timeout;
 // none sleeps.
 //   node view-recording-test.mjs --url URL --screenshot FILE [--recorded N] [--chromium PATH]
-import { createRequire } from 'node:module';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const require = createRequire(join(here, '..', 'js', 'package.json'));
-const puppeteer = require('puppeteer-core');
+import { awaitPage, launchBrowser, step } from './browser.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -29,18 +24,6 @@ if (!args.url || !args.screenshot) {
   process.exit(2);
 }
 const SECOND = 1e9;
-
-function step(text) {
-  console.log(`[${process.uptime().toFixed(1)} s] ${text}`);
-}
-
-async function awaitPage(page, what, fn, timeout, ...fnArgs) {
-  try {
-    return await page.waitForFunction(fn, { timeout, polling: 50 }, ...fnArgs);
-  } catch (e) {
-    throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}`);
-  }
-}
 
 // Pauses and seeks to @p t_ns, awaiting the server's time there.
 async function seek(page, t_ns) {
@@ -112,12 +95,7 @@ async function checkRecordedMatch(page, robots) {
   step(`marked: ${await page.$$eval('#nets .net', (ds) => ds.map((d) => `${d.dataset.net} ${d.dataset.marked}`).join(' | '))}`);
 }
 
-const browser = await puppeteer.launch({
-  executablePath: args.chromium,
-  headless: 'new',
-  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage'],
-  defaultViewport: { width: 1600, height: 1000 },
-});
+const browser = await launchBrowser(args.chromium);
 let failed = false;
 let page = null;
 try {

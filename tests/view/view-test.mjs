@@ -2,15 +2,10 @@
 // running simulated match. Every step awaits a condition on the page with a
 // timeout; none sleeps.
 //   node view-test.mjs --url URL --robots N --screenshot FILE [--chromium PATH]
-import { createRequire } from 'node:module';
 import { connect } from 'node:net';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const require = createRequire(join(here, '..', 'js', 'package.json'));
-const puppeteer = require('puppeteer-core');
+import { awaitPage, launchBrowser, step } from './browser.mjs';
 
 const { values: args } = parseArgs({
   options: {
@@ -26,25 +21,7 @@ if (!args.url || !args.screenshot) {
 }
 const robots = Number(args.robots);
 
-function step(text) {
-  console.log(`[${(process.uptime()).toFixed(1)} s] ${text}`);
-}
-
-// Awaits @p fn on the page, failing with @p what when @p timeout ms pass.
-async function awaitPage(page, what, fn, timeout, ...fnArgs) {
-  try {
-    return await page.waitForFunction(fn, { timeout, polling: 100 }, ...fnArgs);
-  } catch (e) {
-    throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}`);
-  }
-}
-
-const browser = await puppeteer.launch({
-  executablePath: args.chromium,
-  headless: 'new',
-  args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--window-size=1600,1000'],
-  defaultViewport: { width: 1600, height: 1000 },
-});
+const browser = await launchBrowser(args.chromium);
 let failed = false;
 let page = null;
 try {
