@@ -384,6 +384,17 @@ void FromIdl(const idl::SimClock& in, SimClockTick* out) {
   out->paused = in.paused();
 }
 
+void ToIdl(const BallPlacement& in, idl::BallPlacement* out) {
+  out->sequence_number(in.sequence_number);
+  out->stamp_ns(in.stamp.count());
+  out->position(ToIdl(in.position));
+}
+void FromIdl(const idl::BallPlacement& in, BallPlacement* out) {
+  out->sequence_number = in.sequence_number();
+  out->stamp = wisdom::Time(in.stamp_ns());
+  out->position = FromIdl(in.position());
+}
+
 void ToIdl(const GroundTruth& in, idl::GroundTruth* out) {
   CheckBound(in.robots, kMaxTruthBodies, "GroundTruth.robots");
   out->step(in.step);

@@ -403,6 +403,7 @@ PETREL_COMMS_INSTANTIATE(wisdom::CameraDetections);
 PETREL_COMMS_INSTANTIATE(wisdom::NetStateMessage);
 PETREL_COMMS_INSTANTIATE(SimClockTick);
 PETREL_COMMS_INSTANTIATE(GroundTruth);
+PETREL_COMMS_INSTANTIATE(BallPlacement);
 #undef PETREL_COMMS_INSTANTIATE
 
 }  // namespace petrel::comms

@@ -94,6 +94,13 @@ TopicQos QosOf(TopicId id) {
       q.writer_depth = 8;
       q.reader_depth = 32;
       break;
+    case TopicId::kBallPlacement:
+      // Rare and each one matters (a set piece waits for its ball); volatile:
+      // a simulator that starts late must not move the ball of an old one.
+      q.reliable = true;
+      q.writer_depth = 4;
+      q.reader_depth = 4;
+      break;
   }
   return q;
 }

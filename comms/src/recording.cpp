@@ -59,7 +59,8 @@ const char* IdlFileOf(TopicId id) {
     case TopicId::kCameraFrame:
     case TopicId::kCameraDetections: return "Devices.idl";
     case TopicId::kSimClock:
-    case TopicId::kGroundTruth: return "Sim.idl";
+    case TopicId::kGroundTruth:
+    case TopicId::kBallPlacement: return "Sim.idl";
     case TopicId::kNetState: return "NetState.idl";
   }
   return "";
@@ -245,6 +246,7 @@ PETREL_COMMS_DECODE(wisdom::CameraDetections);
 PETREL_COMMS_DECODE(wisdom::NetStateMessage);
 PETREL_COMMS_DECODE(SimClockTick);
 PETREL_COMMS_DECODE(GroundTruth);
+PETREL_COMMS_DECODE(BallPlacement);
 #undef PETREL_COMMS_DECODE
 
 //-------------------------------- DomainTap --------------------------------

@@ -21,6 +21,7 @@ const std::array<TopicInfo, kNumTopics>& AllTopics() {
       {TopicId::kSimClock, "petrel/SimClock", "sim_clock", TopicScope::kSim},
       {TopicId::kGroundTruth, "petrel/GroundTruth", "ground_truth", TopicScope::kSim},
       {TopicId::kNetState, "petrel/NetState", "net_state", TopicScope::kTeam},
+      {TopicId::kBallPlacement, "petrel/BallPlacement", "ball_placement", TopicScope::kSim},
   }};
   return kTopics;
 }

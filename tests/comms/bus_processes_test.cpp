@@ -97,6 +97,7 @@ TEST(BusProcessesTest, EveryTopicTypeCrossesProcesses) {
   ExpectCrosses<comms::SimClockTick>(in.get(), out.get());
   ExpectCrosses<comms::GroundTruth>(in.get(), out.get());
   ExpectCrosses<wisdom::NetStateMessage>(in.get(), out.get());
+  ExpectCrosses<comms::BallPlacement>(in.get(), out.get());
 }
 
 //----------------------------------------------------------------------------

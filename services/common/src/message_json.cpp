@@ -468,6 +468,19 @@ void from_json(const json& j, BallTruth& v) {
       .Done();
 }
 
+void to_json(json& j, const BallPlacement& v) {
+  j = {{"sequence_number", v.sequence_number},
+       {"stamp_ns", v.stamp.count()},
+       {"position", v.position}};
+}
+void from_json(const json& j, BallPlacement& v) {
+  StrictObject(j, "BallPlacement")
+      .Get("sequence_number", &v.sequence_number)
+      .GetNanos("stamp_ns", &v.stamp)
+      .Get("position", &v.position)
+      .Done();
+}
+
 void to_json(json& j, const GroundTruth& v) {
   j = {{"step", v.step},
        {"sim_time_ns", v.sim_time.count()},

@@ -135,6 +135,11 @@ comms::GroundTruth Sample<comms::GroundTruth>(int seed) {
 }
 
 template <>
+comms::BallPlacement Sample<comms::BallPlacement>(int seed) {
+  return {5u + static_cast<unsigned>(seed), Time(9500 + seed), {-2.5, 1.25 * seed}};
+}
+
+template <>
 wisdom::NetStateMessage Sample<wisdom::NetStateMessage>(int seed) {
   wisdom::NetStateMessage m;
   m.team = "cyan";

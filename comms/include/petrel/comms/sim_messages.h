@@ -50,6 +50,18 @@ struct BallTruth {
   }
 };
 
+/// The referee's request to the simulator: put the ball at rest on a spot (a
+/// set piece, a dropped ball). Written by the automatic referee, read by simworld.
+struct BallPlacement {
+  std::uint64_t sequence_number = 0;
+  wisdom::Time stamp{0};  ///< the referee's time of the request (sim time)
+  wisdom::Vec2 position;  ///< world frame (the first team's field frame) [m]
+  friend bool operator==(const BallPlacement& a, const BallPlacement& b) {
+    return a.sequence_number == b.sequence_number && a.stamp == b.stamp &&
+           a.position == b.position;
+  }
+};
+
 /// At most this many robots travel in one GroundTruth.
 inline constexpr std::size_t kMaxTruthBodies = 16;
 

@@ -40,8 +40,9 @@ enum class TopicId {
   kSimClock,
   kGroundTruth,
   kNetState,
+  kBallPlacement,
 };
-inline constexpr int kNumTopics = 12;
+inline constexpr int kNumTopics = 13;
 
 /// Static description of a topic.
 struct TopicInfo {
@@ -80,6 +81,7 @@ PETREL_COMMS_TOPIC(wisdom::CameraDetections, kCameraDetections);
 PETREL_COMMS_TOPIC(SimClockTick, kSimClock);
 PETREL_COMMS_TOPIC(GroundTruth, kGroundTruth);
 PETREL_COMMS_TOPIC(wisdom::NetStateMessage, kNetState);
+PETREL_COMMS_TOPIC(BallPlacement, kBallPlacement);
 #undef PETREL_COMMS_TOPIC
 
 /// Calls @p fn with a value-initialized sample of the plain type of @p topic
@@ -99,6 +101,7 @@ decltype(auto) VisitTopicType(TopicId topic, Fn&& fn) {
     case TopicId::kSimClock: return fn(SimClockTick{});
     case TopicId::kGroundTruth: return fn(GroundTruth{});
     case TopicId::kNetState: return fn(wisdom::NetStateMessage{});
+    case TopicId::kBallPlacement: return fn(BallPlacement{});
   }
   return fn(wisdom::WorldInfo{});
 }
