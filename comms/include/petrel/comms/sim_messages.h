@@ -57,8 +57,7 @@ struct BallPlacement {
   wisdom::Time stamp{0};  ///< the referee's time of the request (sim time)
   wisdom::Vec2 position;  ///< world frame (the first team's field frame) [m]
   friend bool operator==(const BallPlacement& a, const BallPlacement& b) {
-    return a.sequence_number == b.sequence_number && a.stamp == b.stamp &&
-           a.position == b.position;
+    return a.sequence_number == b.sequence_number && a.stamp == b.stamp && a.position == b.position;
   }
 };
 
