@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "petrel/comms/participant.h"
+#include "petrel/refbox/protocol.h"
 #include "petrel/services/bus_options.h"
 #include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
-#include "refbox_protocol.h"
 #include "referee_script.h"
 
 namespace petrel::services {
@@ -57,8 +57,8 @@ int PlayScript(const std::vector<ScriptedCommand>& script, RefereePublisher* out
   return 0;
 }
 
-int Bridge(const std::string& address, const std::map<std::string, std::string>& teams,
-           RefereePublisher* out, ShutdownSignal* shutdown) {
+int Bridge(const std::string& address, const refbox::TeamAddresses& teams, RefereePublisher* out,
+           ShutdownSignal* shutdown) {
   const auto colon = address.rfind(':');
   if (colon == std::string::npos) {
     throw std::invalid_argument("--bridge " + address + ": expected host:port");
@@ -79,7 +79,7 @@ int Bridge(const std::string& address, const std::map<std::string, std::string>&
       continue;
     }
     std::cout << json{{"event", "connected"}, {"box", address}}.dump() << std::endl;
-    NulFramer framer;
+    refbox::NulFramer framer;
     for (;;) {
       if (shutdown->Requested()) {
         close(fd);
@@ -93,7 +93,7 @@ int Bridge(const std::string& address, const std::map<std::string, std::string>&
       for (const std::string& frame :
            framer.Feed(std::string(buffer, static_cast<std::size_t>(n)))) {
         try {
-          out->Send(ParseRefBoxFrame(frame, teams));
+          out->Send(refbox::ParseRefBoxFrame(frame, teams));
         } catch (const std::invalid_argument& e) {
           std::cerr << "petrel-refbox: ignoring a frame: " << e.what() << "\n";
         }
@@ -147,14 +147,8 @@ int main(int argc, char** argv) {
     if (!one_command.empty()) {
       script = services::ParseRefereeScript("0 " + one_command + " " + target, "--command");
     }
-    std::map<std::string, std::string> teams;
-    for (const auto& entry : team_addresses) {
-      const auto eq = entry.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        throw std::invalid_argument("--team-address " + entry + ": expected name=address");
-      }
-      teams[entry.substr(eq + 1)] = entry.substr(0, eq);
-    }
+    refbox::TeamAddresses teams;
+    for (const auto& entry : team_addresses) teams.Add(entry);
     auto participant =
         comms::Participant::Create(services::ToParticipantConfig(bus, "petrel-refbox"));
     services::RefereePublisher out(participant.get());

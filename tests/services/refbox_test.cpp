@@ -14,7 +14,6 @@
 #include "petrel/comms/participant.h"
 #include "petrel/testing/domains.h"
 #include "petrel/testing/subprocess.h"
-#include "refbox_protocol.h"
 #include "referee_script.h"
 
 namespace petrel::services {
@@ -47,25 +46,6 @@ TEST(RefereeScriptTest, ErrorsNameFileLineAndWhatWasExpected) {
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("unexpected 'extra'")));
   EXPECT_THAT([] { LoadRefereeScript("/nonexistent/game.txt"); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("cannot read")));
-}
-
-TEST(RefBoxProtocolTest, FramesAndCommands) {
-  NulFramer framer;
-  EXPECT_TRUE(framer.Feed(R"({"command": "ST)").empty());
-  const auto frames = framer.Feed(std::string(R"(OP"})") + '\0' + R"({"command":"START"})" + '\0');
-  ASSERT_EQ(frames.size(), 2u);
-  const std::map<std::string, std::string> teams = {{"224.16.32.201", "cyan"}};
-  EXPECT_EQ(ParseRefBoxFrame(frames[0], teams).command, wisdom::RefereeCommandKind::kStop);
-  const auto sub = ParseRefBoxFrame(
-      R"({"command":"SUBSTITUTION","targetTeam":"224.16.32.201","robotID":3})", teams);
-  EXPECT_EQ(sub.target_team, "cyan");
-  EXPECT_EQ(sub.robot, 3);
-  const auto start = ParseRefBoxFrame(R"({"command":"START","targetTeam":"","robotID":0})", teams);
-  EXPECT_EQ(start.robot, -1);  // START names no robot
-  EXPECT_THAT([&] { ParseRefBoxFrame(R"({"command":"NAP"})", teams); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("unknown command 'NAP'")));
-  EXPECT_THAT([&] { ParseRefBoxFrame("not json", teams); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("not JSON")));
 }
 
 comms::ParticipantConfig Config(int domain) {

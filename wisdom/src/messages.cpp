@@ -110,4 +110,16 @@ std::optional<RefereeCommandKind> ParseRefereeCommand(std::string_view name) {
   return std::nullopt;
 }
 
+bool RefereeCommandNamesRobot(RefereeCommandKind kind) {
+  switch (kind) {
+    case RefereeCommandKind::kIsAlive:
+    case RefereeCommandKind::kSubstitution:
+    case RefereeCommandKind::kYellowCard:
+    case RefereeCommandKind::kRedCard:
+    case RefereeCommandKind::kDoubleYellow:
+    case RefereeCommandKind::kRepair: return true;
+    default: return false;
+  }
+}
+
 }  // namespace petrel::wisdom

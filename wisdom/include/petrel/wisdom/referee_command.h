@@ -53,6 +53,9 @@ inline constexpr int kNumRefereeCommands = 31;
 const char* RefereeCommandName(RefereeCommandKind kind);
 /// The command named @p name (the box's spelling, e.g. "FREEKICK"); nullopt if unknown.
 std::optional<RefereeCommandKind> ParseRefereeCommand(std::string_view name);
+/// True for the commands whose robotID names a robot (IS_ALIVE, SUBSTITUTION,
+/// the cards, REPAIR); the box's robotID of the others means nothing.
+bool RefereeCommandNamesRobot(RefereeCommandKind kind);
 
 /// Whom a command is for, as seen by one team.
 enum class RefereeTarget : std::uint8_t { kBoth, kOurs, kTheirs };
