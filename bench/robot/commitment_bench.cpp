@@ -66,6 +66,7 @@
 
 #include "bench_common.h"
 #include "petrel/comms/participant.h"
+#include "petrel/referee/match_rules.h"
 #include "petrel/wisdom/commitment.h"
 #include "petrel/wisdom/roles.h"
 
@@ -388,11 +389,6 @@ int Run(const BenchOptions& o) {
                                       "50",
                                       "--ball",
                                       o.robots == 2 ? "-4.0,0.5" : "-3.5,0.5"};
-  // The dynamic pass is played: over hundreds of attempts the ball drifts
-  // and once in a while goes in or out, where no dropped ball can reach it
-  // (every later attempt failed as no_request); the world puts it back, as a
-  // referee would.
-  if (o.kind == "dynamic") world_argv.push_back("--goals");
   // Nobody reads the world's and the robots' stdout for the hour a long run
   // lasts: a full pipe would block them (the world's 5 s log lines filled it
   // after about an hour; the robots then lost its clock and left).
@@ -449,6 +445,28 @@ int Run(const BenchOptions& o) {
   commitments->SetListener([&](const wisdom::CommitmentMessage& m) { seen.OnCommitment(m); });
   auto infos = participant->CreateReader<wisdom::WorldInfo>({"cyan", -1});
   infos->SetListener([&](const wisdom::WorldInfo& w) { seen.OnWorldInfo(w); });
+  // The bench is the referee: the dynamic pass is played, and over hundreds of
+  // attempts the ball drifts and once in a while goes in or out, where no
+  // dropped ball can reach it (every later attempt failed as no_request). As a
+  // referee would, the bench has the world put it on the dropped-ball spot the
+  // rules give (referee::RestartSpots).
+  auto truth = participant->CreateReader<comms::GroundTruth>();
+  auto placement = participant->CreateWriter<comms::BallPlacement>();
+  std::uint64_t placements = 0;
+  auto ball_back_in = [&] {
+    const std::optional<comms::GroundTruth> now = truth->TakeLatest();
+    if (!now) return;
+    const wisdom::FieldGeometry field;
+    if (!referee::ScoringTeam(field, now->ball) && !referee::BallLeftField(field, now->ball)) {
+      return;
+    }
+    comms::BallPlacement p;
+    p.sequence_number = ++placements;
+    p.stamp = now->sim_time;
+    p.position = referee::RestartSpots{field}.DroppedBall({now->ball.position[0],
+                                                           now->ball.position[1]});
+    placement->Write(p);
+  };
   if (!referee->WaitForReaders(o.robots, milliseconds(120000))) {
     throw std::runtime_error("the robots did not join the referee topic within 120 s");
   }
@@ -493,6 +511,7 @@ int Run(const BenchOptions& o) {
     }
     Clock::time_point foul_at;
     if (dynamic) {
+      ball_back_in();
       send(wisdom::RefereeCommandKind::kDropBall);
       pause(2.0);  // everyone keeps its distance from the ball
       foul_at = send(wisdom::RefereeCommandKind::kStart);

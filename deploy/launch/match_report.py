@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The report of a simulated match (deploy/launch/sim-match.sh): the score and
-what every robot did, from the JSON lines simworld and the robots wrote.
+what every robot did, from the JSON lines petrel-referee (referee.jsonl, when
+the automatic referee refereed), simworld and the robots wrote.
 Exit status 1 if the match did not run as a match: a robot that did not follow
 the game to its end, did not hear its whole team, never left RoleStop, or whose
 team actions failed; or nobody ever had the ball.
@@ -24,14 +25,37 @@ def lines(path):
 
 world = lines(logs / "simworld.jsonl")
 summary = [e for e in world if e.get("event") == "summary"]
-goals = [e for e in world if e.get("event") == "goal"]
-outs = [e for e in world if e.get("event") == "out"]
-score = summary[-1]["score"] if summary else {}
-print("match: score " + ", ".join(f"{t} {n}" for t, n in score.items()) +
-      "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" for g in goals) +
-      f"\nmatch: the ball left the field {len(outs)} times (simworld put it back inside)")
+referee_log = logs / "referee.jsonl"
+refereed = referee_log.exists()
+if refereed:
+    calls = lines(referee_log)
+    ref = [e for e in calls if e.get("event") == "summary"]
+    if not ref:
+        print("  WRONG: petrel-referee wrote no summary")
+        ref_ok = False
+    else:
+        r = ref[-1]
+        ref_ok = r["finished"]
+        print("match: score " + ", ".join(f"{t} {n}" for t, n in r["score"].items()) +
+              "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" +
+                      ("" if g["given"] else " (not given: no pass after a dropped ball)")
+                      for g in r["goals"]))
+        pieces = ", ".join(f"{p['command']} {p['team'] or 'both'} x{p['count']}"
+                           for p in r["set_pieces"])
+        print(f"match: refereed by petrel-referee: {pieces}; the ball left the field "
+              f"{r['outs']} times, was stuck {r['stuck']} times; set pieces played in time "
+              f"{r['played_in_time']}, released by the timer {r['timer_expired']}")
+        for c in r["clients"]:
+            print(f"  bridge {c['peer']}: {c['worldstates']} worldstate frames"
+                  + (f" of {c['team']}" if c["team"] else "")
+                  + (f", {c['bad_frames']} bad" if c["bad_frames"] else ""))
+        if not ref_ok:
+            print("  WRONG: the referee did not see the match to its end")
+else:
+    ref_ok = True
+    print("match: refereed by a script: no score kept")
 
-ok = bool(summary)
+ok = bool(summary) and ref_ok
 anyone_had_ball = False
 cpu = []
 if not summary:

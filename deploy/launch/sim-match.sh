@@ -2,9 +2,14 @@
 # The main demo: a simulated match. simworld (MuJoCo) serves every robot's
 # devices over DDS; each robot is its own petrel-robot --sim process (atlas on
 # the simulated devices, the team's Petri nets deciding, the team bus between
-# teammates); the referee box plays deploy/games/sim-match.txt. All on one DDS
-# domain on this host. At the end: the score and what every robot did.
+# teammates). The automatic referee (petrel-referee) watches the world and
+# referees, as an MSL RefBox on TCP; the bridge (petrel-refbox --bridge)
+# connects to it as at a tournament and puts its commands on the bus. All on
+# one DDS domain on this host. At the end: the score and what every robot did.
 #   deploy/launch/sim-match.sh [BUILD_DIR] [DOMAIN] [PER_TEAM] [GAME]
+# GAME: the length of a half in sim seconds (default 50; two halves), or a
+# referee script (e.g. deploy/games/sim-match.txt), played by petrel-refbox
+# --script instead of the referee (the tests of set pieces; nobody keeps score).
 # Environment: PETREL_TRANSPORT (default shm: every process is on this host,
 # and Fast DDS 2.9 would send each sample a second time over UDP with
 # "loopback"), PETREL_SENSOR_HZ (default 50: odometry and the clock at the
@@ -17,7 +22,7 @@ build=${1:-build/release}
 domain=${2:-${PETREL_DOMAIN:-0}}
 per_team=${3:-5}
 here=$(cd "$(dirname "$0")/../.." && pwd)
-game=${4:-$here/deploy/games/sim-match.txt}
+game=${4:-50}
 bin="$build/bin"
 logs=$(mktemp -d -t petrel-match.XXXXXX)
 pids=()
@@ -27,8 +32,18 @@ trap cleanup EXIT
 export PETREL_TRANSPORT=${PETREL_TRANSPORT:-shm}
 sensor_hz=${PETREL_SENSOR_HZ:-50}
 
-game_s=$(awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$game")
-echo "match: cyan vs magenta, $per_team robots each, ${game_s} s, domain $domain (logs in $logs)"
+if [ -f "$game" ]; then
+  game_s=$(awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$game")
+  referee="a referee script ($(basename "$game"))"
+elif [[ "$game" =~ ^[0-9]+$ ]] && [ "$game" -gt 0 ]; then
+  half_s=$game
+  game_s=$((2 * half_s + 30))  # two halves, the half time and the kick-offs' set-ups
+  referee="petrel-referee, two halves of $half_s s"
+else
+  echo "sim-match: GAME '$game' is neither a referee script nor a half's length in seconds" >&2
+  exit 2
+fi
+echo "match: cyan vs magenta, $per_team robots each, about ${game_s} s, $referee, domain $domain (logs in $logs)"
 recorder=
 if [ -n "${PETREL_RECORD:-}" ]; then
   # Before the world: the recording holds the match from its first sample.
@@ -38,11 +53,27 @@ if [ -n "${PETREL_RECORD:-}" ]; then
   pids+=($recorder)
   for _ in $(seq 1 100); do grep -q '"event":"ready"' "$logs/record.jsonl" 2>/dev/null && break; sleep 0.1; done
 fi
-"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 --goals \
+"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 \
   --transport "$PETREL_TRANSPORT" --sensor-hz "$sensor_hz" ${PETREL_SIMWORLD_ARGS:-} \
   --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
 pids+=($world)
+if [ -n "${half_s:-}" ]; then
+  # The referee listens at once (any free port); it kicks off when the world
+  # is up and the bridge has connected.
+  "$bin/petrel-referee" --domain "$domain" --transport "$PETREL_TRANSPORT" --listen 0 \
+    --bind 127.0.0.1 --half-s "$half_s" --half-time-s 5 --wait-clients 1 --wait-s 300 \
+    > "$logs/referee.jsonl" 2> "$logs/referee.log" &
+  referee_pid=$!
+  pids+=($referee_pid)
+  port=
+  for _ in $(seq 1 100); do
+    port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' "$logs/referee.jsonl" 2>/dev/null)
+    [ -n "$port" ] && break
+    sleep 0.1
+  done
+  [ -n "$port" ] || { echo "match: petrel-referee did not start (see $logs/referee.log)"; exit 1; }
+fi
 
 robots=()
 while read -r line; do
@@ -64,12 +95,20 @@ for _ in $(seq 1 120); do
   sleep 0.5
 done
 echo "match: $ready robots ready; kick-off"
-"$bin/petrel-refbox" --domain "$domain" --script "$game" --exit-when-done \
-  > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+if [ -n "${half_s:-}" ]; then
+  # The team's bridge to the box, as at a tournament: the box's commands onto the bus.
+  "$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
+    --bridge "127.0.0.1:$port" > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+else
+  "$bin/petrel-refbox" --domain "$domain" --script "$game" --exit-when-done \
+    > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+fi
 pids+=($!)
 
 status=0
 for p in "${robots[@]}"; do wait "$p" || status=1; done
+# The referee ends a second after END_GAME, with its summary.
+[ -z "${referee_pid:-}" ] || wait "$referee_pid" || status=1
 kill -TERM "$world" 2>/dev/null || true
 wait "$world" || true
 [ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "match_watch.h"
+#include "team_frame.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/dds_devices.h"
 #include "petrel/atlas/vision.h"

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "match_watch.h"
+#include "team_frame.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/vision.h"
 #include "petrel/services/bus_options.h"
@@ -29,9 +29,6 @@ using petrel::simworld::WorldServerConfig;
 namespace sim = petrel::sim;
 namespace atlas = petrel::atlas;
 namespace wisdom = petrel::wisdom;
-using petrel::simworld::OutOfFieldRestart;
-using petrel::simworld::Scoreboard;
-using petrel::simworld::ScoredBy;
 using petrel::simworld::ToTeamFrame;
 
 // Teams for n robots: up to five cyan, the rest magenta, in kick-off formation.
@@ -161,11 +158,6 @@ int main(int argc, char** argv) {
   bool print_start_poses = false;
   app.add_flag("--print-start-poses", print_start_poses,
                "print where every robot starts (JSON lines, its team's field frame) and exit");
-  bool goals = false;
-  app.add_flag("--goals", goals,
-               "watch for goals and balls out of the field: print each (JSON line), keep the "
-               "score, put the ball back (centre spot after a goal, just inside the line after "
-               "an out); a summary line at the end");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -212,44 +204,15 @@ int main(int argc, char** argv) {
     WorldServer world(config);
     spdlog::info("simworld: {} robots, dt {} s, camera {}, domain {}, rtf {}",
                  world.model().num_robots(), dt, camera, domain, rtf);
-    std::vector<std::string> teams;
-    for (const sim::TeamSpec& t : config.spec.teams) teams.push_back(t.name);
-    Scoreboard score(teams);
     const auto started = std::chrono::steady_clock::now();
-    int outs = 0;  // balls put back after leaving the field
-    auto score_json = [&] {
-      nlohmann::json j = nlohmann::json::object();
-      for (const std::string& t : teams) j[t] = score.goals(t);
-      return j;
-    };
-    // Goals are looked for every slice; the log line every 5 s.
-    const double slice = goals ? 0.05 : 5.0;
+    // The ball moves by physics and by the referee's BallPlacement only
+    // (petrel-referee puts it on each set piece's spot). Run in slices, for
+    // the signal and the log line every 5 s.
+    const double slice = 0.25;
     double next_log = 5.0;
     for (double done = 0.0; seconds <= 0.0 || done < seconds - 1e-9; done += slice) {
       world.Run(seconds > 0.0 ? std::min(slice, seconds - done) : slice, rtf);
       if (shutdown.Requested()) break;  // SIGINT / SIGTERM: end cleanly, with the summary
-      if (goals) {
-        const sim::BallTruth ball = sim::GetBallTruth(world.model(), world.state());
-        if (const auto scorer = ScoredBy(config.spec.field, ball, teams)) {
-          score.Goal(*scorer, world.time());
-          std::cout << nlohmann::json{{"event", "goal"},
-                                      {"team", *scorer},
-                                      {"t_s", world.time()},
-                                      {"score", score_json()}}
-                           .dump()
-                    << std::endl;
-          sim::PlaceBall(world.model(), {0.0, 0.0}, {0.0, 0.0}, &world.state());
-        } else if (const auto restart = OutOfFieldRestart(config.spec.field, ball)) {
-          ++outs;
-          std::cout << nlohmann::json{{"event", "out"},
-                                      {"t_s", world.time()},
-                                      {"at",
-                                       nlohmann::json::array({ball.position[0], ball.position[1]})}}
-                           .dump()
-                    << std::endl;
-          sim::PlaceBall(world.model(), *restart, {0.0, 0.0}, &world.state());
-        }
-      }
       if (world.time() + 1e-9 >= next_log) {
         const auto& st = world.stats();
         spdlog::info("t = {:.1f} s, step {:.1f} us, {} frames", world.time(),
@@ -257,24 +220,23 @@ int main(int argc, char** argv) {
         next_log += 5.0;
       }
     }
-    if (goals) {
-      rusage u{};
-      getrusage(RUSAGE_SELF, &u);
-      const double cpu_s = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-                           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-      const double wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      const sim::BallTruth ball = sim::GetBallTruth(world.model(), world.state());
-      std::cout
-          << nlohmann::json{{"event", "summary"},
-                            {"t_s", world.time()},
-                            {"score", score_json()},
-                            {"cpu_s", cpu_s},
-                            {"wall_s", wall_s},
-                            {"ball", nlohmann::json::array({ball.position[0], ball.position[1]})}}
-                 .dump()
-          << std::endl;
-    }
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    const double cpu_s = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+                         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const sim::BallTruth ball = sim::GetBallTruth(world.model(), world.state());
+    std::cout << nlohmann::json{{"event", "summary"},
+                                {"t_s", world.time()},
+                                {"cpu_s", cpu_s},
+                                {"wall_s", wall_s},
+                                {"real_time_factor", wall_s > 0 ? world.time() / wall_s : 0.0},
+                                {"ball_placements", world.stats().ball_placements},
+                                {"placements_refused", world.stats().placements_refused},
+                                {"ball", nlohmann::json::array({ball.position[0], ball.position[1]})}}
+                     .dump()
+              << std::endl;
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("simworld: {}", e.what());

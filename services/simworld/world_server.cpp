@@ -1,6 +1,7 @@
 #include "world_server.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -56,6 +57,7 @@ WorldServer::WorldServer(const WorldServerConfig& config) : config_(config) {
   participant_ = comms::Participant::Create(pc);
   clock_writer_ = participant_->CreateWriter<comms::SimClockTick>();
   truth_writer_ = participant_->CreateWriter<comms::GroundTruth>();
+  placement_reader_ = participant_->CreateReader<comms::BallPlacement>();
   for (int i = 0; i < model_->num_robots(); ++i) {
     const sim::RobotHandle& h = model_->robot(i);
     const comms::EndpointOptions at{h.team, h.number};
@@ -96,6 +98,25 @@ bool WorldServer::WaitForRobots(std::chrono::milliseconds timeout) {
 
 void WorldServer::TakeCommands() {
   const double now = state_->time();
+  placements_.clear();
+  placement_reader_->Take(&placements_);
+  for (const comms::BallPlacement& p : placements_) {
+    const wisdom::FieldGeometry& f = config_.spec.field;
+    if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) ||
+        std::abs(p.position.x) > f.half_length() + f.run_off ||
+        std::abs(p.position.y) > f.half_width() + f.run_off) {
+      if (stats_.placements_refused++ == 0) {
+        std::fprintf(stderr,
+                     "simworld: refusing a BallPlacement at (%g, %g): off the floor (expected "
+                     "|x| <= %g, |y| <= %g); later ones are only counted\n",
+                     p.position.x, p.position.y, f.half_length() + f.run_off,
+                     f.half_width() + f.run_off);
+      }
+      continue;
+    }
+    sim::PlaceBall(*model_, p.position, {0.0, 0.0}, state_.get());
+    ++stats_.ball_placements;
+  }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = *robots_[i];
     const int index = static_cast<int>(i);

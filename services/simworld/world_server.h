@@ -49,9 +49,14 @@ struct WorldServerStats {
   double io_s = 0.0;       ///< wall time taking commands and publishing
   std::uint64_t frames = 0;
   double frame_s = 0.0;  ///< wall time rendering or synthesising camera output
+  std::uint64_t ball_placements = 0;  ///< BallPlacement requests carried out
+  std::uint64_t placements_refused = 0;  ///< requests off the floor (reported once)
 };
 
-/// The world service. Single-threaded: call Step from one thread.
+/// The world service. Single-threaded: call Step from one thread. The ball
+/// moves only by physics and by the referee's BallPlacement requests (a
+/// referee puts it on each set piece's spot): the world never puts it back
+/// by itself.
 class WorldServer {
  public:
   /// Builds the world and its endpoints. @throws sim::SimError or
@@ -98,6 +103,8 @@ class WorldServer {
   std::vector<std::unique_ptr<Robot>> robots_;
   std::unique_ptr<comms::Writer<comms::SimClockTick>> clock_writer_;
   std::unique_ptr<comms::Writer<comms::GroundTruth>> truth_writer_;
+  std::unique_ptr<comms::Reader<comms::BallPlacement>> placement_reader_;
+  std::vector<comms::BallPlacement> placements_;
   double next_sensor_ = 0.0, next_camera_ = 0.0, next_truth_ = 0.0;
   WorldServerStats stats_;
   std::chrono::steady_clock::time_point started_;

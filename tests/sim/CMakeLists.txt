@@ -22,10 +22,6 @@ add_test(NAME sim_match_processes
 set_tests_properties(sim_match_processes PROPERTIES LABELS multiprocess TIMEOUT 300
                      RUN_SERIAL TRUE)  # eight processes: alone, so the world keeps real time
 
-# simworld's match watch: goals and balls out of the field (plain functions).
-petrel_add_test(sim_match_watch_test SOURCES match_watch_test.cpp DEPS petrel_simworld_server
-                LABELS unit)
-
 # petrel-robot's real mode on a robot file: the board emulator's ptys, a video
 # rendered by the sim's camera model, the referee box over DDS (domain 141).
 petrel_add_test(real_robot_mode_test SOURCES real_robot_mode_test.cpp

@@ -46,7 +46,7 @@ await_line() {
   done
 }
 
-"$bin/simworld" --per-team $per_team --camera synthetic --rtf 1 --goals --transport shm \
+"$bin/simworld" --per-team $per_team --camera synthetic --rtf 1 --transport shm \
   --sensor-hz 50 --seconds 120 --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 pids+=($!)
 "$bin/petrel-record" --domain "$domain" --transport shm --out "$logs/match.mcap" \
