@@ -463,8 +463,8 @@ int Run(const BenchOptions& o) {
     comms::BallPlacement p;
     p.sequence_number = ++placements;
     p.stamp = now->sim_time;
-    p.position = referee::RestartSpots{field}.DroppedBall({now->ball.position[0],
-                                                           now->ball.position[1]});
+    p.position =
+        referee::RestartSpots{field}.DroppedBall({now->ball.position[0], now->ball.position[1]});
     placement->Write(p);
   };
   if (!referee->WaitForReaders(o.robots, milliseconds(120000))) {

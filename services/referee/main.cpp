@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "petrel/comms/participant.h"
+#include "petrel/refbox/protocol.h"
 #include "petrel/referee/auto_referee.h"
 #include "petrel/referee/refbox_server.h"
-#include "petrel/refbox/protocol.h"
 #include "petrel/services/bus_options.h"
 #include "petrel/services/shutdown_signal.h"
 
@@ -76,15 +76,16 @@ class Match {
           Perform(ref_->Begin(SimSeconds(*latest)), *latest);
         } else if (now > wait_until) {
           std::cerr << "petrel-referee: error: after " << o_.wait_s << " s "
-                    << (world ? "" : "no simulator (no ground truth, or nobody reads "
-                                     "BallPlacement) on domain " +
-                                         std::to_string(o_.bus.domain))
+                    << (world ? ""
+                              : "no simulator (no ground truth, or nobody reads "
+                                "BallPlacement) on domain " +
+                                    std::to_string(o_.bus.domain))
                     << (!world && !clients ? " and " : "")
-                    << (clients ? ""
-                                : std::to_string(server_->clients()) + " of " +
-                                      std::to_string(o_.wait_clients) +
-                                      " bridges connected to port " +
-                                      std::to_string(server_->port()))
+                    << (clients
+                            ? ""
+                            : std::to_string(server_->clients()) + " of " +
+                                  std::to_string(o_.wait_clients) + " bridges connected to port " +
+                                  std::to_string(server_->port()))
                     << "\n";
           return 3;
         }
@@ -158,15 +159,15 @@ class Match {
     const referee::MatchRecord& r = ref_->record();
     json goals = json::array();
     for (const referee::GoalRecord& g : r.goal_log) {
-      goals.push_back({{"t_s", g.t_s},
-                       {"team", o_.rules.teams[static_cast<std::size_t>(g.team)]},
-                       {"given", g.given},
-                       {"last_touch",
-                        g.last_touch_team < 0
-                            ? json(nullptr)
-                            : json({{"team", o_.rules.teams[static_cast<std::size_t>(
-                                                 g.last_touch_team)]},
-                                    {"robot", g.last_touch_robot}})}});
+      goals.push_back(
+          {{"t_s", g.t_s},
+           {"team", o_.rules.teams[static_cast<std::size_t>(g.team)]},
+           {"given", g.given},
+           {"last_touch",
+            g.last_touch_team < 0
+                ? json(nullptr)
+                : json({{"team", o_.rules.teams[static_cast<std::size_t>(g.last_touch_team)]},
+                        {"robot", g.last_touch_robot}})}});
     }
     json set_pieces = json::array();
     for (const auto& [key, n] : r.set_pieces) {

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "team_frame.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/dds_devices.h"
 #include "petrel/atlas/vision.h"
 #include "petrel/robot/local_team_network.h"
 #include "petrel/robot/robot.h"
 #include "sim_to_atlas.h"
+#include "team_frame.h"
 #include "world_server.h"
 
 namespace petrel::simworld {

@@ -13,12 +13,12 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "team_frame.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/vision.h"
 #include "petrel/services/bus_options.h"
 #include "petrel/services/shutdown_signal.h"
 #include "sim_to_atlas.h"
+#include "team_frame.h"
 #include "world_server.h"
 
 namespace {
@@ -234,7 +234,8 @@ int main(int argc, char** argv) {
                                 {"real_time_factor", wall_s > 0 ? world.time() / wall_s : 0.0},
                                 {"ball_placements", world.stats().ball_placements},
                                 {"placements_refused", world.stats().placements_refused},
-                                {"ball", nlohmann::json::array({ball.position[0], ball.position[1]})}}
+                                {"ball",
+                                 nlohmann::json::array({ball.position[0], ball.position[1]})}}
                      .dump()
               << std::endl;
     return 0;

@@ -48,8 +48,8 @@ struct WorldServerStats {
   double physics_s = 0.0;  ///< wall time in sim::Step
   double io_s = 0.0;       ///< wall time taking commands and publishing
   std::uint64_t frames = 0;
-  double frame_s = 0.0;  ///< wall time rendering or synthesising camera output
-  std::uint64_t ball_placements = 0;  ///< BallPlacement requests carried out
+  double frame_s = 0.0;                  ///< wall time rendering or synthesising camera output
+  std::uint64_t ball_placements = 0;     ///< BallPlacement requests carried out
   std::uint64_t placements_refused = 0;  ///< requests off the floor (reported once)
 };
 

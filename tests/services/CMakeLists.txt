@@ -11,3 +11,12 @@ if(PETREL_BUILD_SIM)
   add_dependencies(record_replay_test petrel-record petrel-replay simworld petrel-robot
                    petrel-refbox)
 endif()
+
+# petrel-referee on an empty simulated world over real TCP (domain 30).
+if(PETREL_BUILD_SIM)
+  petrel_add_test(referee_process_test SOURCES referee_process_test.cpp
+                  DEPS petrel_refbox_core petrel::comms petrel_test_subprocess
+                       nlohmann_json::nlohmann_json
+                  LABELS multiprocess TIMEOUT 180)
+  add_dependencies(referee_process_test petrel-referee simworld)
+endif()

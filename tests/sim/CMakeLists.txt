@@ -14,11 +14,11 @@ petrel_add_test(sim_camera_video_test SOURCES sim_camera_video_test.cpp
                 LABELS sim TIMEOUT 300)
 add_dependencies(sim_camera_video_test sim-camera-video)
 
-# The main demo, short: simworld, three petrel-robot --sim processes per team
-# and the referee box, each its own process, on domain 135 over loopback.
+# The main demo, short: simworld, three petrel-robot --sim processes per team,
+# the automatic referee (two halves of 10 s) and the bridge to it, each its own
+# process, on domain 135.
 add_test(NAME sim_match_processes
-         COMMAND ${PROJECT_SOURCE_DIR}/deploy/launch/sim-match.sh ${PROJECT_BINARY_DIR} 135 3
-                 ${CMAKE_CURRENT_SOURCE_DIR}/games/short-match.txt)
+         COMMAND ${PROJECT_SOURCE_DIR}/deploy/launch/sim-match.sh ${PROJECT_BINARY_DIR} 135 3 10)
 set_tests_properties(sim_match_processes PROPERTIES LABELS multiprocess TIMEOUT 300
                      RUN_SERIAL TRUE)  # eight processes: alone, so the world keeps real time
 

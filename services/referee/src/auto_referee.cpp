@@ -9,7 +9,9 @@ namespace {
 
 using wisdom::RefereeCommandKind;
 
-wisdom::Vec2 BallXY(const comms::BallTruth& ball) { return {ball.position[0], ball.position[1]}; }
+wisdom::Vec2 BallXY(const comms::BallTruth& ball) {
+  return {ball.position[0], ball.position[1]};
+}
 
 bool IsSetPiece(RefereeCommandKind k) {
   switch (k) {
@@ -52,8 +54,8 @@ void Validate(const RefereeConfig& c) {
           "a radius > 0 and a margin >= 0 metres");
   Require(c.first_kickoff == 0 || c.first_kickoff == 1,
           "first_kickoff " + std::to_string(c.first_kickoff), "0 or 1 (a team's index)");
-  Require(c.restart_inside >= 0.0 && c.restart_inside < 0.5 * c.field.width,
-          "restart_inside", "0 .. half the field's width");
+  Require(c.restart_inside >= 0.0 && c.restart_inside < 0.5 * c.field.width, "restart_inside",
+          "0 .. half the field's width");
 }
 
 AutoReferee::AutoReferee(RefereeConfig config)
@@ -85,8 +87,7 @@ void AutoReferee::StopFor(double t, RefereeCommandKind kind, int team, const wis
   spot_ = spot;
   Queue(t, RefereeCommandKind::kStop, -1, spot, reason);
   Queue(t + config_.stop_s, kind, team, std::nullopt, reason);
-  Queue(t + config_.stop_s + config_.setup_s, RefereeCommandKind::kStart, -1, std::nullopt,
-        reason);
+  Queue(t + config_.stop_s + config_.setup_s, RefereeCommandKind::kStart, -1, std::nullopt, reason);
   phase_ = Phase::kRestart;
 }
 
@@ -119,8 +120,7 @@ void AutoReferee::Touches(const comms::GroundTruth& truth) {
     }
   }
   if (!truth.ball.held_by_team.empty()) {  // the simulator says who holds it
-    const auto it =
-        std::find(config_.teams.begin(), config_.teams.end(), truth.ball.held_by_team);
+    const auto it = std::find(config_.teams.begin(), config_.teams.end(), truth.ball.held_by_team);
     if (it != config_.teams.end()) {
       team = static_cast<int>(it - config_.teams.begin());
       robot = truth.ball.held_by_robot;
@@ -146,10 +146,10 @@ void AutoReferee::EndHalf(double t) {
     Queue(resume, RefereeCommandKind::kSecondHalf, -1, std::nullopt, "the second half");
     spot_ = spots_.KickOff();
     Queue(resume, RefereeCommandKind::kStop, -1, spot_, "kick-off of the second half");
-    Queue(resume + config_.stop_s, RefereeCommandKind::kKickoff, second_half_kickoff_,
-          std::nullopt, "kick-off of the second half");
-    Queue(resume + config_.stop_s + config_.setup_s, RefereeCommandKind::kStart, -1,
-          std::nullopt, "kick-off of the second half");
+    Queue(resume + config_.stop_s, RefereeCommandKind::kKickoff, second_half_kickoff_, std::nullopt,
+          "kick-off of the second half");
+    Queue(resume + config_.stop_s + config_.setup_s, RefereeCommandKind::kStart, -1, std::nullopt,
+          "kick-off of the second half");
   } else {
     const std::string why = "end of the match";
     Queue(t, RefereeCommandKind::kStop, -1, std::nullopt, why);
@@ -186,9 +186,8 @@ bool AutoReferee::Watch(const comms::GroundTruth& truth, double t) {
   const auto out = BallLeftField(config_.field, ball);
   if (!out) return false;
   ++record_.outs;
-  const std::string by =
-      last_team_ < 0 ? std::string("nobody")
-                     : TeamName(last_team_) + " " + std::to_string(last_robot_);
+  const std::string by = last_team_ < 0 ? std::string("nobody")
+                                        : TeamName(last_team_) + " " + std::to_string(last_robot_);
   if (last_team_ < 0) {
     StopFor(t, RefereeCommandKind::kDropBall, -1, spots_.DroppedBall(out->crossed),
             "ball out, nobody touched it since the restart");

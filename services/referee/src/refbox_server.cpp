@@ -40,8 +40,8 @@ RefBoxServer::RefBoxServer(const std::string& bind_address, int port) {
   setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
       listen(listen_fd_, 8) != 0) {
-    const auto e = SystemError("RefBox server: cannot listen on " + bind_address + ":" +
-                               std::to_string(port));
+    const auto e =
+        SystemError("RefBox server: cannot listen on " + bind_address + ":" + std::to_string(port));
     close(listen_fd_);
     throw e;
   }
@@ -55,14 +55,16 @@ RefBoxServer::~RefBoxServer() {
   if (listen_fd_ >= 0) close(listen_fd_);
 }
 
-int RefBoxServer::clients() const { return static_cast<int>(clients_.size()); }
+int RefBoxServer::clients() const {
+  return static_cast<int>(clients_.size());
+}
 
 void RefBoxServer::Accept(std::vector<std::string>* messages) {
   for (;;) {
     sockaddr_in peer{};
     socklen_t len = sizeof peer;
-    const int fd = accept4(listen_fd_, reinterpret_cast<sockaddr*>(&peer), &len,
-                           SOCK_CLOEXEC | SOCK_NONBLOCK);
+    const int fd =
+        accept4(listen_fd_, reinterpret_cast<sockaddr*>(&peer), &len, SOCK_CLOEXEC | SOCK_NONBLOCK);
     if (fd < 0) return;  // EAGAIN: nobody else waits
     const int one = 1;
     setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
@@ -142,8 +144,8 @@ int RefBoxServer::Broadcast(const std::string& frame) {
     std::size_t sent = 0;
     bool failed = false;
     while (sent < frame.size()) {
-      const ssize_t n = send(clients_[i].fd, frame.data() + sent, frame.size() - sent,
-                             MSG_NOSIGNAL);
+      const ssize_t n =
+          send(clients_[i].fd, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
       if (n > 0) {
         sent += static_cast<std::size_t>(n);
       } else if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) {

@@ -17,10 +17,10 @@ TEST(MatchRulesTest, AGoalIsTheWholeBallOverTheLineBetweenThePostsUnderTheBar) {
   const double line = f.half_length() + 0.5 * f.line_width + f.ball_radius;
   EXPECT_EQ(ScoringTeam(f, BallAt(line + 0.01, 0.0)), 0);  // at +x: the first team attacks it
   EXPECT_EQ(ScoringTeam(f, BallAt(-line - 0.01, 0.5)), 1);
-  EXPECT_FALSE(ScoringTeam(f, BallAt(line - 0.01, 0.0)));       // on the line
-  EXPECT_FALSE(ScoringTeam(f, BallAt(line + 0.1, 1.2)));        // wide of the post
-  EXPECT_FALSE(ScoringTeam(f, BallAt(line + 0.1, 0.0, 1.2)));   // over the bar
-  EXPECT_FALSE(ScoringTeam(f, BallAt(line + 0.6, 0.0)));        // past the net
+  EXPECT_FALSE(ScoringTeam(f, BallAt(line - 0.01, 0.0)));      // on the line
+  EXPECT_FALSE(ScoringTeam(f, BallAt(line + 0.1, 1.2)));       // wide of the post
+  EXPECT_FALSE(ScoringTeam(f, BallAt(line + 0.1, 0.0, 1.2)));  // over the bar
+  EXPECT_FALSE(ScoringTeam(f, BallAt(line + 0.6, 0.0)));       // past the net
 }
 
 TEST(MatchRulesTest, ABallOutSaysWhichLineItCrossedAndWhere) {

@@ -32,21 +32,21 @@ struct RefereeConfig {
   /// The two teams in world order: the first attacks +x (ground truth's frame).
   std::vector<std::string> teams{"cyan", "magenta"};
   wisdom::FieldGeometry field;
-  double robot_radius = 0.24;   ///< a robot's body radius, for touches [m]
-  double touch_margin = 0.04;   ///< a robot this near the ball's surface touches it [m]
-  double half_s = 300.0;        ///< length of a half, from its kick-off's START
-  int halves = 2;               ///< 1 or 2
-  double half_time_s = 10.0;    ///< the break between the halves
-  double stop_s = 1.0;          ///< from STOP to the set piece's command
-  double setup_s = 5.0;         ///< from the set piece's command to START
-  double set_piece_s = 7.0;     ///< after START, the ball is in play when played or after this
-  double played_distance = 0.3; ///< the ball moved this far from its spot: it was played [m]
-  double stuck_s = 15.0;        ///< the ball stays within stuck_radius this long: a dropped ball
-  double stuck_radius = 0.5;    ///< [m]
+  double robot_radius = 0.24;    ///< a robot's body radius, for touches [m]
+  double touch_margin = 0.04;    ///< a robot this near the ball's surface touches it [m]
+  double half_s = 300.0;         ///< length of a half, from its kick-off's START
+  int halves = 2;                ///< 1 or 2
+  double half_time_s = 10.0;     ///< the break between the halves
+  double stop_s = 1.0;           ///< from STOP to the set piece's command
+  double setup_s = 5.0;          ///< from the set piece's command to START
+  double set_piece_s = 7.0;      ///< after START, the ball is in play when played or after this
+  double played_distance = 0.3;  ///< the ball moved this far from its spot: it was played [m]
+  double stuck_s = 15.0;         ///< the ball stays within stuck_radius this long: a dropped ball
+  double stuck_radius = 0.5;     ///< [m]
   /// After a dropped ball, a goal counts only if two robots of the scoring
   /// team touched the ball since (the rules ask for a pass, thesis 3.5).
   bool pass_before_goal_after_dropped_ball = true;
-  int first_kickoff = 0;  ///< the team (index) that kicks off the first half
+  int first_kickoff = 0;        ///< the team (index) that kicks off the first half
   double restart_inside = 0.5;  ///< RestartSpots::inside [m]
 };
 
@@ -58,15 +58,15 @@ void Validate(const RefereeConfig& config);
 struct RefereeCall {
   double t_s = 0.0;  ///< sim time of the call
   wisdom::RefereeCommandKind command = wisdom::RefereeCommandKind::kStop;
-  std::string target_team;              ///< "" for both teams
+  std::string target_team;                 ///< "" for both teams
   std::optional<wisdom::Vec2> place_ball;  ///< have the ball put here, at rest (world frame)
-  std::string reason;                   ///< why, for the log: "goal of cyan", ...
+  std::string reason;                      ///< why, for the log: "goal of cyan", ...
 };
 
 /// A goal as the referee gave it (or not).
 struct GoalRecord {
   double t_s = 0.0;
-  int team = 0;            ///< the scoring team's index
+  int team = 0;              ///< the scoring team's index
   int last_touch_team = -1;  ///< -1: nobody touched the ball since the restart
   int last_touch_robot = -1;
   bool given = true;  ///< false: not given (no pass after a dropped ball)
@@ -81,8 +81,8 @@ struct MatchRecord {
   int played_in_time = 0;  ///< set pieces whose ball was played before the timer ran out
   int timer_expired = 0;   ///< set pieces released by the timer
   int outs = 0;
-  int stuck = 0;           ///< dropped balls for a stuck ball
-  int ball_replaced = 0;   ///< balls put back on their spot before START (pushed during set-up)
+  int stuck = 0;          ///< dropped balls for a stuck ball
+  int ball_replaced = 0;  ///< balls put back on their spot before START (pushed during set-up)
 };
 
 /// The referee. Not thread-safe.
@@ -140,8 +140,8 @@ class AutoReferee {
   std::vector<Queued> queue_;
   MatchRecord record_;
 
-  int half_ = 0;               // 1 or 2 once begun
-  double half_start_ = -1.0;   // sim time of the half's kick-off START; -1 before it
+  int half_ = 0;              // 1 or 2 once begun
+  double half_start_ = -1.0;  // sim time of the half's kick-off START; -1 before it
   int second_half_kickoff_ = 1;
   wisdom::Vec2 spot_;          // where the current set piece's ball was put
   double taking_since_ = 0.0;  // START of the set piece being taken

@@ -37,7 +37,9 @@ std::optional<BallOut> BallLeftField(const wisdom::FieldGeometry& field,
                                      const comms::BallTruth& ball);
 
 /// Index of the team that defends the goal line at @p end (+1: the second team).
-inline int DefenderOf(int end) { return end > 0 ? 1 : 0; }
+inline int DefenderOf(int end) {
+  return end > 0 ? 1 : 0;
+}
 
 /// Where the ball is put for each restart (world frame). @p inside: how far
 /// inside the lines a ball on a line is put, so a robot can reach it from

@@ -17,8 +17,8 @@ namespace petrel::referee {
 
 /// What one client sent.
 struct RefBoxClientStats {
-  std::string peer;             ///< "address:port"
-  std::string team;             ///< teamName of its last worldstate ("" before one)
+  std::string peer;               ///< "address:port"
+  std::string team;               ///< teamName of its last worldstate ("" before one)
   std::uint64_t worldstates = 0;  ///< well-formed worldstate frames
   std::uint64_t bad_frames = 0;   ///< frames that were not a worldstate (reported once)
   bool connected = true;

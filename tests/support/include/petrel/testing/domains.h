@@ -30,9 +30,10 @@ inline constexpr int kWriterTeardown = 19;
 inline constexpr int kWakeup = 20;
 inline constexpr int kDiscoveryNames = 21;
 inline constexpr int kTeamLab = 22;
-inline constexpr int kRecordMatch = 23;   ///< petrel-record on a simulated match
-inline constexpr int kRecordReplay = 24;  ///< that recording replayed and recorded again
-inline constexpr int kRecordCrash = 25;   ///< petrel-record killed while recording
+inline constexpr int kRecordMatch = 23;     ///< petrel-record on a simulated match
+inline constexpr int kRecordReplay = 24;    ///< that recording replayed and recorded again
+inline constexpr int kRecordCrash = 25;     ///< petrel-record killed while recording
+inline constexpr int kRefereeProcess = 30;  ///< petrel-referee on an empty simulated world
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
 
