@@ -4,14 +4,22 @@ what every robot did, from the JSON lines petrel-referee (referee.jsonl, when
 the automatic referee refereed), simworld and the robots wrote.
 Exit status 1 if the match did not run as a match: a robot that did not follow
 the game to its end, did not hear its whole team, never left RoleStop, or whose
-team actions failed; or nobody ever had the ball.
-Usage: match_report.py LOG_DIR PER_TEAM"""
+team actions failed; or nobody ever had the ball; or (--min-commitments N) a
+team established fewer than N commitments.
+Usage: match_report.py LOG_DIR PER_TEAM [--min-commitments N]"""
+import argparse
 import json
 import pathlib
 import sys
 
-logs = pathlib.Path(sys.argv[1])
-per_team = int(sys.argv[2])
+parser = argparse.ArgumentParser(description="the report of a simulated match")
+parser.add_argument("logs", type=pathlib.Path, help="the match's logs folder")
+parser.add_argument("per_team", type=int, help="robots per team")
+parser.add_argument("--min-commitments", type=int, default=0,
+                    help="fail if a team established fewer commitments than this")
+args = parser.parse_args()
+logs = args.logs
+per_team = args.per_team
 
 
 def lines(path):
@@ -93,8 +101,12 @@ for team in ("cyan", "magenta"):
               f"; mostly {', '.join(k for k, _ in top)}; ball {s['has_ball_s']:.1f} s, "
               f"kicks {s['kicks']}, commitments {s['commitments']}" +
               (f"  WRONG: {'; '.join(problems)}" if problems else ""))
-    print(f"  {team}: {passes // 2} commitments made" +
-          ("" if had_ball else ", never had the ball"))
+    # Both ends of a commitment count it: the taker and the receiver.
+    made = passes // 2
+    print(f"  {team}: {made} commitments made" +
+          ("" if had_ball else ", never had the ball") +
+          (f"  WRONG: fewer than {args.min_commitments}" if made < args.min_commitments else ""))
+    ok &= made >= args.min_commitments
     anyone_had_ball |= had_ball
 if summary and summary[-1].get("wall_s"):
     w = summary[-1]
@@ -104,6 +116,11 @@ if cpu:
     print(f"match: a robot process used {100 * sum(c for c, _ in cpu) / len(cpu):.1f} % of a core "
           f"on average (max {100 * max(c for c, _ in cpu):.1f} %) at "
           f"{sum(t for _, t in cpu) / len(cpu):.1f} control ticks per second")
+ready = logs / "ready.json"
+if ready.exists():
+    r = json.loads(ready.read_text())
+    print(f"match: {r['ready']} of {r['of']} robots followed the world's clock "
+          f"{r['ready_s']:.1f} s after the world started")
 if not anyone_had_ball:
     print("  WRONG: nobody ever had the ball")
 ok &= anyone_had_ball

@@ -16,7 +16,8 @@
 # robots' control rate, one sample per tick), PETREL_SIMWORLD_ARGS (more
 # simworld options). docs/measurements-robot.md says what each costs.
 # PETREL_RECORD=FILE.mcap records the whole match (petrel-record, every topic;
-# docs/recording.md) and says how to watch it afterwards.
+# docs/recording.md) and says how to watch it afterwards. PETREL_LOGS=DIR keeps
+# the logs there (default: a new temporary folder).
 set -euo pipefail
 build=${1:-build/release}
 domain=${2:-${PETREL_DOMAIN:-0}}
@@ -24,16 +25,16 @@ per_team=${3:-5}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 game=${4:-50}
 bin="$build/bin"
-logs=$(mktemp -d -t petrel-match.XXXXXX)
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
-trap cleanup EXIT
+# shellcheck source=deploy/launch/match-lib.sh
+source "$here/deploy/launch/match-lib.sh"
+logs=$(match_logs_dir)
+trap match_stop_all EXIT
 
 export PETREL_TRANSPORT=${PETREL_TRANSPORT:-shm}
 sensor_hz=${PETREL_SENSOR_HZ:-50}
 
 if [ -f "$game" ]; then
-  game_s=$(awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$game")
+  game_s=$(match_game_seconds "$game")
   referee="a referee script ($(basename "$game"))"
 elif [[ "$game" =~ ^[0-9]+$ ]] && [ "$game" -gt 0 ]; then
   half_s=$game
@@ -50,14 +51,15 @@ if [ -n "${PETREL_RECORD:-}" ]; then
   "$bin/petrel-record" --domain "$domain" --transport "$PETREL_TRANSPORT" --out "$PETREL_RECORD" \
     --progress 30 > "$logs/record.jsonl" 2> "$logs/record.log" &
   recorder=$!
-  pids+=($recorder)
+  match_pids+=("$recorder")
   for _ in $(seq 1 100); do grep -q '"event":"ready"' "$logs/record.jsonl" 2>/dev/null && break; sleep 0.1; done
 fi
+match_clock_start
 "$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 \
   --transport "$PETREL_TRANSPORT" --sensor-hz "$sensor_hz" ${PETREL_SIMWORLD_ARGS:-} \
   --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
-pids+=($world)
+match_pids+=("$world")
 if [ -n "${half_s:-}" ]; then
   # The referee listens at once (any free port); it kicks off when the world
   # is up and the bridge has connected.
@@ -65,7 +67,7 @@ if [ -n "${half_s:-}" ]; then
     --bind 127.0.0.1 --half-s "$half_s" --half-time-s 5 --wait-clients 1 --wait-s 300 \
     > "$logs/referee.jsonl" 2> "$logs/referee.log" &
   referee_pid=$!
-  pids+=($referee_pid)
+  match_pids+=("$referee_pid")
   port=
   for _ in $(seq 1 100); do
     port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' "$logs/referee.jsonl" 2>/dev/null)
@@ -75,26 +77,11 @@ if [ -n "${half_s:-}" ]; then
   [ -n "$port" ] || { echo "match: petrel-referee did not start (see $logs/referee.log)"; exit 1; }
 fi
 
-robots=()
-while read -r line; do
-  read -r team robot pose < <(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["team"], d["robot"], ",".join("%.4f" % v for v in d["pose"]))' "$line")
-  "$bin/petrel-robot" --sim --domain "$domain" --team "$team" --robot "$robot" \
-    --start-pose "$pose" --team-size "$per_team" --goalkeeper 0 --report 5 \
-    > "$logs/$team-$robot.jsonl" 2> "$logs/$team-$robot.log" &
-  pids+=($!)
-  robots+=($!)
-done < <("$bin/simworld" --per-team "$per_team" --print-start-poses)
+match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 
 # The referee starts when every robot follows the world's clock.
-for _ in $(seq 1 120); do
-  ready=0
-  for f in "$logs"/cyan-*.jsonl "$logs"/magenta-*.jsonl; do
-    grep -q '"event":"status"' "$f" 2>/dev/null && ready=$((ready + 1))
-  done
-  [ "$ready" -ge $((2 * per_team)) ] && break
-  sleep 0.5
-done
-echo "match: $ready robots ready; kick-off"
+match_wait_ready "$logs" $((2 * per_team))
+echo "match: $match_ready robots ready in $match_ready_s s; kick-off"
 if [ -n "${half_s:-}" ]; then
   # The team's bridge to the box, as at a tournament: the box's commands onto the bus.
   "$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
@@ -103,10 +90,10 @@ else
   "$bin/petrel-refbox" --domain "$domain" --script "$game" --exit-when-done \
     > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
 fi
-pids+=($!)
+match_pids+=("$!")
 
 status=0
-for p in "${robots[@]}"; do wait "$p" || status=1; done
+match_wait_robots || status=1
 # The referee ends a second after END_GAME, with its summary.
 [ -z "${referee_pid:-}" ] || wait "$referee_pid" || status=1
 kill -TERM "$world" 2>/dev/null || true
@@ -114,7 +101,7 @@ wait "$world" || true
 [ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }
 
 report=0
-python3 "$here/deploy/launch/match_report.py" "$logs" "$per_team" || report=$?
+match_report "$logs" "$per_team" || report=$?
 
 if [ -n "$recorder" ]; then
   kill -INT "$recorder" 2>/dev/null || true

@@ -1,0 +1,102 @@
+# The pieces every launcher of a simulated match shares (deploy/launch/sim-match.sh
+# on one host, deploy/launch/multihost-match.sh across network namespaces):
+# source it, then
+#   match_logs_dir                         the logs folder (PETREL_LOGS or a new one)
+#   match_game_seconds GAME                the game script's length in whole seconds
+#   match_start_robots BIN PER_TEAM LOGS [petrel-robot options]
+#   match_wait_ready LOGS COUNT            until COUNT robots follow the world's clock
+#   match_wait_robots                      every robot's exit; 1 if one failed
+#   match_report LOGS PER_TEAM [options]   deploy/launch/match_report.py
+#   match_stop_all                         ends every process started (for a trap)
+# A launcher runs each robot through the function named by match_robot_launcher
+# (TEAM ROBOT COMMAND...; it must exec COMMAND, so that the pid match_pids keeps
+# is the robot's): match_robot_here by default.
+# shellcheck shell=bash
+
+match_lib_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+match_pids=()         # every process started: match_stop_all ends them
+match_robots=()       # the robots' pids, in start order
+match_robot_names=()  # their TEAM-ROBOT, in the same order
+match_robot_launcher=match_robot_here
+
+# The folder for every log of the match: $PETREL_LOGS (made if missing) or a
+# new temporary one.
+match_logs_dir() {
+  if [ -n "${PETREL_LOGS:-}" ]; then
+    mkdir -p "$PETREL_LOGS" && echo "$PETREL_LOGS"
+  else
+    mktemp -d -t petrel-match.XXXXXX
+  fi
+}
+
+# The game's length: its last command's time, rounded up to the next second.
+match_game_seconds() {  # GAME
+  awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$1"
+}
+
+match_robot_here() {  # TEAM ROBOT COMMAND...: the robot on this host
+  shift 2
+  exec "$@"
+}
+
+match_stop_all() {
+  local p
+  for p in "${match_pids[@]}"; do kill "$p" 2>/dev/null || true; done
+}
+
+# Starts one petrel-robot --sim per robot simworld places (--print-start-poses),
+# each at its start pose, logging to LOGS/TEAM-ROBOT.jsonl (stdout) and .log.
+match_start_robots() {  # BIN PER_TEAM LOGS [more petrel-robot options]
+  local bin=$1 per_team=$2 logs=$3 team robot pose
+  shift 3
+  while read -r team robot pose; do
+    "$match_robot_launcher" "$team" "$robot" "$bin/petrel-robot" --sim --team "$team" \
+      --robot "$robot" --start-pose "$pose" --team-size "$per_team" --goalkeeper 0 --report 5 \
+      "$@" > "$logs/$team-$robot.jsonl" 2> "$logs/$team-$robot.log" &
+    match_pids+=($!)
+    match_robots+=($!)
+    match_robot_names+=("$team-$robot")
+  done < <("$bin/simworld" --per-team "$per_team" --print-start-poses | python3 -c '
+import json, sys
+for line in sys.stdin:
+    d = json.loads(line)
+    print(d["team"], d["robot"], ",".join("%.4f" % v for v in d["pose"]))')
+}
+
+# Waits (at most 60 s) until COUNT robots have written a status line: they
+# follow the world's clock. Sets match_ready (how many did) and match_ready_s
+# (seconds since this shell started the wait's clock, match_clock_start), and
+# writes both to LOGS/ready.json.
+match_clock_start() { match_t0=$(date +%s.%N); }
+match_wait_ready() {  # LOGS COUNT
+  local logs=$1 count=$2 f
+  [ -n "${match_t0:-}" ] || match_clock_start
+  for _ in $(seq 1 120); do
+    match_ready=0
+    for f in "$logs"/cyan-*.jsonl "$logs"/magenta-*.jsonl; do
+      grep -q '"event":"status"' "$f" 2>/dev/null && match_ready=$((match_ready + 1))
+    done
+    [ "$match_ready" -ge "$count" ] && break
+    sleep 0.5
+  done
+  match_ready_s=$(awk -v a="$match_t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+  echo "{\"ready\": $match_ready, \"of\": $count, \"ready_s\": $match_ready_s}" > "$logs/ready.json"
+}
+
+# Waits for every robot; returns 1 (and names them) if any exited non-zero.
+match_wait_robots() {
+  local i rc status=0
+  for i in "${!match_robots[@]}"; do
+    rc=0
+    wait "${match_robots[$i]}" || rc=$?
+    if [ $rc -ne 0 ]; then
+      echo "match: robot ${match_robot_names[$i]} failed (exit status $rc)"
+      status=1
+    fi
+  done
+  return $status
+}
+
+match_report() {  # LOGS PER_TEAM [match_report.py options]
+  python3 "$match_lib_dir/match_report.py" "$@"
+}
