@@ -43,4 +43,5 @@ endif()
 if(PETREL_BUILD_SIM)
   add_subdirectory(sim)  # whole simulated robots against the MuJoCo world over DDS
   add_subdirectory(view) # petrel-view in a browser on a simulated match
+  add_subdirectory(deploy) # a simulated match across hosts (network namespaces)
 endif()

@@ -98,9 +98,16 @@ match_robot_launcher=multihost_robot
 # crosses the lossy Wi-Fi too), and make simworld stop placing the ball (drop
 # --goals' putting back, as services/referee says). match_wait_robots ends the
 # match either way: the robots stop at END_GAME.
+# The referee box starts its script once every robot's referee reader has
+# matched its writer (discovery under loss takes seconds), and stays until the
+# robots have left: Fast DDS does not repair a sample after its writer is gone,
+# so a box that exited at its last command would leave END_GAME lost for the
+# robots that missed it (the writer is keep-last-1 transient-local: while it
+# lives, the newest command reaches everyone).
 start_referee() {
   in_host ref "$bin/petrel-refbox" --domain "$domain" --transport udp \
-    --discovery-server "$servers_both" --script "$game" --exit-when-done \
+    --discovery-server "$servers_both" --script "$game" \
+    --wait-for $((2 * per_team)) --wait-s 30 \
     > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
   match_pids+=($!)
 }

@@ -34,6 +34,7 @@ inline constexpr int kRecordMatch = 23;   ///< petrel-record on a simulated matc
 inline constexpr int kRecordReplay = 24;  ///< that recording replayed and recorded again
 inline constexpr int kRecordCrash = 25;   ///< petrel-record killed while recording
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
+// 137: tests/deploy (the multi-host match, in network namespaces of its own).
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
 
 }  // namespace petrel::testing::domains
