@@ -18,6 +18,8 @@ match_pids=()         # every process started: match_stop_all ends them
 match_robots=()       # the robots' pids, in start order
 match_robot_names=()  # their TEAM-ROBOT, in the same order
 match_robot_launcher=match_robot_here
+match_ready=0    # match_wait_ready: how many robots were ready
+match_ready_s=0  # and how long it took
 
 # The folder for every log of the match: $PETREL_LOGS (made if missing) or a
 # new temporary one.
@@ -53,8 +55,8 @@ match_start_robots() {  # BIN PER_TEAM LOGS [more petrel-robot options]
     "$match_robot_launcher" "$team" "$robot" "$bin/petrel-robot" --sim --team "$team" \
       --robot "$robot" --start-pose "$pose" --team-size "$per_team" --goalkeeper 0 --report 5 \
       "$@" > "$logs/$team-$robot.jsonl" 2> "$logs/$team-$robot.log" &
-    match_pids+=($!)
-    match_robots+=($!)
+    match_pids+=("$!")
+    match_robots+=("$!")
     match_robot_names+=("$team-$robot")
   done < <("$bin/simworld" --per-team "$per_team" --print-start-poses | python3 -c '
 import json, sys

@@ -27,7 +27,7 @@ domain=${PETREL_DOMAIN:-0}
 sensor_hz=${PETREL_SENSOR_HZ:-50}
 net=${PETREL_NETNS:-mh$(($$ % 100000))}
 hosts="$here/deploy/netns/match-hosts.sh"
-# shellcheck source=match-lib.sh
+# shellcheck source=deploy/launch/match-lib.sh
 source "$here/deploy/launch/match-lib.sh"
 
 die() {
@@ -50,7 +50,9 @@ while read -r host ip _; do address[$host]=$ip; done < <("$hosts" plan "$per_tea
 # Each team's Discovery Server on its base station, UDP 11811. The position in
 # a client's list is the server's id: cyan's is id 0, magenta's id 1.
 ds_port=11811
+# shellcheck disable=SC2034 # servers_<team> is read by name in multihost_robot
 servers_cyan="${address[cyan]}:$ds_port"
+# shellcheck disable=SC2034
 servers_magenta=";${address[magenta]}:$ds_port"
 servers_both="${address[cyan]}:$ds_port;${address[magenta]}:$ds_port"
 
@@ -84,6 +86,7 @@ multihost_robot() {  # TEAM ROBOT COMMAND...
   servers="servers_$team"
   in_host "$team-$robot" "$@" --transport udp --discovery-server "${!servers}"
 }
+# shellcheck disable=SC2034 # read by match_start_robots
 match_robot_launcher=multihost_robot
 
 # The referee. Today the referee box plays the game script on the bus from the
@@ -109,7 +112,7 @@ start_referee() {
     --discovery-server "$servers_both" --script "$game" \
     --wait-for $((2 * per_team)) --wait-s 30 \
     > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
-  match_pids+=($!)
+  match_pids+=("$!")
 }
 
 echo "match: cyan vs magenta, $per_team robots each, ${game_s} s, domain $domain," \
@@ -124,7 +127,7 @@ for team in cyan magenta; do
   [ $team = magenta ] && id=1
   in_host "$team" "$here/deploy/launch/discovery-server.sh" -i $id \
     > "$logs/discovery-$team.log" 2>&1 &
-  match_pids+=($!)
+  match_pids+=("$!")
 done
 for team in cyan magenta; do
   for _ in $(seq 1 50); do grep -q "Server is running" "$logs/discovery-$team.log" && break; sleep 0.1; done
@@ -138,7 +141,7 @@ in_host world env ROS_DISCOVERY_SERVER="$servers_both" "$bin/simworld" --per-tea
   ${PETREL_SIMWORLD_ARGS:-} --seconds "$seconds" --domain "$domain" \
   > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
-match_pids+=($world)
+match_pids+=("$world")
 
 match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 
