@@ -91,16 +91,21 @@ match_robot_launcher=multihost_robot
 
 # The referee. Today the referee box plays the game script on the bus from the
 # referee's base station (host "ref"), a client of both teams' servers.
-# With the automatic referee (services/referee) this function becomes: start
-#   in_host world env ROS_DISCOVERY_SERVER="$servers_both" "$bin/petrel-referee" <its options>
-# (it watches simworld's truth over DDS and serves the MSL RefBox protocol on TCP
-# 28097 at ${address[world]}), wait until that port listens, then start
+# START_REFEREE_WITH_PETREL_REFEREE: with the automatic referee (services/referee,
+# as sim-match.sh runs it when GAME is a half's length), this function becomes
+#   in_host world "$bin/petrel-referee" --domain "$domain" --transport udp \
+#     --discovery-server "$servers_both" --listen 28097 --bind 0.0.0.0 \
+#     --half-s "$half_s" --half-time-s 5 --wait-clients 1 --wait-s 300 \
+#     > "$logs/referee.jsonl" 2> "$logs/referee.log" &
+# (it watches simworld's truth over DDS and serves the MSL RefBox protocol on
+# TCP 28097 at ${address[world]}); wait for its "listening" line in
+# referee.jsonl, then
 #   in_host ref "$bin/petrel-refbox" --domain "$domain" --transport udp \
-#     --discovery-server "$servers_both" --bridge "${address[world]}:28097"
+#     --discovery-server "$servers_both" --bridge "${address[world]}:28097" \
+#     > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
 # (the bridge relays the commands onto the bus, as at a tournament; its TCP
-# crosses the lossy Wi-Fi too), and make simworld stop placing the ball (drop
-# --goals' putting back, as services/referee says). match_wait_robots ends the
-# match either way: the robots stop at END_GAME.
+# crosses the lossy Wi-Fi too); wait for petrel-referee after the robots, as
+# sim-match.sh does, so match_report.py reads its summary.
 # The referee box starts its script once every robot's referee reader has
 # matched its writer (discovery under loss takes seconds), and stays until the
 # robots have left: Fast DDS does not repair a sample after its writer is gone,
