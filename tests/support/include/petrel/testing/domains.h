@@ -35,6 +35,7 @@ inline constexpr int kRecordReplay = 24;    ///< that recording replayed and rec
 inline constexpr int kRecordCrash = 25;     ///< petrel-record killed while recording
 inline constexpr int kRefereeProcess = 30;  ///< petrel-referee on an empty simulated world
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
+// 137: tests/deploy (the multi-host match, in network namespaces of its own).
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
 
 }  // namespace petrel::testing::domains
