@@ -3,6 +3,10 @@
 # source it, then
 #   match_logs_dir                         the logs folder (PETREL_LOGS or a new one)
 #   match_game_seconds GAME                the game script's length in whole seconds
+#   match_game GAME                        a script or a half's length: match_referee_args, match_game_s
+#   match_start_referee LAUNCHER BIN LOGS [petrel-referee options]
+#                                          the automatic referee: match_referee_port, _pid
+#   match_wait_referee                     its exit (a second after END_GAME, with its summary)
 #   match_start_robots BIN PER_TEAM LOGS [petrel-robot options]
 #   match_wait_ready LOGS COUNT            until COUNT robots follow the world's clock
 #   match_wait_robots                      every robot's exit; 1 if one failed
@@ -34,6 +38,58 @@ match_logs_dir() {
 # The game's length: its last command's time, rounded up to the next second.
 match_game_seconds() {  # GAME
   awk '!/^#/ && NF { t = $1 } END { print int(t) + 1 }' "$1"
+}
+
+# GAME is the length of a half in seconds (the automatic referee, two halves)
+# or a referee script (petrel-referee --script plays it as a box operator
+# would: the given set pieces, nobody keeps score). Sets match_referee_args
+# (petrel-referee's options for it), match_game_what (a few words) and
+# match_game_s (about how long the game lasts); returns 2 with a sentence for
+# anything else.
+match_game() {  # GAME
+  if [ -f "$1" ]; then
+    match_referee_args=(--script "$1")
+    match_game_what="the referee script $(basename "$1")"
+    match_game_s=$(match_game_seconds "$1")
+  elif [[ "$1" =~ ^[0-9]+$ ]] && [ "$1" -gt 0 ]; then
+    match_referee_args=(--half-s "$1" --half-time-s 5)
+    match_game_what="the automatic referee, two halves of $1 s"
+    match_game_s=$((2 * $1 + 30))  # two halves, the half time and the kick-offs' set-ups
+  else
+    echo "match: GAME '$1' is neither a referee script nor a half's length in seconds" >&2
+    return 2
+  fi
+}
+
+# Runs COMMAND here (a launcher: exec, so the pid is the program's).
+match_run_here() { exec "$@"; }
+
+# Starts the referee box (petrel-referee, docs/referee.md) on the game
+# match_game set, through LAUNCHER (a function that execs its arguments, e.g.
+# on another host); it kicks off once the world is up and one bridge has
+# connected; logs to LOGS/referee.jsonl and .log. Waits for it to listen and
+# sets match_referee_port and match_referee_pid; returns 1 if it did not start.
+match_start_referee() {  # LAUNCHER BIN LOGS [more petrel-referee options]
+  local launcher=$1 bin=$2 logs=$3
+  shift 3
+  "$launcher" "$bin/petrel-referee" "${match_referee_args[@]}" \
+    --wait-clients 1 --wait-s 300 "$@" > "$logs/referee.jsonl" 2> "$logs/referee.log" &
+  match_referee_pid=$!
+  match_pids+=("$match_referee_pid")
+  match_referee_port=
+  for _ in $(seq 1 100); do
+    match_referee_port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' \
+      "$logs/referee.jsonl" 2> /dev/null)
+    [ -n "$match_referee_port" ] && return 0
+    kill -0 "$match_referee_pid" 2> /dev/null || break
+    sleep 0.1
+  done
+  echo "match: petrel-referee did not start: $(tail -3 "$logs/referee.log")" >&2
+  return 1
+}
+
+match_wait_referee() {
+  [ -z "${match_referee_pid:-}" ] || wait "$match_referee_pid"
 }
 
 match_robot_here() {  # TEAM ROBOT COMMAND...: the robot on this host

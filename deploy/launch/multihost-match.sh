@@ -8,7 +8,11 @@
 # docs/deploy.md ("Multi-host match") draws it.
 #   deploy/launch/multihost-match.sh [BUILD_DIR] [PER_TEAM] [LOSS] [GAME] [SECONDS]
 # LOSS: percent of every packet a host receives and sends that is dropped,
-# "P" (both directions) or "IN,OUT" (default 10). SECONDS: how long the world
+# "P" (both directions) or "IN,OUT" (default 10). GAME: the length of a half in
+# seconds (default 40, the automatic referee) or a referee script the box
+# plays (petrel-referee --script). Either way the box runs on the referee's
+# host, an MSL RefBox that the bridge on cyan's base station connects to over
+# the lossy Wi-Fi, as at a tournament. SECONDS: how long the world
 # runs at most (default the game's length + 60). Needs root.
 # Environment: PETREL_DOMAIN (default 0), PETREL_SENSOR_HZ (default 50),
 # PETREL_SIMWORLD_ARGS (more simworld options), PETREL_LOGS (the logs folder;
@@ -21,7 +25,7 @@ here=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-build/release}
 per_team=${2:-3}
 loss=${3:-10}
-game=${4:-$here/deploy/games/sim-match.txt}
+game=${4:-40}
 bin="$build/bin"
 domain=${PETREL_DOMAIN:-0}
 sensor_hz=${PETREL_SENSOR_HZ:-50}
@@ -35,13 +39,14 @@ die() {
   exit 2
 }
 [ "$(id -u)" -eq 0 ] || die "needs root: it makes network namespaces and nftables rules (run it with sudo)"
-[ -x "$bin/simworld" ] && [ -x "$bin/petrel-robot" ] && [ -x "$bin/petrel-refbox" ] ||
-  die "no simworld, petrel-robot and petrel-refbox in $bin (expected BUILD_DIR/bin)"
-[ -f "$game" ] || die "no game script $game"
+[ -x "$bin/simworld" ] && [ -x "$bin/petrel-robot" ] && [ -x "$bin/petrel-refbox" ] &&
+  [ -x "$bin/petrel-referee" ] ||
+  die "no simworld, petrel-robot, petrel-refbox and petrel-referee in $bin (expected BUILD_DIR/bin)"
+match_game "$game" || exit 2
 command -v fast-discovery-server > /dev/null || die "fast-discovery-server is missing (apt install fastdds-tools)"
 IFS=, read -r loss_in loss_out <<< "$loss"
 loss_out=${loss_out:-$loss_in}
-game_s=$(match_game_seconds "$game")
+game_s=$match_game_s
 seconds=${5:-$((game_s + 60))}
 
 # Who is where: HOST ADDRESS (deploy/netns/match-hosts.sh plan).
@@ -89,34 +94,21 @@ multihost_robot() {  # TEAM ROBOT COMMAND...
 # shellcheck disable=SC2034 # read by match_start_robots
 match_robot_launcher=multihost_robot
 
-# The referee. Today the referee box plays the game script on the bus from the
-# referee's base station (host "ref"), a client of both teams' servers.
-# START_REFEREE_WITH_PETREL_REFEREE: with the automatic referee (services/referee,
-# as sim-match.sh runs it when GAME is a half's length), this function becomes
-#   in_host world "$bin/petrel-referee" --domain "$domain" --transport udp \
-#     --discovery-server "$servers_both" --listen 28097 --bind 0.0.0.0 \
-#     --half-s "$half_s" --half-time-s 5 --wait-clients 1 --wait-s 300 \
-#     > "$logs/referee.jsonl" 2> "$logs/referee.log" &
-# (it watches simworld's truth over DDS and serves the MSL RefBox protocol on
-# TCP 28097 at ${address[world]}); wait for its "listening" line in
-# referee.jsonl, then
-#   in_host ref "$bin/petrel-refbox" --domain "$domain" --transport udp \
-#     --discovery-server "$servers_both" --bridge "${address[world]}:28097" \
-#     > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
-# (the bridge relays the commands onto the bus, as at a tournament; its TCP
-# crosses the lossy Wi-Fi too); wait for petrel-referee after the robots, as
-# sim-match.sh does, so match_report.py reads its summary.
-# The referee box starts its script once every robot's referee reader has
-# matched its writer (discovery under loss takes seconds), and stays until the
-# robots have left: Fast DDS does not repair a sample after its writer is gone,
-# so a box that exited at its last command would leave END_GAME lost for the
-# robots that missed it (the writer is keep-last-1 transient-local: while it
-# lives, the newest command reaches everyone).
-start_referee() {
-  in_host ref "$bin/petrel-refbox" --domain "$domain" --transport udp \
-    --discovery-server "$servers_both" --script "$game" \
-    --wait-for $((2 * per_team)) --wait-s 30 \
-    > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+# The referee: petrel-referee on the referee's host ("ref", a client of both
+# teams' servers) watches the world's ground truth over DDS and serves the MSL
+# RefBox protocol on TCP 28097; the bridge on cyan's base station connects to
+# it across the lossy Wi-Fi (its TCP crosses the loss too) and relays the
+# commands onto the bus for both teams. It connects once every robot's referee
+# reader has matched its writer (discovery under loss takes seconds), so no
+# robot misses the first commands. The bridge's writer lives until the
+# robots have left: Fast DDS does not repair a sample after its writer is
+# gone, and the referee topic is keep-last-1 transient-local, so while the
+# bridge lives the newest command (END_GAME at the end) reaches every robot.
+on_ref() { in_host ref "$@"; }
+start_bridge() {
+  in_host cyan "$bin/petrel-refbox" --domain "$domain" --transport udp \
+    --discovery-server "$servers_both" --bridge "${address[ref]}:$match_referee_port" \
+    --wait-for $((2 * per_team)) --wait-s 60 > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
   match_pids+=("$!")
 }
 
@@ -147,15 +139,19 @@ in_host world env ROS_DISCOVERY_SERVER="$servers_both" "$bin/simworld" --per-tea
   > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
 match_pids+=("$world")
+match_start_referee on_ref "$bin" "$logs" --domain "$domain" --transport udp \
+  --discovery-server "$servers_both" --listen 28097 --bind 0.0.0.0 ||
+  die "petrel-referee did not start (see $logs/referee.log)"
 
 match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 
 match_wait_ready "$logs" $((2 * per_team))
 echo "match: $match_ready robots ready in $match_ready_s s (discovery across the hosts); kick-off"
-start_referee
+start_bridge
 
 status=0
 match_wait_robots || status=1
+match_wait_referee || status=1
 kill -TERM "$world" 2>/dev/null || true
 wait "$world" || true
 [ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }

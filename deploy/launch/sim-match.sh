@@ -8,8 +8,8 @@
 # one DDS domain on this host. At the end: the score and what every robot did.
 #   deploy/launch/sim-match.sh [BUILD_DIR] [DOMAIN] [PER_TEAM] [GAME]
 # GAME: the length of a half in sim seconds (default 50; two halves), or a
-# referee script (e.g. deploy/games/sim-match.txt), played by petrel-refbox
-# --script instead of the referee (the tests of set pieces; nobody keeps score).
+# referee script (e.g. deploy/games/sim-match.txt) the box plays instead of
+# refereeing (petrel-referee --script: given set pieces; nobody keeps score).
 # Environment: PETREL_TRANSPORT (default shm: every process is on this host,
 # and Fast DDS 2.9 would send each sample a second time over UDP with
 # "loopback"), PETREL_SENSOR_HZ (default 50: odometry and the clock at the
@@ -33,17 +33,9 @@ trap match_stop_all EXIT
 export PETREL_TRANSPORT=${PETREL_TRANSPORT:-shm}
 sensor_hz=${PETREL_SENSOR_HZ:-50}
 
-if [ -f "$game" ]; then
-  game_s=$(match_game_seconds "$game")
-  referee="a referee script ($(basename "$game"))"
-elif [[ "$game" =~ ^[0-9]+$ ]] && [ "$game" -gt 0 ]; then
-  half_s=$game
-  game_s=$((2 * half_s + 30))  # two halves, the half time and the kick-offs' set-ups
-  referee="petrel-referee, two halves of $half_s s"
-else
-  echo "sim-match: GAME '$game' is neither a referee script nor a half's length in seconds" >&2
-  exit 2
-fi
+match_game "$game" || exit 2
+game_s=$match_game_s
+referee=$match_game_what
 echo "match: cyan vs magenta, $per_team robots each, about ${game_s} s, $referee, domain $domain (logs in $logs)"
 recorder=
 if [ -n "${PETREL_RECORD:-}" ]; then
@@ -60,42 +52,26 @@ match_clock_start
   --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
 match_pids+=("$world")
-if [ -n "${half_s:-}" ]; then
-  # The referee listens at once (any free port); it kicks off when the world
-  # is up and the bridge has connected.
-  "$bin/petrel-referee" --domain "$domain" --transport "$PETREL_TRANSPORT" --listen 0 \
-    --bind 127.0.0.1 --half-s "$half_s" --half-time-s 5 --wait-clients 1 --wait-s 300 \
-    > "$logs/referee.jsonl" 2> "$logs/referee.log" &
-  referee_pid=$!
-  match_pids+=("$referee_pid")
-  port=
-  for _ in $(seq 1 100); do
-    port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' "$logs/referee.jsonl" 2>/dev/null)
-    [ -n "$port" ] && break
-    sleep 0.1
-  done
-  [ -n "$port" ] || { echo "match: petrel-referee did not start (see $logs/referee.log)"; exit 1; }
-fi
+# The referee box listens at once (any free port); it kicks off when the
+# world is up and the bridge has connected.
+match_start_referee match_run_here "$bin" "$logs" --domain "$domain" \
+  --transport "$PETREL_TRANSPORT" --listen 0 --bind 127.0.0.1 || exit 1
 
 match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 
 # The referee starts when every robot follows the world's clock.
 match_wait_ready "$logs" $((2 * per_team))
 echo "match: $match_ready robots ready in $match_ready_s s; kick-off"
-if [ -n "${half_s:-}" ]; then
-  # The team's bridge to the box, as at a tournament: the box's commands onto the bus.
-  "$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
-    --bridge "127.0.0.1:$port" > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
-else
-  "$bin/petrel-refbox" --domain "$domain" --script "$game" --exit-when-done \
-    > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
-fi
+# The team's bridge to the box, as at a tournament: the box's commands onto the bus.
+"$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
+  --bridge "127.0.0.1:$match_referee_port" --wait-for $((2 * per_team)) --wait-s 60 \
+  > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
 match_pids+=("$!")
 
 status=0
 match_wait_robots || status=1
 # The referee ends a second after END_GAME, with its summary.
-[ -z "${referee_pid:-}" ] || wait "$referee_pid" || status=1
+match_wait_referee || status=1
 kill -TERM "$world" 2>/dev/null || true
 wait "$world" || true
 [ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }

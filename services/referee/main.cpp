@@ -15,6 +15,7 @@
 #include "petrel/referee/refbox_server.h"
 #include "petrel/services/bus_options.h"
 #include "petrel/services/shutdown_signal.h"
+#include "referee_script.h"
 
 namespace petrel {
 namespace {
@@ -34,13 +35,16 @@ struct Options {
   double world_timeout_s = 10.0;
   double linger_s = 1.0;
   referee::RefereeConfig rules;
+  std::string script_file;  // a box operator's script instead of the automatic referee
 };
 
 class Match {
  public:
   Match(const Options& o, referee::AutoReferee* ref, referee::RefBoxServer* server,
-        comms::Participant* p, const refbox::TeamAddresses* addresses)
+        comms::Participant* p, const refbox::TeamAddresses* addresses,
+        std::vector<services::ScriptedCommand> script)
       : o_(o),
+        script_(std::move(script)),
         ref_(ref),
         server_(server),
         addresses_(addresses),
@@ -73,7 +77,8 @@ class Match {
         const bool clients = server_->clients() >= o_.wait_clients;
         if (world && clients) {
           begun = true;
-          Perform(ref_->Begin(SimSeconds(*latest)), *latest);
+          script_start_ = SimSeconds(*latest);
+          if (script_.empty()) Perform(ref_->Begin(script_start_), *latest);
         } else if (now > wait_until) {
           std::cerr << "petrel-referee: error: after " << o_.wait_s << " s "
                     << (world ? ""
@@ -91,25 +96,46 @@ class Match {
         }
       }
       for (const comms::GroundTruth& t : truths) {
-        const auto calls = ref_->Observe(t);
-        if (begun) Perform(calls, t);
+        if (!script_.empty()) {
+          if (begun) PlayScript(t);
+        } else {
+          const auto calls = ref_->Observe(t);
+          if (begun) Perform(calls, t);
+        }
       }
-      if (begun && ref_->over()) {
+      if (begun && Over()) {
         if (!over_at) over_at = now;
         if (now - *over_at > Seconds(o_.linger_s)) break;  // the last frames are out
       }
-      if (begun && !ref_->over() && now - last_truth > Seconds(o_.world_timeout_s)) {
+      if (begun && !Over() && now - last_truth > Seconds(o_.world_timeout_s)) {
         std::cerr << "petrel-referee: error: no ground truth for " << o_.world_timeout_s
                   << " s: the simulator is gone; the match ends unfinished\n";
         Summary(false);
         return 1;
       }
     }
-    Summary(ref_->over());
+    Summary(Over());
     return 0;
   }
 
  private:
+  bool Over() const { return script_.empty() ? ref_->over() : next_line_ >= script_.size(); }
+
+  // The script's commands due by @p t (sim seconds from the kick-off's start).
+  void PlayScript(const comms::GroundTruth& t) {
+    while (next_line_ < script_.size() &&
+           script_[next_line_].at_s <= SimSeconds(t) - script_start_ + 1e-9) {
+      const services::ScriptedCommand& line = script_[next_line_++];
+      referee::RefereeCall call;
+      call.t_s = SimSeconds(t);
+      call.command = line.command.command;
+      call.target_team = line.command.target_team;
+      call.robot = line.command.robot;
+      call.reason = o_.script_file + ":" + std::to_string(line.line);
+      Perform({call}, t);
+    }
+  }
+
   static Clock::duration Seconds(double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   }
@@ -140,6 +166,7 @@ class Match {
       wisdom::RefereeCommand command;
       command.command = c.command;
       command.target_team = c.target_team;
+      command.robot = c.robot;
       const std::string address = c.target_team.empty() ? "" : addresses_->AddressOf(c.target_team);
       const int reached = server_->Broadcast(refbox::FormatRefBoxFrame(command, address));
       Print({{"event", "call"},
@@ -182,6 +209,7 @@ class Match {
     }
     Print({{"event", "summary"},
            {"finished", finished},
+           {"refereed", script_.empty() ? "automatic" : "script " + o_.script_file},
            {"score", Score()},
            {"goals", goals},
            {"set_pieces", set_pieces},
@@ -195,6 +223,9 @@ class Match {
   }
 
   const Options& o_;
+  std::vector<services::ScriptedCommand> script_;  // empty: the automatic referee
+  std::size_t next_line_ = 0;
+  double script_start_ = 0.0;
   referee::AutoReferee* ref_;
   referee::RefBoxServer* server_;
   const refbox::TeamAddresses* addresses_;
@@ -255,8 +286,17 @@ int main(int argc, char** argv) {
   app.add_option("--world-timeout-s", o.world_timeout_s,
                  "end (exit 1) when no ground truth came for this many seconds")
       ->check(CLI::PositiveNumber);
+  app.add_option("--script", o.script_file,
+                 "play this referee script over the protocol instead of refereeing (as a box "
+                 "operator would; sim seconds from the start; no score is kept)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   try {
+    std::vector<services::ScriptedCommand> script;
+    if (!o.script_file.empty()) {
+      script = services::LoadRefereeScript(o.script_file);
+      if (script.empty()) throw std::invalid_argument(o.script_file + ": the script is empty");
+    }
     r.teams = o.teams;
     r.pass_before_goal_after_dropped_ball = !no_pass_rule;
     if (!o.first_kickoff.empty()) {
@@ -275,7 +315,7 @@ int main(int argc, char** argv) {
     auto participant =
         comms::Participant::Create(services::ToParticipantConfig(o.bus, "petrel-referee"));
     referee::RefBoxServer server(o.bind, o.port);
-    Match match(o, &ref, &server, participant.get(), &addresses);
+    Match match(o, &ref, &server, participant.get(), &addresses, std::move(script));
     std::cout << json{{"event", "listening"}, {"bind", o.bind}, {"port", server.port()}}.dump()
               << std::endl;
     return match.Run(&shutdown);

@@ -2,7 +2,9 @@
 # A short 3 v 3 across hosts (deploy/launch/multihost-match.sh): the world, the
 # referee's base station, each team's base station (its Discovery Server) and
 # each robot in its own network namespace, 10 % of every packet dropped both
-# ways on every host link. Passes when every robot played the game to its end
+# ways on every host link. The box (petrel-referee --script, on the referee's
+# host) plays a game with two free kicks per team, so both teams have passes
+# to commit to, through the bridge on cyan's base station. Passes when every robot played the game to its end
 # (exit status 0, a summary that saw END_GAME, its whole team heard) and both
 # teams established at least one commitment (the match report's checks).
 # Skips (77) without root or without fast-discovery-server.

@@ -98,8 +98,8 @@ std::vector<RefereeCall> AutoReferee::Begin(double t) {
   StopFor(t, RefereeCommandKind::kKickoff, config_.first_kickoff, spots_.KickOff(),
           "kick-off of the first half");
   const std::string why = "the match begins";
-  queue_.insert(queue_.begin(), {{t, {t, RefereeCommandKind::kWelcome, "", std::nullopt, why}},
-                                 {t, {t, RefereeCommandKind::kFirstHalf, "", std::nullopt, why}}});
+  queue_.insert(queue_.begin(), {{t, {t, RefereeCommandKind::kWelcome, "", -1, std::nullopt, why}},
+                                 {t, {t, RefereeCommandKind::kFirstHalf, "", -1, std::nullopt, why}}});
   comms::BallTruth ball;
   Drain(t, ball, &calls);
   return calls;
@@ -180,7 +180,7 @@ bool AutoReferee::Watch(const comms::GroundTruth& truth, double t) {
     const std::string why = "goal of " + TeamName(s);
     StopFor(t, RefereeCommandKind::kKickoff, other, spots_.KickOff(), why);
     queue_.insert(queue_.begin() + 1,
-                  {t, {t, RefereeCommandKind::kGoal, TeamName(s), std::nullopt, why}});
+                  {t, {t, RefereeCommandKind::kGoal, TeamName(s), -1, std::nullopt, why}});
     return true;
   }
   const auto out = BallLeftField(config_.field, ball);
