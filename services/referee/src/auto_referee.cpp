@@ -98,8 +98,9 @@ std::vector<RefereeCall> AutoReferee::Begin(double t) {
   StopFor(t, RefereeCommandKind::kKickoff, config_.first_kickoff, spots_.KickOff(),
           "kick-off of the first half");
   const std::string why = "the match begins";
-  queue_.insert(queue_.begin(), {{t, {t, RefereeCommandKind::kWelcome, "", -1, std::nullopt, why}},
-                                 {t, {t, RefereeCommandKind::kFirstHalf, "", -1, std::nullopt, why}}});
+  queue_.insert(queue_.begin(),
+                {{t, {t, RefereeCommandKind::kWelcome, "", -1, std::nullopt, why}},
+                 {t, {t, RefereeCommandKind::kFirstHalf, "", -1, std::nullopt, why}}});
   comms::BallTruth ball;
   Drain(t, ball, &calls);
   return calls;

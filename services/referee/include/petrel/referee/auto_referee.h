@@ -58,8 +58,8 @@ void Validate(const RefereeConfig& config);
 struct RefereeCall {
   double t_s = 0.0;  ///< sim time of the call
   wisdom::RefereeCommandKind command = wisdom::RefereeCommandKind::kStop;
-  std::string target_team;                 ///< "" for both teams
-  int robot = -1;  ///< the robot a command names (cards, substitution), or -1
+  std::string target_team;  ///< "" for both teams
+  int robot = -1;           ///< the robot a command names (cards, substitution), or -1
   std::optional<wisdom::Vec2> place_ball;  ///< have the ball put here, at rest (world frame)
   std::string reason;                      ///< why, for the log: "goal of cyan", ...
 };
