@@ -208,6 +208,8 @@ void Body::Actuate(wisdom::Time now, MotionKind idle) {
       break;
     }
   }
+  // The team (and the referee box's uplink) hears where the robot is going.
+  own_.target_pose = out.motion == MotionKind::kNavigate ? out.goal.target : x.pose;
   // Slew limits: gentler while the drum holds the ball.
   const double lin = (has_ball_ ? config_.ball_linear_accel : config_.linear_accel) * dt;
   const double ang = (has_ball_ ? config_.ball_angular_accel : config_.angular_accel) * dt;

@@ -68,6 +68,8 @@ void ToIdl(const wisdom::WorldInfo& in, idl::WorldInfo* out) {
   out->pose_covariance(in.pose_covariance);
   out->velocity(ToIdl(in.velocity));
   out->angular_velocity(in.angular_velocity);
+  out->target_pose(ToIdl(in.target_pose));
+  out->battery_level(in.battery_level);
   out->motors_on(in.motors_on);
   out->running(in.running);
   out->kicker_operational(in.kicker_operational);
@@ -107,6 +109,8 @@ void FromIdl(const idl::WorldInfo& in, wisdom::WorldInfo* out) {
   out->pose_covariance = in.pose_covariance();
   out->velocity = FromIdl(in.velocity());
   out->angular_velocity = in.angular_velocity();
+  out->target_pose = FromIdl(in.target_pose());
+  out->battery_level = in.battery_level();
   out->motors_on = in.motors_on();
   out->running = in.running();
   out->kicker_operational = in.kicker_operational();

@@ -24,7 +24,8 @@ const char* SyncFlagName(SyncFlag flag) {
 bool operator==(const WorldInfo& a, const WorldInfo& b) {
   return a.team == b.team && a.robot == b.robot && a.sequence == b.sequence && a.stamp == b.stamp &&
          a.pose == b.pose && a.pose_covariance == b.pose_covariance && a.velocity == b.velocity &&
-         a.angular_velocity == b.angular_velocity && a.motors_on == b.motors_on &&
+         a.angular_velocity == b.angular_velocity && a.target_pose == b.target_pose &&
+         a.battery_level == b.battery_level && a.motors_on == b.motors_on &&
          a.running == b.running && a.kicker_operational == b.kicker_operational &&
          a.has_ball == b.has_ball && a.is_goalkeeper == b.is_goalkeeper && a.ball == b.ball &&
          a.obstacles == b.obstacles && a.role == b.role && a.behavior == b.behavior &&

@@ -165,6 +165,8 @@ void to_json(json& j, const WorldInfo& v) {
        {"pose_covariance", v.pose_covariance},
        {"velocity", v.velocity},
        {"angular_velocity", v.angular_velocity},
+       {"target_pose", v.target_pose},
+       {"battery_level", v.battery_level},
        {"motors_on", v.motors_on},
        {"running", v.running},
        {"kicker_operational", v.kicker_operational},
@@ -188,6 +190,8 @@ void from_json(const json& j, WorldInfo& v) {
       .Get("pose_covariance", &v.pose_covariance)
       .Get("velocity", &v.velocity)
       .Get("angular_velocity", &v.angular_velocity)
+      .Get("target_pose", &v.target_pose)
+      .Get("battery_level", &v.battery_level)
       .Get("motors_on", &v.motors_on)
       .Get("running", &v.running)
       .Get("kicker_operational", &v.kicker_operational)

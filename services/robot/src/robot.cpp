@@ -27,6 +27,8 @@ void CopyBodyState(const wisdom::WorldInfo& body, wisdom::WorldInfo* own) {
   own->pose_covariance = body.pose_covariance;
   own->velocity = body.velocity;
   own->angular_velocity = body.angular_velocity;
+  own->target_pose = body.target_pose;
+  own->battery_level = body.battery_level;
   own->motors_on = body.motors_on;
   own->running = body.running;
   own->kicker_operational = body.kicker_operational;

@@ -15,6 +15,8 @@ wisdom::WorldInfo SampleWorldInfo(const std::string& team, int robot, int seed) 
   for (int i = 0; i < 9; ++i) w.pose_covariance[i] = 0.01 * (i + 1) + s;
   w.velocity = {0.5, -0.25 * s};
   w.angular_velocity = -1.25;
+  w.target_pose = {-1.0 + robot, 2.5, -0.5 * s};
+  w.battery_level = 87.5 - s;
   w.motors_on = true;
   w.running = true;
   w.kicker_operational = true;

@@ -115,7 +115,8 @@ class Body {
 
   //---- what it senses -------------------------------------------------------------------
   /// The robot's own state as the team hears it: pose and covariance,
-  /// velocity, ball (own observation), has_ball, kicker, motors, obstacles.
+  /// velocity, ball (own observation), has_ball, kicker, motors, obstacles,
+  /// target_pose (the last Actuate's navigation goal, else the pose).
   /// Identity, role, behaviour and flags are the world model's.
   const wisdom::WorldInfo& own() const { return own_; }
   const wisdom::Pose2D& pose() const { return localization_.pose(); }

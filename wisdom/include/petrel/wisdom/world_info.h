@@ -86,6 +86,8 @@ inline constexpr std::size_t kMaxCustomFlags = 16;
 inline constexpr std::size_t kMaxNameLength = 31;
 /// Behaviour names are at most this long on the wire.
 inline constexpr std::size_t kMaxBehaviorNameLength = 63;
+/// WorldInfo::battery_level of a robot that does not know its battery.
+inline constexpr double kBatteryUnknown = -1.0;
 
 /// What one robot publishes about itself; keyed on the bus by (team, robot).
 struct WorldInfo {
@@ -98,6 +100,12 @@ struct WorldInfo {
   PoseCovariance pose_covariance{};  ///< covariance of pose (x, y, theta)
   Vec2 velocity;                     ///< linear velocity in the field frame [m/s]
   double angular_velocity = 0;       ///< [rad/s]
+  /// Where the robot is going: its navigation goal, or its pose when it is not
+  /// navigating (standing, turning on the spot, stopped by the referee).
+  Pose2D target_pose;
+  /// Charge of the drive battery in percent, 0..100; kBatteryUnknown (-1)
+  /// when the robot cannot tell (no battery reading).
+  double battery_level = kBatteryUnknown;
 
   bool motors_on = false;           ///< motor boards powered
   bool running = false;             ///< the robot plays (motors on and not stopped by a human)
