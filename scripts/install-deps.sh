@@ -13,7 +13,7 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinyxml2-dev libcli11-dev libspdlog-dev libyaml-cpp-dev nlohmann-json3-dev
-  graphviz iproute2 nftables python3 gnuplot-nox
+  graphviz iproute2 nftables python3 python3-jsonschema gnuplot-nox
   liblz4-dev libzstd-dev libboost-dev chromium
 )
 # tests/js needs node and npm; from Debian only when the commands are missing

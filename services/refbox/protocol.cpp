@@ -29,8 +29,8 @@ std::vector<std::string> NulFramer::Feed(std::string_view bytes, std::vector<std
     } else {
       ++oversized_;
       if (errors) {
-        const std::string start =
-            Excerpt(partial_.empty() ? piece : std::string_view(partial_), 80);
+        const std::string_view held = partial_.empty() ? piece : std::string_view(partial_);
+        const std::string start = Excerpt(held.substr(0, 60)) + "...";
         errors->push_back("a frame passed " + std::to_string(max_) +
                           " bytes without its NUL (starts " + start +
                           "); dropping it up to its NUL");
