@@ -154,6 +154,7 @@ void Body::Sense(wisdom::Time now, const std::vector<wisdom::WorldInfo>& teammat
   w.motors_on = true;
   w.running = running_;
   w.kicker_operational = config_.kicker_operational;
+  w.battery_level = devices_.battery ? devices_.battery->BatteryLevel() : wisdom::kBatteryUnknown;
   w.has_ball = has_ball_;
   w.ball = own;
   w.obstacles.clear();

@@ -55,10 +55,14 @@ void SerialMotorBoard::Poll() {
   for (const serial::Frame& f : frames_) {
     try {
       if (HandleCommon(f, &acks_, &errors_, &pongs_)) continue;
+      if (f.type == serial::FrameType::kBattery) {
+        battery_ = serial::UnpackBattery(f).percent;
+        continue;
+      }
       if (f.type != serial::FrameType::kOdometry) {
         errors_.push_back("motor board sent " +
                           serial::FrameTypeName(static_cast<std::uint8_t>(f.type)) +
-                          ", expected ODOMETRY, ACK, PONG or ERROR");
+                          ", expected ODOMETRY, BATTERY, ACK, PONG or ERROR");
         continue;
       }
       const serial::Odometry o = serial::UnpackOdometry(f);
@@ -80,6 +84,10 @@ void SerialMotorBoard::Poll() {
       errors_.push_back(std::string("motor board frame: ") + e.what());
     }
   }
+}
+
+double SerialMotorBoard::BatteryLevel() {
+  return battery_;  // as of the last Poll (the body reads the encoders first)
 }
 
 wisdom::Time SerialMotorBoard::StampOf(std::uint32_t board_time_us, wisdom::Time received) {

@@ -23,6 +23,7 @@ int PayloadLength(std::uint8_t type) {
     case FrameType::kOdometry: return 18;
     case FrameType::kAck: return 4;
     case FrameType::kPong: return 3;
+    case FrameType::kBattery: return 3;
     case FrameType::kError: return -1;
   }
   return -1;
@@ -97,6 +98,7 @@ std::string FrameTypeName(std::uint8_t type) {
     case FrameType::kAck: return "ACK";
     case FrameType::kPong: return "PONG";
     case FrameType::kError: return "ERROR";
+    case FrameType::kBattery: return "BATTERY";
   }
   return Hex(type, 2);
 }
@@ -110,7 +112,8 @@ bool IsKnownFrameType(std::uint8_t type) {
     case FrameType::kOdometry:
     case FrameType::kAck:
     case FrameType::kPong:
-    case FrameType::kError: return true;
+    case FrameType::kError:
+    case FrameType::kBattery: return true;
   }
   return false;
 }
@@ -274,6 +277,16 @@ Frame Pack(const Ack& m) {
   return f;
 }
 
+Frame Pack(const Battery& m) {
+  Frame f{FrameType::kBattery, {}};
+  Put16(&f.payload,
+        static_cast<std::uint16_t>(std::clamp(std::lround(m.volts * 1000.0), 0L, 65535L)));
+  f.payload.push_back(
+      m.percent < 0.0 ? 255
+                      : static_cast<std::uint8_t>(std::clamp(std::lround(m.percent), 0L, 100L)));
+  return f;
+}
+
 Frame PackPing(std::uint16_t sequence) {
   Frame f{FrameType::kPing, {}};
   Put16(&f.payload, sequence);
@@ -327,6 +340,16 @@ Odometry UnpackOdometry(const Frame& f) {
     m.ticks[i] = static_cast<std::int32_t>(Get32(f.payload, 4 + 4 * i));
   m.gyro_rad_s = FromFixed16(Get16(f.payload, 16), 0.001);
   return m;
+}
+
+Battery UnpackBattery(const Frame& f) {
+  Expect(f, FrameType::kBattery);
+  const std::uint8_t charge = f.payload[2];
+  if (charge > 100 && charge != 255) {
+    throw ProtocolError(
+        5, "BATTERY charge " + std::to_string(charge) + ", expected 0..100 or 255 (unknown)");
+  }
+  return {Get16(f.payload, 0) / 1000.0, charge == 255 ? -1.0 : static_cast<double>(charge)};
 }
 
 Ack UnpackAck(const Frame& f) {

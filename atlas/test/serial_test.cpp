@@ -43,6 +43,14 @@ TEST(SerialProtocolTest, EveryPayloadRoundTrips) {
   EXPECT_EQ(o.ticks[1], 70000);
   EXPECT_EQ(o.ticks[2], 2147483647);
   EXPECT_NEAR(o.gyro_rad_s, -1.234, 0.0005);
+  const Battery full = UnpackBattery(DecodeFrame(Encode(Pack(Battery{24.123, 87.4}))));
+  EXPECT_DOUBLE_EQ(full.volts, 24.123);
+  EXPECT_DOUBLE_EQ(full.percent, 87.0);
+  EXPECT_DOUBLE_EQ(UnpackBattery(Pack(Battery{0.0, -1.0})).percent, -1.0);  // 255: unknown
+  Frame bad_charge = Pack(Battery{24.0, 50.0});
+  bad_charge.payload[2] = 101;
+  EXPECT_THAT([&] { UnpackBattery(bad_charge); },
+              ::testing::ThrowsMessage<ProtocolError>(HasSubstr("BATTERY charge 101")));
   const Ack a = UnpackAck(DecodeFrame(Encode(Pack(Ack{9, 0x02, Ack::Status::kCharging}))));
   EXPECT_EQ(a.status, Ack::Status::kCharging);
   EXPECT_EQ(a.command_type, 0x02);
@@ -173,6 +181,14 @@ TEST(SerialBoardsTest, MotorBoardRoundTripsThroughAPty) {
   const auto acks = dut.TakeAcks();
   ASSERT_EQ(acks.size(), 1u);
   EXPECT_EQ(acks[0].sequence, 1);
+
+  // The battery: unknown until the board's BATTERY frame says.
+  EXPECT_EQ(dut.BatteryLevel(), -1.0);
+  board.Send(Pack(Battery{23.9, 64.0}));
+  for (int i = 0; i < 50 && dut.BatteryLevel() < 0.0; ++i) {
+    dut.WaitAndPoll(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(dut.BatteryLevel(), 64.0);
 
   // Line noise and a board error are reported, not thrown.
   board.SendRaw({0x00, 0x13, 0x37});

@@ -298,12 +298,14 @@ void ToIdl(const wisdom::OdometryReading& in, idl::OdometryReading* out) {
   out->stamp_ns(in.stamp.count());
   out->ticks(in.ticks);
   out->gyro_rad_s(in.gyro_rad_s);
+  out->battery_percent(in.battery_percent);
 }
 void FromIdl(const idl::OdometryReading& in, wisdom::OdometryReading* out) {
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->ticks = in.ticks();
   out->gyro_rad_s = in.gyro_rad_s();
+  out->battery_percent = in.battery_percent();
 }
 
 namespace {

@@ -71,6 +71,7 @@ LockstepHarness::LockstepHarness(const WorldServerConfig& config, const Lockstep
     d.ball_handler = &r->devices->ball_handler;
     d.encoders = &r->devices->odometry;
     d.gyro = &r->devices->odometry;
+    d.battery = &r->devices->odometry;
     d.camera = camera;
     robot::RobotSetup setup;
     setup.body = BodyConfigOf(config.spec, h);

@@ -153,6 +153,7 @@ void WorldServer::Publish() {
       o.stamp = stamp;
       o.ticks = sim::ReadEncoders(*model_, *state_, index);
       o.gyro_rad_s = sim::ReadGyro(*model_, index, state_.get());
+      o.battery_percent = sim::ReadBattery(*model_, *state_, index);
       r.odometry->Write(o);
     }
     comms::SimClockTick tick;

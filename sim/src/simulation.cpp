@@ -79,6 +79,11 @@ void Reset(const Model& model, State* state) {
   mj_resetData(m.mj.get(), s.data.get());
   s.rng.seed(m.spec.seed);
   std::normal_distribution<double> bias(0.0, m.spec.robot.gyro_bias_stddev);
+  // Batteries from a generator of their own: the noise sequences stay as they were.
+  std::mt19937_64 battery_rng(m.spec.seed ^ 0xBA77E41ull);
+  std::uniform_real_distribution<double> charge(
+      std::clamp(m.spec.robot.battery_start_min, 0.0, 100.0) / 100.0, 1.0);
+  const double full_j = m.spec.robot.battery_capacity_wh * 3600.0;
   for (int i = 0; i < model.num_robots(); ++i) {
     const RobotHandle& h = model.robot(i);
     const wisdom::Pose2D& p = m.spec.teams[static_cast<std::size_t>(h.team_index)]
@@ -89,6 +94,7 @@ void Reset(const Model& model, State* state) {
     s.data->qpos[ids.qpos_x + 2] = p.theta;
     s.robots[static_cast<std::size_t>(i)] = RobotDevices{};
     s.robots[static_cast<std::size_t>(i)].gyro_bias = bias(s.rng);
+    s.robots[static_cast<std::size_t>(i)].battery_j = full_j * charge(battery_rng);
   }
   s.ball_holder = -1;
   s.no_grab_until = 0.0;
@@ -133,6 +139,19 @@ void Step(const Model& model, State* state) {
   }
 
   mj_step(mm, d);
+
+  // Batteries: the idle draw and the drive's work (actuator force times the
+  // velocity of its joint, x, y and yaw).
+  for (int i = 0; i < model.num_robots(); ++i) {
+    RobotDevices& dev = s.robots[static_cast<std::size_t>(i)];
+    const RobotIds& ids = m.robot_ids[static_cast<std::size_t>(i)];
+    double work_w = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      work_w += std::abs(d->actuator_force[ids.actuator_vx + k] * d->qvel[ids.dof_x + k]);
+    }
+    const double draw_w = spec.battery_idle_w + work_w / std::max(0.05, spec.drive_efficiency);
+    dev.battery_j = std::max(0.0, dev.battery_j - draw_w * mm->opt.timestep);
+  }
 
   // Encoders count the wheels' rotation, which follows the base's true motion
   // (wheels roll without slipping) with a little multiplicative slip noise.
@@ -236,6 +255,15 @@ std::array<std::int64_t, 3> ReadEncoders(const Model& model, const State& state,
         std::floor(s.robots[static_cast<std::size_t>(robot)].wheel_angle[w] * k));
   }
   return ticks;
+}
+
+double ReadBattery(const Model& model, const State& state, int robot) {
+  const State::Impl& s = Checked(model, state);
+  CheckRobot(model, robot);
+  const double full_j = model.spec().robot.battery_capacity_wh * 3600.0;
+  if (full_j <= 0.0) return 0.0;
+  return std::clamp(100.0 * s.robots[static_cast<std::size_t>(robot)].battery_j / full_j, 0.0,
+                    100.0);
 }
 
 double ReadGyro(const Model& model, int robot, State* state) {

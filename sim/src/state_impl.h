@@ -20,6 +20,7 @@ struct RobotDevices {
   bool handler_engaged = false;
   double drum_rad_s = 0.0;
   double next_kick_time = 0.0;  // the kicker is charged again at this time [s]
+  double battery_j = 0.0;       // energy left in the drive battery [J]
 };
 
 class State::Impl {

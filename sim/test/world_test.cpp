@@ -106,6 +106,31 @@ TEST(SimulationTest, DriveTracksWheelCommands) {
   EXPECT_NEAR(std::hypot(t.velocity.x, t.velocity.y), 0.0, 0.02);
 }
 
+TEST(SimulationTest, BatteriesDrainAtRestAndMoreWithTheDrivesWork) {
+  WorldSpec spec = OneRobot();
+  spec.teams[0].start_poses = {{0.0, 0.0, 0.0}, {-3.0, 2.0, 0.0}};
+  const auto m = Model::Create(spec);
+  State s(*m);
+  const double start[2] = {ReadBattery(*m, s, 0), ReadBattery(*m, s, 1)};
+  for (const double b : start) {
+    EXPECT_GE(b, spec.robot.battery_start_min);
+    EXPECT_LE(b, 100.0);
+  }
+  EXPECT_NE(start[0], start[1]);  // drawn per robot
+  // Robot 0 drives to and fro, robot 1 stands.
+  for (int i = 0; i < 4; ++i) {
+    SetWheelVelocities(*m, 0, Wheels(m->spec().robot, i % 2 ? -2.0 : 2.0, 0.0, 1.0), &s);
+    Simulate(*m, 1.0, &s);
+  }
+  const double full_j = spec.robot.battery_capacity_wh * 3600.0;
+  const double idle = 100.0 * spec.robot.battery_idle_w * 4.0 / full_j;
+  EXPECT_NEAR(start[1] - ReadBattery(*m, s, 1), idle, 0.05 * idle);
+  EXPECT_GT(start[0] - ReadBattery(*m, s, 0), 1.5 * idle);
+  // The same seed, the same batteries.
+  State again(*m);
+  EXPECT_EQ(ReadBattery(*m, again, 0), start[0]);
+}
+
 TEST(SimulationTest, AccelerationIsForceLimited) {
   const auto m = Model::Create(OneRobot());
   State s(*m);

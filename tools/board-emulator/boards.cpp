@@ -159,6 +159,14 @@ void MotorBoard::Integrate(double t_s) {
 
 void MotorBoard::AdvanceTo(double t_s, std::vector<std::uint8_t>* out) {
   Integrate(t_s);
+  if (options_.battery_percent && t_s + 1e-9 >= next_battery_) {
+    serial::Battery b;
+    b.percent = *options_.battery_percent;
+    b.volts = b.percent < 0.0 ? 0.0 : 22.0 + 3.2 * b.percent / 100.0;  // a 24 V pack's range
+    Send(serial::Pack(b), out);
+    ++battery_frames_;
+    next_battery_ = t_s + 1.0;
+  }
   if (t_s + 1e-9 < next_odometry_) return;
   serial::Odometry o;
   // Board time in microseconds since start; the 32-bit counter wraps (71 min).
@@ -174,8 +182,9 @@ void MotorBoard::AdvanceTo(double t_s, std::vector<std::uint8_t>* out) {
 }
 
 double MotorBoard::NextDeadline() const {
-  return commanded_ ? std::min(next_odometry_, last_command_ + options_.watchdog_s)
-                    : next_odometry_;
+  const double next =
+      options_.battery_percent ? std::min(next_odometry_, next_battery_) : next_odometry_;
+  return commanded_ ? std::min(next, last_command_ + options_.watchdog_s) : next;
 }
 
 bool MotorBoard::Handle(const serial::Frame& frame, double t_s, std::vector<std::uint8_t>* reply) {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,10 @@ struct MotorBoardOptions {
   bool ack_wheels = false;     ///< answer every SET_WHEEL_SPEEDS with an ACK
   bool quiet_wheels = false;   ///< log a "wheels" event only when the set point changes
   std::uint8_t firmware_version = 1;
+  /// The charge its BATTERY frames report, one a second from the start (the
+  /// emulated body draws no current: it stays); 0..100, or -1 for unknown.
+  /// nullopt: no BATTERY frames (a board without a battery monitor).
+  std::optional<double> battery_percent;
   wisdom::Pose2D start_pose;  ///< of the emulated body, field frame
   atlas::BaseGeometry base;   ///< wheel layout, radius and the motors' speed limit
   /// Quadrature counts per wheel radian: the host's own constant (42000 per turn).
@@ -121,6 +126,7 @@ class MotorBoard final : public Board {
   int wheel_commands() const { return wheel_commands_; }
   int watchdog_stops() const { return watchdog_stops_; }
   int odometry_frames() const { return odometry_frames_; }
+  int battery_frames() const { return battery_frames_; }
 
  protected:
   bool Handle(const atlas::serial::Frame& frame, double t_s,
@@ -136,6 +142,8 @@ class MotorBoard final : public Board {
   double period_;
   double now_ = 0.0;
   double next_odometry_ = 0.0;
+  double next_battery_ = 0.0;
+  int battery_frames_ = 0;
   double last_command_ = 0.0;
   bool commanded_ = false;  // set points are live (not stopped by the watchdog)
   std::array<double, 3> wheels_{};

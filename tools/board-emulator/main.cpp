@@ -369,13 +369,17 @@ Options ParseOptions(int argc, char** argv, bool* help_only) {
       "petrel-board-emulator: a robot's motor and kicker boards on two pseudo-terminals "
       "(docs/serial-protocol.md); JSON lines on stdout"};
   Options o;
-  std::string odometry_hz = "100", recharge_ms = "2000", version = "1", pose = "0,0,0", run_for;
+  std::string odometry_hz = "100", recharge_ms = "2000", version = "1", pose = "0,0,0", run_for,
+              battery;
   app.add_option("--link-dir", o.link_dir,
                  "also create symlinks DIR/motor and DIR/kicker to the two ports")
       ->type_name("DIR");
   app.add_option("--odometry-hz", odometry_hz, "ODOMETRY frames per second (default 100)")
       ->type_name("HZ");
   app.add_flag("--ack-wheels", o.motor.ack_wheels, "ACK every SET_WHEEL_SPEEDS");
+  app.add_option("--battery-percent", battery,
+                 "send BATTERY with this charge once a second (default: no BATTERY frames)")
+      ->type_name("PERCENT");
   app.add_option("--firmware-version", version, "version in PONG, 0..255 (default 1)")
       ->type_name("N");
   app.add_option("--kick-recharge-ms", recharge_ms,
@@ -406,6 +410,10 @@ Options ParseOptions(int argc, char** argv, bool* help_only) {
   }
   o.motor.firmware_version = o.kicker.firmware_version = static_cast<std::uint8_t>(v);
   o.motor.start_pose = ParsePose(pose);
+  if (!battery.empty()) {
+    o.motor.battery_percent =
+        ParseNumber("--battery-percent", battery, 0.0, 100.0, "a charge in percent, 0..100");
+  }
   if (!run_for.empty()) {
     o.run_for_s = ParseNumber("--for", run_for, 1e-3, 1e9, "a time in seconds, > 0");
   }

@@ -72,7 +72,12 @@ void DdsOdometry::Poll() {
   for (const wisdom::OdometryReading& o : scratch_) {
     encoders_.push_back({o.stamp, o.ticks});
     gyro_.push_back({o.stamp, o.gyro_rad_s});
+    battery_ = o.battery_percent;
   }
+}
+
+double DdsOdometry::BatteryLevel() {
+  return battery_;  // as of the last ReadEncoders / ReadGyro (the body reads those first)
 }
 
 std::size_t DdsOdometry::ReadEncoders(std::vector<EncoderSample>* out) {

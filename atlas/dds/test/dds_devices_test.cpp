@@ -63,6 +63,7 @@ TEST(DdsDevicesTest, CommandsOutSensorsIn) {
   t.stamp = wisdom::Seconds(3.0);
   t.ticks = {10, 20, 30};
   t.gyro_rad_s = 0.25;
+  t.battery_percent = 91.5;
   odometry_out->Write(t);
   wisdom::OdometryReading foreign = t;
   foreign.ticks = {-1, -1, -1};
@@ -73,12 +74,14 @@ TEST(DdsDevicesTest, CommandsOutSensorsIn) {
   det_out->Write(d);
   ASSERT_TRUE(dut.odometry.reader().WaitForData(std::chrono::milliseconds(2000)));
   ASSERT_TRUE(dut.detections.reader().WaitForData(std::chrono::milliseconds(2000)));
+  EXPECT_EQ(dut.odometry.BatteryLevel(), wisdom::kBatteryUnknown);  // none read yet
   std::vector<EncoderSample> enc;
   EXPECT_EQ(dut.odometry.ReadEncoders(&enc), 1u);
   EXPECT_EQ(enc[0].ticks, (std::array<std::int64_t, 3>{10, 20, 30}));
   std::vector<GyroSample> gyro;
   EXPECT_EQ(dut.odometry.ReadGyro(&gyro), 1u);
   EXPECT_DOUBLE_EQ(gyro[0].rate_rad_s, 0.25);
+  EXPECT_DOUBLE_EQ(dut.odometry.BatteryLevel(), 91.5);  // carried with the odometry
   const auto seen = dut.detections.Poll();
   ASSERT_TRUE(seen);
   EXPECT_EQ(seen->detections.size(), 1u);

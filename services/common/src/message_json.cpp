@@ -319,7 +319,8 @@ void to_json(json& j, const OdometryReading& v) {
   j = {{"sequence", v.sequence},
        {"stamp_ns", v.stamp.count()},
        {"ticks", v.ticks},
-       {"gyro_rad_s", v.gyro_rad_s}};
+       {"gyro_rad_s", v.gyro_rad_s},
+       {"battery_percent", v.battery_percent}};
 }
 void from_json(const json& j, OdometryReading& v) {
   StrictObject(j, "OdometryReading")
@@ -327,6 +328,7 @@ void from_json(const json& j, OdometryReading& v) {
       .GetNanos("stamp_ns", &v.stamp)
       .Get("ticks", &v.ticks)
       .Get("gyro_rad_s", &v.gyro_rad_s)
+      .Get("battery_percent", &v.battery_percent)
       .Done();
 }
 

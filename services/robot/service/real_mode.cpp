@@ -51,6 +51,7 @@ int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
   d.motors = &motor;
   d.encoders = &motor;
   d.gyro = &motor;
+  d.battery = &motor;
   d.kicker = &kicker;
   d.ball_handler = &kicker;
   d.camera = &detections;

@@ -62,6 +62,7 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   d.ball_handler = &devices.ball_handler;
   d.encoders = &devices.odometry;
   d.gyro = &devices.odometry;
+  d.battery = &devices.odometry;
   d.camera = &devices.detections;
   robot::Robot robot(setup, d, &bus, &clock.clock());
 

@@ -87,7 +87,8 @@ wisdom::OdometryReading Sample<wisdom::OdometryReading>(int seed) {
   return {13u + static_cast<unsigned>(seed),
           Time(4000 + seed),
           {1000, -2000, 3000000000LL * seed},
-          -0.375 * seed};
+          -0.375 * seed,
+          95.5 - seed};
 }
 
 template <>

@@ -19,6 +19,7 @@
 #include "petrel/atlas/action_host.h"
 #include "petrel/atlas/ball_filter.h"
 #include "petrel/atlas/ball_handler.h"
+#include "petrel/atlas/battery_gauge.h"
 #include "petrel/atlas/cooperative_ball.h"
 #include "petrel/atlas/detection_source.h"
 #include "petrel/atlas/gyro.h"
@@ -68,6 +69,7 @@ struct RobotDevices {
   WheelEncoders* encoders = nullptr;
   Gyro* gyro = nullptr;
   DetectionSource* camera = nullptr;  ///< synthetic detections or vision on frames
+  BatteryGauge* battery = nullptr;    ///< nullable: the battery is unknown
 };
 
 /// One robot's body. Not thread-safe; drive it from one loop:
@@ -116,7 +118,8 @@ class Body {
   //---- what it senses -------------------------------------------------------------------
   /// The robot's own state as the team hears it: pose and covariance,
   /// velocity, ball (own observation), has_ball, kicker, motors, obstacles,
-  /// target_pose (the last Actuate's navigation goal, else the pose).
+  /// battery_level (the gauge's, unknown without one), target_pose (the
+  /// last Actuate's navigation goal, else the pose).
   /// Identity, role, behaviour and flags are the world model's.
   const wisdom::WorldInfo& own() const { return own_; }
   const wisdom::Pose2D& pose() const { return localization_.pose(); }

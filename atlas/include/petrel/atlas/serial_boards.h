@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "petrel/atlas/ball_handler.h"
+#include "petrel/atlas/battery_gauge.h"
 #include "petrel/atlas/gyro.h"
 #include "petrel/atlas/kicker.h"
 #include "petrel/atlas/serial_port.h"
@@ -25,7 +26,10 @@ namespace petrel::atlas {
 /// board's own time: the board time plus the smallest host-minus-board offset
 /// seen (the transfer only ever adds delay), so frames read together keep the
 /// spacing the board sampled them with.
-class SerialMotorBoard final : public WheelMotors, public WheelEncoders, public Gyro {
+class SerialMotorBoard final : public WheelMotors,
+                               public WheelEncoders,
+                               public Gyro,
+                               public BatteryGauge {
  public:
   /// Opens @p device. @throws std::runtime_error as SerialPort does.
   SerialMotorBoard(const std::string& device, int baud, const wisdom::Clock& clock);
@@ -33,6 +37,8 @@ class SerialMotorBoard final : public WheelMotors, public WheelEncoders, public 
   void SetWheelVelocities(const std::array<double, 3>& wheel_rad_s, wisdom::Time stamp) override;
   std::size_t ReadEncoders(std::vector<EncoderSample>* out) override;
   std::size_t ReadGyro(std::vector<GyroSample>* out) override;
+  /// The charge of the board's last BATTERY frame; unknown before one came.
+  double BatteryLevel() override;
 
   /// Reads and parses what the board sent; called by the Read* methods.
   void Poll();
@@ -66,6 +72,7 @@ class SerialMotorBoard final : public WheelMotors, public WheelEncoders, public 
   std::array<std::int64_t, 3> ticks_{};  // unwrapped cumulative counters
   std::vector<EncoderSample> encoder_queue_;
   std::vector<GyroSample> gyro_queue_;
+  double battery_ = -1.0;  // wisdom::kBatteryUnknown
   std::vector<serial::Ack> acks_;
   std::vector<std::string> errors_;
   int pongs_ = 0;

@@ -30,6 +30,7 @@ enum class FrameType : std::uint8_t {
   kAck = 0x82,             ///< any board: a command was applied (or refused)
   kPong = 0x83,            ///< any board: answer to kPing
   kError = 0x84,           ///< any board: a fault, with text
+  kBattery = 0x85,         ///< motor board: the drive battery, about once a second
 };
 /// "SET_WHEEL_SPEEDS", ..., or "0x7f" for an unknown type.
 std::string FrameTypeName(std::uint8_t type);
@@ -110,6 +111,12 @@ struct Odometry {
   std::array<std::int32_t, 3> ticks{};
   double gyro_rad_s = 0.0;  ///< +-32.767 rad/s on the wire
 };
+/// kBattery: voltage in mV (uint16) and charge in percent (uint8, 0..100; 255: the
+/// board cannot tell).
+struct Battery {
+  double volts = 0.0;
+  double percent = -1.0;  ///< 0..100, or -1 (255 on the wire): unknown
+};
 /// kAck: sequence and type of the command, and its status.
 struct Ack {
   enum class Status : std::uint8_t { kApplied = 0, kRefused = 1, kCharging = 2 };
@@ -123,6 +130,7 @@ Frame Pack(const KickCommand& m);
 Frame Pack(const BallHandlerSetting& m);
 Frame Pack(const Odometry& m);
 Frame Pack(const Ack& m);
+Frame Pack(const Battery& m);
 Frame PackPing(std::uint16_t sequence);
 Frame PackPong(std::uint16_t sequence, std::uint8_t version);
 Frame PackError(std::uint8_t code, const std::string& text);
@@ -134,5 +142,7 @@ KickCommand UnpackKick(const Frame& f);
 BallHandlerSetting UnpackBallHandler(const Frame& f);
 Odometry UnpackOdometry(const Frame& f);
 Ack UnpackAck(const Frame& f);
+/// Also throws if the charge is neither 0..100 nor 255.
+Battery UnpackBattery(const Frame& f);
 
 }  // namespace petrel::atlas::serial

@@ -92,4 +92,9 @@ std::array<std::int64_t, 3> ReadEncoders(const Model& model, const State& state,
 /// robot's constant bias plus white noise (draws from the state's generator).
 double ReadGyro(const Model& model, int robot, State* state);
 
+/// Charge left in robot @p robot's drive battery [%, 0..100] (RobotSpec's
+/// battery: idle draw plus the drive's work since the reset; it stays at 0
+/// when empty, the simulated robot drives on).
+double ReadBattery(const Model& model, const State& state, int robot);
+
 }  // namespace petrel::sim

@@ -58,6 +58,13 @@ struct RobotSpec {
   double kick_recharge_s = 0.5;         ///< the kicker fires at most this often
   double handler_max_accel = 6.0;       ///< the drum holds the ball up to this [m/s^2]
   double handler_lose_distance = 0.07;  ///< ball further than this from the hold point is lost [m]
+  /// The drive battery, a plain energy budget: the computer and boards draw
+  /// battery_idle_w, the drive its mechanical work / drive_efficiency. Each
+  /// robot starts with a charge drawn (seeded) in [battery_start_min, 100] %.
+  double battery_capacity_wh = 150.0;  ///< full [Wh] (24 V, 6.25 Ah)
+  double battery_idle_w = 30.0;        ///< [W]
+  double drive_efficiency = 0.6;       ///< mechanical work per electric energy
+  double battery_start_min = 90.0;     ///< [%]
   CameraRigSpec camera;
 
   /// Quadrature counts per wheel radian: 4 * CPR * gear / (2 pi).

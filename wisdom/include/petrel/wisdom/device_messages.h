@@ -51,15 +51,17 @@ struct BallHandlerCommand {
 
 /// What the motor board reports in one ODOMETRY frame (docs/serial-protocol.md):
 /// the three wheel encoders' cumulative quadrature counts and the rate gyro's
-/// yaw rate, latched together.
+/// yaw rate, latched together; and the charge of the drive battery as the
+/// board last measured it (its BATTERY frame).
 struct OdometryReading {
   std::uint64_t sequence = 0;
   Time stamp{0};
   std::array<std::int64_t, 3> ticks{};  ///< cumulative counts per wheel
   double gyro_rad_s = 0.0;              ///< yaw rate, counter-clockwise [rad/s]
+  double battery_percent = -1.0;        ///< 0..100; -1: not measured (kBatteryUnknown)
   friend bool operator==(const OdometryReading& a, const OdometryReading& b) {
     return a.sequence == b.sequence && a.stamp == b.stamp && a.ticks == b.ticks &&
-           a.gyro_rad_s == b.gyro_rad_s;
+           a.gyro_rad_s == b.gyro_rad_s && a.battery_percent == b.battery_percent;
   }
 };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "petrel/atlas/ball_handler.h"
+#include "petrel/atlas/battery_gauge.h"
 #include "petrel/atlas/camera.h"
 #include "petrel/atlas/detection_source.h"
 #include "petrel/atlas/gyro.h"
@@ -74,12 +75,14 @@ class DdsBallHandler final : public BallHandler {
 };
 
 /// OdometryReading in: the motor board's encoders and gyro, one topic as on
-/// the board's serial line (its ODOMETRY frame), so one sample carries both.
-class DdsOdometry final : public WheelEncoders, public Gyro {
+/// the board's serial line (its ODOMETRY frame), so one sample carries both;
+/// and the battery's charge, which the sample carries too.
+class DdsOdometry final : public WheelEncoders, public Gyro, public BatteryGauge {
  public:
   DdsOdometry(comms::Participant& participant, const DeviceAddress& address);
   std::size_t ReadEncoders(std::vector<EncoderSample>* out) override;
   std::size_t ReadGyro(std::vector<GyroSample>* out) override;
+  double BatteryLevel() override;
   comms::Reader<wisdom::OdometryReading>& reader() { return *reader_; }
 
  private:
@@ -88,6 +91,7 @@ class DdsOdometry final : public WheelEncoders, public Gyro {
   std::vector<wisdom::OdometryReading> scratch_;
   std::vector<EncoderSample> encoders_;
   std::vector<GyroSample> gyro_;
+  double battery_ = -1.0;  // wisdom::kBatteryUnknown
 };
 
 /// CameraFrame in.
