@@ -12,6 +12,6 @@ petrel_set_warnings(petrel_refbox_core)
 petrel_add_executable(petrel-refbox SOURCES main.cpp DEPS petrel_refbox_core petrel_services_common)
 
 if(PETREL_BUILD_TESTS)
-  petrel_add_test(refbox_protocol_test SOURCES test/protocol_test.cpp DEPS petrel_refbox_core
-                  LABELS unit)
+  petrel_add_test(refbox_protocol_test SOURCES test/protocol_test.cpp test/worldstate_test.cpp
+                  DEPS petrel_refbox_core LABELS unit)
 endif()

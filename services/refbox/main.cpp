@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -278,6 +279,17 @@ class Session {
 };
 
 int Bridge(const BridgeOptions& o, ShutdownSignal* shutdown) {
+  // Waits @p d for the shutdown; the uplink keeps taking its samples meanwhile,
+  // so a robot that went silent during an outage is not taken for fresh later.
+  auto wait = [&](milliseconds d) {
+    const auto until = Clock::now() + d;
+    while (Clock::now() < until) {
+      if (o.uplink) o.uplink->Poll();
+      const auto left = std::chrono::duration_cast<milliseconds>(until - Clock::now());
+      if (shutdown->WaitFor(std::clamp(left, milliseconds(1), refbox::kUplinkPeriod))) return true;
+    }
+    return false;
+  };
   milliseconds retry = kFirstRetry;
   bool in_outage = false;  // reported once per outage, not once per retry
   while (!shutdown->Requested()) {
@@ -296,7 +308,7 @@ int Bridge(const BridgeOptions& o, ShutdownSignal* shutdown) {
         Event({{"event", "unreachable"}, {"box", o.text}, {"error", why}});
         in_outage = true;
       }
-      if (shutdown->WaitFor(retry)) return 0;
+      if (wait(retry)) return 0;
       retry = std::min(retry * 2, kMaxRetry);
       continue;
     }
@@ -317,7 +329,7 @@ int Bridge(const BridgeOptions& o, ShutdownSignal* shutdown) {
       Event({{"event", "disconnected"}, {"box", o.text}, {"error", session.why()}});
       in_outage = true;
     }
-    if (shutdown->WaitFor(retry)) return 0;
+    if (wait(retry)) return 0;
     retry = std::min(retry * 2, kMaxRetry);
   }
   return 0;

@@ -14,6 +14,14 @@ using nlohmann::json;
 // distance Body::Sense uses to tell a teammate the camera saw.
 constexpr double kSameObstacle = 0.5;
 
+// A coordinate: the schema allows null where a robot's value is not a number.
+json Num(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+json Triple(double a, double b, double c) {
+  return json::array({Num(a), Num(b), Num(c)});
+}
+
 bool Finite(const wisdom::Obstacle& o) {
   return std::isfinite(o.position.x) && std::isfinite(o.position.y) &&
          std::isfinite(o.velocity.x) && std::isfinite(o.velocity.y) && std::isfinite(o.radius) &&
@@ -39,9 +47,9 @@ json BuildWorldState(const std::string& team_name, std::vector<UplinkRobot> robo
   for (const UplinkRobot& r : robots) {
     const wisdom::WorldInfo& w = r.info;
     json robot = {{"id", w.robot},
-                  {"pose", {w.pose.x, w.pose.y, w.pose.theta}},
-                  {"targetPose", {w.target_pose.x, w.target_pose.y, w.target_pose.theta}},
-                  {"velocity", {w.velocity.x, w.velocity.y, w.angular_velocity}},
+                  {"pose", Triple(w.pose.x, w.pose.y, w.pose.theta)},
+                  {"targetPose", Triple(w.target_pose.x, w.target_pose.y, w.target_pose.theta)},
+                  {"velocity", Triple(w.velocity.x, w.velocity.y, w.angular_velocity)},
                   {"intention", w.behavior.empty() ? w.role : w.behavior},
                   {"ballEngaged", w.has_ball ? 1 : 0}};
     if (std::isfinite(w.battery_level) && w.battery_level >= 0.0) {
@@ -63,8 +71,8 @@ json BuildWorldState(const std::string& team_name, std::vector<UplinkRobot> robo
   const wisdom::BallEstimate ball = fusion.Fuse(
       wisdom::BallEstimate{}, 0.0, atlas::CooperativeBall::ReportsOf(infos), newest_stamp);
   if (ball.confidence > 0.0 && std::isfinite(ball.position.x) && std::isfinite(ball.position.y)) {
-    balls.push_back({{"position", {ball.position.x, ball.position.y, 0.0}},
-                     {"velocity", {ball.velocity.x, ball.velocity.y, 0.0}},
+    balls.push_back({{"position", Triple(ball.position.x, ball.position.y, 0.0)},
+                     {"velocity", Triple(ball.velocity.x, ball.velocity.y, 0.0)},
                      {"confidence", ball.confidence}});
   }
 
