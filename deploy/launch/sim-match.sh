@@ -3,8 +3,9 @@
 # devices over DDS; each robot is its own petrel-robot --sim process (atlas on
 # the simulated devices, the team's Petri nets deciding, the team bus between
 # teammates). The automatic referee (petrel-referee) watches the world and
-# referees, as an MSL RefBox on TCP; the bridge (petrel-refbox --bridge)
-# connects to it as at a tournament and puts its commands on the bus. All on
+# referees, as an MSL RefBox on TCP; the bridges (petrel-refbox --bridge)
+# connect to it as at a tournament: one puts its commands on the bus, each
+# uplinks its team's world state (MSLWMD). All on
 # one DDS domain on this host. At the end: the score and what every robot did.
 #   deploy/launch/sim-match.sh [BUILD_DIR] [DOMAIN] [PER_TEAM] [GAME]
 # GAME: the length of a half in sim seconds (default 50; two halves), or a
@@ -62,10 +63,21 @@ match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 # The referee starts when every robot follows the world's clock.
 match_wait_ready "$logs" $((2 * per_team))
 echo "match: $match_ready robots ready in $match_ready_s s; kick-off"
-# The team's bridge to the box, as at a tournament: the box's commands onto the bus.
+# The teams' bridges to the box, as at a tournament: cyan's puts the box's
+# commands onto the bus (both teams share this domain) and uplinks cyan's world
+# state; magenta's only uplinks (--no-relay: nothing is published twice). The
+# referee kicks off at its first client: magenta's bridge joins after cyan's.
 "$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
   --bridge "127.0.0.1:$match_referee_port" --wait-for $((2 * per_team)) --wait-s 60 \
-  > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+  --uplink-team cyan > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+match_pids+=("$!")
+for _ in $(seq 1 900); do
+  grep -q '"event":"connected"' "$logs/refbox.jsonl" 2>/dev/null && break
+  sleep 0.1
+done
+"$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
+  --bridge "127.0.0.1:$match_referee_port" --uplink-team magenta --no-relay \
+  > "$logs/refbox-magenta.jsonl" 2> "$logs/refbox-magenta.log" &
 match_pids+=("$!")
 
 status=0
