@@ -38,6 +38,9 @@ constexpr milliseconds kFirstRetry{500};
 constexpr milliseconds kMaxRetry{8000};
 constexpr milliseconds kGoodConnection{2000};
 constexpr milliseconds kConnectTimeout{2000};
+// Bad frames reported one by one per connection; past these a box that sends
+// only garbage is counted, and the count said when the connection ends.
+constexpr int kMaxReports = 20;
 
 void Event(const json& j) {
   std::cout << j.dump(-1, ' ', false, json::error_handler_t::replace) << std::endl;
@@ -223,6 +226,19 @@ class Session {
   }
   int commands() const { return commands_; }
   const std::string& why() const { return why_; }
+  // What this connection did, one line at its end.
+  void Summary() const {
+    Event({{"event", "session"},
+           {"commands", commands_},
+           {"bad_frames", bad_frames_},
+           {"bad_frames_unreported", std::max(0, bad_frames_ - kMaxReports)},
+           {"uplinks", uplinks_},
+           {"uplinks_dropped", uplink_dropped_}});
+    if (bad_frames_ > kMaxReports) {
+      std::cerr << "petrel-refbox: " << bad_frames_ - kMaxReports
+                << " more bad frames on that connection were not reported one by one\n";
+    }
+  }
 
  private:
   bool Lost(std::string why) {
@@ -249,6 +265,11 @@ class Session {
   }
 
   void Report(const std::string& what, const std::string& frame) {
+    if (++bad_frames_ > kMaxReports) return;
+    if (bad_frames_ == kMaxReports) {
+      std::cerr << "petrel-refbox: " << kMaxReports
+                << " bad frames on this connection; counting further ones quietly\n";
+    }
     const std::string excerpt = refbox::Excerpt(frame);
     std::cerr << "petrel-refbox: ignoring a frame from the box: " << what
               << (frame.empty() ? "" : ": " + excerpt) << "\n";
@@ -274,6 +295,7 @@ class Session {
   std::string outgoing_;
   std::string why_;
   int commands_ = 0;
+  int bad_frames_ = 0;
   std::uint64_t uplinks_ = 0;
   std::uint64_t uplink_dropped_ = 0;
 };
@@ -317,6 +339,7 @@ int Bridge(const BridgeOptions& o, ShutdownSignal* shutdown) {
     Session session(fd, o);
     const bool done = session.Run(shutdown);
     close(fd);
+    session.Summary();
     if (done) return 0;
     const bool good = session.commands() > 0 || Clock::now() - since >= kGoodConnection;
     if (good) {

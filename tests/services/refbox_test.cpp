@@ -325,6 +325,22 @@ TEST(RefBoxBridgeTest, SurvivesEveryBadFrameAndReportsEachOnce) {
   for (const std::string& l : bridge.lines()) reports += l.find("bad-frame") != std::string::npos;
   EXPECT_EQ(reports, static_cast<int>(bad.size()) + 1);
   EXPECT_FALSE(bridge.Wait(0ms).has_value()) << "the bridge ended";
+
+  // A box that sends only garbage: the first 20 bad frames of a connection are
+  // reported one by one, the rest counted and said when it ends.
+  std::string garbage;
+  for (int i = 0; i < 25; ++i) garbage += "garbage " + std::to_string(i) + '\0';
+  box.Send(garbage);
+  relay.Expect(&box, Frame("PARK"), K::kPark);
+  box.CloseConnection();
+  const auto summary = bridge.WaitForLine("\"session\"", 30s);
+  ASSERT_TRUE(summary.has_value());
+  const nlohmann::json j = nlohmann::json::parse(*summary);
+  EXPECT_EQ(j["bad_frames"], bad.size() + 1 + 25);
+  EXPECT_EQ(j["bad_frames_unreported"], bad.size() + 1 + 25 - 20);
+  reports = 0;
+  for (const std::string& l : bridge.lines()) reports += l.find("bad-frame") != std::string::npos;
+  EXPECT_EQ(reports, 20);
 }
 
 TEST(RefBoxBridgeTest, ReconnectsWhenTheBoxGoesAwayAndComesBack) {
