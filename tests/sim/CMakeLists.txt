@@ -28,4 +28,4 @@ petrel_add_test(real_robot_mode_test SOURCES real_robot_mode_test.cpp
                 DEPS petrel_test_subprocess nlohmann_json::nlohmann_json LABELS multiprocess
                 TIMEOUT 180)
 add_dependencies(real_robot_mode_test petrel-robot petrel-board-emulator petrel-refbox
-                 sim-camera-video)
+                 sim-camera-video petrel-bus)

@@ -107,7 +107,7 @@ TEST(RealRobotModeTest, TheNetsDriveTheBoardsOfARobotFile) {
   testing::Subprocess emulator({testing::BinPath("petrel-board-emulator"), "--link-dir",
                                 (dir / "boards").string(), "--start-pose",
                                 std::to_string(kStartX) + "," + std::to_string(kStartY) + ",0",
-                                "--quiet-wheels"});
+                                "--quiet-wheels", "--battery-percent", "80"});
   logs.Watch("emulator", &emulator);
   ASSERT_TRUE(logs.WaitFor("emulator", milliseconds(10000),
                            [](const json& j) { return IsEvent(j, "ready"); }));
@@ -153,6 +153,22 @@ TEST(RealRobotModeTest, TheNetsDriveTheBoardsOfARobotFile) {
   };
   const std::optional<Event> moved = logs.WaitFor("emulator", milliseconds(20000), far_enough);
   ASSERT_TRUE(moved) << "the wheels did not take the robot 0.4 m in 20 s";
+  // What the team (and the referee box's uplink) hears of it: the motor
+  // board's battery, and where it is going.
+  testing::Subprocess listen({testing::BinPath("petrel-bus"), "--domain", std::to_string(kDomain),
+                              "--team", "cyan", "--robot", "9", "--transport", "loopback", "listen",
+                              "--topic", "world_info", "--count", "1", "--timeout", "20"});
+  const std::optional<std::string> heard = listen.WaitForLine("\"topic\"", milliseconds(30000));
+  ASSERT_TRUE(heard) << "no WorldInfo of the robot on the bus";
+  const json info = json::parse(*heard).at("sample");
+  EXPECT_EQ(info.at("battery_level"), 80.0);
+  // On its way to the ball: its navigation goal, not where it stands.
+  const json& target = info.at("target_pose");
+  const json& at = info.at("pose");
+  EXPECT_GT(std::hypot(target[0].get<double>() - at[0].get<double>(),
+                       target[1].get<double>() - at[1].get<double>()),
+            0.01)
+      << info.dump();
   const json& p = moved->line.at("pose");
   const double dx = p[0].get<double>() - kStartX, dy = p[1].get<double>() - kStartY;
   const double bx = kBallX - kStartX, by = kBallY - kStartY;
