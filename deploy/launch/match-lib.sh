@@ -7,6 +7,8 @@
 #   match_start_referee LAUNCHER BIN LOGS [petrel-referee options]
 #                                          the automatic referee: match_referee_port, _pid
 #   match_wait_referee                     its exit (a second after END_GAME, with its summary)
+#   match_start_bridges BIN LOGS HOST:PORT ROBOTS CYAN_LAUNCHER MAGENTA_LAUNCHER [options]
+#                                          the teams' bridges to the box
 #   match_start_robots BIN PER_TEAM LOGS [petrel-robot options]
 #   match_wait_ready LOGS COUNT            until COUNT robots follow the world's clock
 #   match_wait_robots                      every robot's exit; 1 if one failed
@@ -90,6 +92,28 @@ match_start_referee() {  # LAUNCHER BIN LOGS [more petrel-referee options]
 
 match_wait_referee() {
   [ -z "${match_referee_pid:-}" ] || wait "$match_referee_pid"
+}
+
+# The teams' bridges to the box at HOST:PORT, as at a tournament, each through
+# its launcher (its team's base station): cyan's puts the box's commands onto
+# the bus (both teams share the domain) and uplinks cyan's world state, once
+# ROBOTS referee readers matched its writer (no robot misses the first
+# commands); magenta's only uplinks (--no-relay: nothing is published twice).
+# The referee kicks off at its first client: magenta's bridge joins after
+# cyan's connected. Logs: LOGS/refbox.jsonl and refbox-magenta.jsonl (.log).
+match_start_bridges() {  # BIN LOGS HOST:PORT ROBOTS CYAN_LAUNCHER MAGENTA_LAUNCHER [options]
+  local bin=$1 logs=$2 box=$3 robots=$4 cyan=$5 magenta=$6
+  shift 6
+  "$cyan" "$bin/petrel-refbox" --bridge "$box" --wait-for "$robots" --wait-s 60 \
+    --uplink-team cyan "$@" > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
+  match_pids+=("$!")
+  for _ in $(seq 1 900); do
+    grep -q '"event":"connected"' "$logs/refbox.jsonl" 2> /dev/null && break
+    sleep 0.1
+  done
+  "$magenta" "$bin/petrel-refbox" --bridge "$box" --uplink-team magenta --no-relay "$@" \
+    > "$logs/refbox-magenta.jsonl" 2> "$logs/refbox-magenta.log" &
+  match_pids+=("$!")
 }
 
 match_robot_here() {  # TEAM ROBOT COMMAND...: the robot on this host

@@ -97,20 +97,17 @@ match_robot_launcher=multihost_robot
 # The referee: petrel-referee on the referee's host ("ref", a client of both
 # teams' servers) watches the world's ground truth over DDS and serves the MSL
 # RefBox protocol on TCP 28097; the bridge on cyan's base station connects to
-# it across the lossy Wi-Fi (its TCP crosses the loss too) and relays the
-# commands onto the bus for both teams. It connects once every robot's referee
+# it across the lossy Wi-Fi (its TCP crosses the loss too), relays the
+# commands onto the bus for both teams and uplinks cyan's world state;
+# magenta's base station uplinks magenta's. It connects once every robot's referee
 # reader has matched its writer (discovery under loss takes seconds), so no
 # robot misses the first commands. The bridge's writer lives until the
 # robots have left: Fast DDS does not repair a sample after its writer is
 # gone, and the referee topic is keep-last-1 transient-local, so while the
 # bridge lives the newest command (END_GAME at the end) reaches every robot.
 on_ref() { in_host ref "$@"; }
-start_bridge() {
-  in_host cyan "$bin/petrel-refbox" --domain "$domain" --transport udp \
-    --discovery-server "$servers_both" --bridge "${address[ref]}:$match_referee_port" \
-    --wait-for $((2 * per_team)) --wait-s 60 > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
-  match_pids+=("$!")
-}
+on_cyan() { in_host cyan "$@"; }
+on_magenta() { in_host magenta "$@"; }
 
 echo "match: cyan vs magenta, $per_team robots each, ${game_s} s, domain $domain," \
   "${loss_in} % in / ${loss_out} % out on every host link (logs in $logs)"
@@ -147,7 +144,8 @@ match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 
 match_wait_ready "$logs" $((2 * per_team))
 echo "match: $match_ready robots ready in $match_ready_s s (discovery across the hosts); kick-off"
-start_bridge
+match_start_bridges "$bin" "$logs" "${address[ref]}:$match_referee_port" $((2 * per_team)) \
+  on_cyan on_magenta --domain "$domain" --transport udp --discovery-server "$servers_both"
 
 status=0
 match_wait_robots || status=1

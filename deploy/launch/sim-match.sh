@@ -63,22 +63,9 @@ match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 # The referee starts when every robot follows the world's clock.
 match_wait_ready "$logs" $((2 * per_team))
 echo "match: $match_ready robots ready in $match_ready_s s; kick-off"
-# The teams' bridges to the box, as at a tournament: cyan's puts the box's
-# commands onto the bus (both teams share this domain) and uplinks cyan's world
-# state; magenta's only uplinks (--no-relay: nothing is published twice). The
-# referee kicks off at its first client: magenta's bridge joins after cyan's.
-"$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
-  --bridge "127.0.0.1:$match_referee_port" --wait-for $((2 * per_team)) --wait-s 60 \
-  --uplink-team cyan > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
-match_pids+=("$!")
-for _ in $(seq 1 900); do
-  grep -q '"event":"connected"' "$logs/refbox.jsonl" 2>/dev/null && break
-  sleep 0.1
-done
-"$bin/petrel-refbox" --domain "$domain" --transport "$PETREL_TRANSPORT" \
-  --bridge "127.0.0.1:$match_referee_port" --uplink-team magenta --no-relay \
-  > "$logs/refbox-magenta.jsonl" 2> "$logs/refbox-magenta.log" &
-match_pids+=("$!")
+# The teams' bridges to the box, as at a tournament (match-lib.sh).
+match_start_bridges "$bin" "$logs" "127.0.0.1:$match_referee_port" $((2 * per_team)) \
+  match_run_here match_run_here --domain "$domain" --transport "$PETREL_TRANSPORT"
 
 status=0
 match_wait_robots || status=1
