@@ -179,14 +179,16 @@ sign "$out/governance.xml" "$out/governance.p7s"
 # all of that rule's criteria, so one criterion per rule keeps a topic tied to
 # its own partitions.
 rule() { # rule publish|subscribe "TOPIC..." "PARTITION..."
+  local - topic partition
+  set -f # the lists hold fnmatch patterns ('*'): no file name expansion
   echo "      <allow_rule>"
   echo "        <domains><id_range><min>$dmin</min><max>$dmax</max></id_range></domains>"
   echo "        <$1>"
   echo "          <topics>"
-  for t in $2; do echo "            <topic>$t</topic>"; done
+  for topic in $2; do echo "            <topic>$topic</topic>"; done
   echo "          </topics>"
   echo "          <partitions>"
-  for p in $3; do echo "            <partition>$p</partition>"; done
+  for partition in $3; do echo "            <partition>$partition</partition>"; done
   echo "          </partitions>"
   echo "        </$1>"
   echo "      </allow_rule>"
