@@ -30,6 +30,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
+find_package(OpenSSL 3 REQUIRED)  # comms checks DDS Security's files
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc videoio)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(spdlog REQUIRED)

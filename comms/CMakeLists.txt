@@ -8,10 +8,11 @@ petrel_add_library(comms
     src/participant.cpp
     src/qos.cpp
     src/recording.cpp
+    src/security.cpp
     src/team_bus.cpp
     src/topics.cpp
   PUBLIC_DEPS petrel::wisdom
-  PRIVATE_DEPS petrel_idl fastrtps fastcdr)
+  PRIVATE_DEPS petrel_idl fastrtps fastcdr OpenSSL::Crypto)
 
 if(PETREL_BUILD_TESTS)
   petrel_add_test(comms_fault_injection_test SOURCES test/fault_injection_test.cpp

@@ -15,6 +15,7 @@ packages=(
   libtinyxml2-dev libcli11-dev libspdlog-dev libyaml-cpp-dev nlohmann-json3-dev
   graphviz iproute2 nftables python3 python3-jsonschema gnuplot-nox
   liblz4-dev libzstd-dev libboost-dev chromium
+  libssl-dev openssl
 )
 # tests/js needs node and npm; from Debian only when the commands are missing
 # (a node of another origin, e.g. NodeSource, serves as well).

@@ -14,6 +14,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "participant_core.h"
+#include "security.h"
 
 namespace petrel::comms {
 namespace dds = eprosima::fastdds::dds;
@@ -193,6 +194,7 @@ ParticipantCore::ParticipantCore(const ParticipantConfig& config,
   qos.name(config_.name);
   ConfigureTransport(config_, &qos);
   if (config_.discovery == Discovery::kServer) ConfigureDiscoveryServer(config_, &qos);
+  if (config_.security.enabled()) ApplySecurity(config_.security, &qos.properties());
 
   // Discovery callbacks come whatever the mask; an empty mask leaves every
   // data and status event to the endpoints' own listeners.
@@ -201,6 +203,10 @@ ParticipantCore::ParticipantCore(const ParticipantConfig& config,
   if (participant_ == nullptr) {
     throw CommsError("Fast DDS refused to create participant '" + config_.name + "' on domain " +
                      std::to_string(config_.domain_id) +
+                     (config_.security.enabled()
+                          ? " with security identity '" + config_.security.identity + "' of " +
+                                config_.security.directory
+                          : std::string()) +
                      " (see Fast DDS's log above for the reason)");
   }
 }

@@ -33,6 +33,37 @@ enum class Discovery {
   kServer,  ///< client of a Fast DDS Discovery Server (`fastdds discovery`), for Wi-Fi
 };
 
+/// DDS Security (docs/security.md): one identity of a PKI that
+/// deploy/security/make-pki.sh made. An empty directory means no security: the
+/// participant talks in the clear, and only to participants without security.
+struct SecurityConfig {
+  /// Holds ca.pem, governance.p7s and identities/<identity>/{cert.pem, key.pem,
+  /// permissions.p7s}.
+  std::string directory;
+  std::string identity;  ///< e.g. "robot-cyan-1", "referee", "simulator", "tools"
+  bool enabled() const { return !directory.empty(); }
+};
+
+/// The name make-pki.sh gives robot @p robot of @p team: "robot-<team>-<robot>".
+std::string RobotIdentity(const std::string& team, int robot);
+
+/// The files of one identity, as absolute paths.
+struct SecurityFiles {
+  std::string ca;           ///< identity CA and permissions CA
+  std::string governance;   ///< signed governance document
+  std::string certificate;  ///< the identity's certificate
+  std::string private_key;  ///< its unencrypted private key
+  std::string permissions;  ///< its signed permissions document
+};
+
+/// The files of @p config's identity, each checked before Fast DDS sees it: the
+/// certificates parse and the identity's is signed by the CA and valid now, the
+/// key is an unencrypted PEM key of that certificate, both documents are S/MIME
+/// signed by the CA, and the permissions grant the certificate's subject.
+/// @pre config.enabled().
+/// @throws CommsError naming the file, what is wrong and what was expected.
+SecurityFiles CheckSecurityFiles(const SecurityConfig& config);
+
 /// What a participant is and how it connects.
 struct ParticipantConfig {
   int domain_id = 0;            ///< DDS domain, 0..232
@@ -49,6 +80,7 @@ struct ParticipantConfig {
   FaultInjection faults;  ///< loss and delay on received samples
   /// Clock for delay injection; nullptr means the steady clock. Nullable.
   const wisdom::Clock* clock = nullptr;
+  SecurityConfig security;  ///< DDS Security; off by default
 };
 
 /// Where an endpoint's partition points. Defaults to the participant's own team
