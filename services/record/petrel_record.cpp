@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
       "devices, the simulator) into an MCAP file: CDR as received, OMG IDL schemas, chunked, "
       "indexed. SIGINT closes the file. docs/recording.md"};
   petrel::services::BusOptions bus;
-  petrel::services::AddBusOptions(&app, &bus);
+  petrel::services::AddBusOptions(&app, &bus, "tools");
   petrel::record::RecordOptions o;
   app.add_option("--out,-o", o.out, "the MCAP file to write");
   app.add_option("--info", o.info, "print what a recording holds (like `mcap info`) and exit");

@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
       "original timing (or N times faster, or as fast as possible) and source timestamps. "
       "docs/recording.md"};
   petrel::services::BusOptions bus;
-  petrel::services::AddBusOptions(&app, &bus);
+  petrel::services::AddBusOptions(&app, &bus, "replay");
   petrel::record::ReplayOptions o;
   app.add_option("file", o.file, "the MCAP recording")->required();
   app.add_option("--rate", o.rate, "speed: 1 the original timing, 10 ten times faster")

@@ -367,7 +367,7 @@ int main(int argc, char** argv) {
   CLI::App app{"petrel-refbox: the referee's commands on the team bus"};
   services::BusOptions bus;
   bus.team = "refbox";
-  services::AddBusOptions(&app, &bus);
+  services::AddBusOptions(&app, &bus, "referee");
   std::string script_file, bridge, one_command, target, uplink_team;
   std::vector<std::string> team_addresses;
   bool exit_after = false, no_relay = false;

@@ -1,6 +1,7 @@
 // simworld: the simulated MSL world as a service on the bus, or its benchmark.
 //
 //   simworld [--domain 0] [--per-team 5] [--camera synthetic] [--rtf 1] [--seconds 0]
+//            [--security DIR [--identity simulator]]
 //   simworld --bench --robots 10 --seconds 20 --camera none|synthetic|rendered
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
@@ -150,6 +151,8 @@ int main(int argc, char** argv) {
                  "loopback, shm, udp-loopback, udp (every interface), network or profile")
       ->check(CLI::IsMember(petrel::services::TransportNames()));
   app.add_option("--seed", seed, "seed of every noise source");
+  std::string security, identity;
+  petrel::services::AddSecurityOptions(&app, &security, &identity, "simulator");
   std::vector<double> ball_at;
   app.add_option("--ball", ball_at,
                  "where the ball starts, X,Y in the world frame [m] (default 0,0)")
@@ -185,6 +188,8 @@ int main(int argc, char** argv) {
     config.participant.domain_id = domain;
     config.participant.transport = petrel::services::ParseTransport(transport);
     config.participant.name = "petrel/simworld";
+    config.participant.security =
+        petrel::services::ToSecurityConfig(security, identity, "simulator");
     if (bench) return Bench(config, seconds > 0 ? seconds : 20.0, robots);
     if (print_start_poses) {
       for (std::size_t t = 0; t < config.spec.teams.size(); ++t) {

@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   services::ShutdownSignal shutdown;
   CLI::App app{"petrel-view: a live view of a match in the browser"};
   services::BusOptions bus;
-  services::AddBusOptions(&app, &bus);
+  services::AddBusOptions(&app, &bus, "tools");
   view::ViewServerOptions server_options;
   app.add_option("--port", server_options.port, "HTTP port to serve on (0: any free port)")
       ->required()

@@ -5,7 +5,8 @@
 
 namespace petrel::services {
 
-void AddBusOptions(CLI::App* app, BusOptions* options) {
+void AddBusOptions(CLI::App* app, BusOptions* options, const std::string& default_identity) {
+  options->default_identity = default_identity;
   app->add_option("--domain", options->domain, "DDS domain id (0..232)")
       ->envname("PETREL_DOMAIN")
       ->check(CLI::Range(0, 232));
@@ -27,6 +28,29 @@ void AddBusOptions(CLI::App* app, BusOptions* options) {
                   "inject loss/delay on received samples: topic=fraction[@delay_ms] "
                   "(topic '*' for all), repeatable");
   app->add_option("--fault-seed", options->fault_seed, "seed of the injected loss");
+  AddSecurityOptions(app, &options->security, &options->identity, default_identity);
+}
+
+void AddSecurityOptions(CLI::App* app, std::string* directory, std::string* identity,
+                        const std::string& default_identity) {
+  app->add_option("--security", *directory,
+                  "DDS Security: a directory made by deploy/security/make-pki.sh "
+                  "(docs/security.md); without it the bus is unauthenticated and in the clear")
+      ->envname("PETREL_SECURITY");
+  app->add_option(
+         "--identity", *identity,
+         "--security: the identity to be, a name in DIR/identities (default: " +
+             (default_identity.empty() ? std::string("robot-TEAM-ROBOT") : default_identity) + ")")
+      ->envname("PETREL_IDENTITY");
+}
+
+comms::SecurityConfig ToSecurityConfig(const std::string& directory, const std::string& identity,
+                                       const std::string& default_identity) {
+  comms::SecurityConfig security;
+  if (directory.empty()) return security;
+  security.directory = directory;
+  security.identity = identity.empty() ? default_identity : identity;
+  return security;
 }
 
 namespace {
@@ -78,6 +102,10 @@ comms::ParticipantConfig ToParticipantConfig(const BusOptions& options, const st
     config.discovery = comms::Discovery::kServer;
     config.discovery_servers = options.discovery_servers;
   }
+  config.security = ToSecurityConfig(options.security, options.identity,
+                                     options.default_identity.empty()
+                                         ? comms::RobotIdentity(options.team, options.robot)
+                                         : options.default_identity);
   config.faults.seed = options.fault_seed;
   for (const std::string& spec : options.faults) {
     // The topic must exist: a misspelt topic would silently inject nothing.

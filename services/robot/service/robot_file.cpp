@@ -254,7 +254,14 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
         for (const std::string& s : list) joined += (joined.empty() ? "" : ";") + s;
         out.bus.discovery_servers = joined;
       }
-      bus.OnlyKnown({"domain", "transport", "discovery_server"});
+      if (bus.Has("security")) {
+        bus.String("security", &out.bus.security, false,
+                   "the directory deploy/security/make-pki.sh made (relative to this file)");
+        out.bus.security = Resolve(base_directory, out.bus.security);
+      }
+      bus.String("identity", &out.bus.identity, false,
+                 "a name in the security directory's identities/ (default robot-TEAM-ROBOT)");
+      bus.OnlyKnown({"domain", "transport", "discovery_server", "security", "identity"});
     }
   }
 
