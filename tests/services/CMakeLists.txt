@@ -20,3 +20,13 @@ if(PETREL_BUILD_SIM)
                   LABELS multiprocess TIMEOUT 180)
   add_dependencies(referee_process_test petrel-referee simworld)
 endif()
+
+# DDS Security (docs/security.md, domains 55-57): the PKI made by
+# deploy/security/make-pki.sh, petrel-bus with and without credentials, and a
+# secured simulated match.
+if(PETREL_BUILD_SIM)
+  petrel_add_test(security_test SOURCES security_test.cpp
+                  DEPS petrel_test_subprocess nlohmann_json::nlohmann_json
+                  LABELS security TIMEOUT 240 RESOURCE_LOCK sim_match)
+  add_dependencies(security_test petrel-bus simworld petrel-robot petrel-refbox)
+endif()

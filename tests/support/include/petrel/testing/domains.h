@@ -36,10 +36,13 @@ inline constexpr int kRecordCrash = 25;     ///< petrel-record killed while reco
 inline constexpr int kRefereeProcess = 30;  ///< petrel-referee on an empty simulated world
 // 51-54: petrel-refbox against a fake referee box (tests/services/refbox_test;
 // kRefboxBridge: every command relayed).
-inline constexpr int kRefboxBadFrames = 51;  ///< bad frames, a 10 MB frame
-inline constexpr int kRefboxReconnect = 52;  ///< the box goes away and comes back
-inline constexpr int kRefboxUplink = 53;     ///< the worldstate uplink
-inline constexpr int kRefboxOptions = 54;    ///< bad options
+inline constexpr int kRefboxBadFrames = 51;   ///< bad frames, a 10 MB frame
+inline constexpr int kRefboxReconnect = 52;   ///< the box goes away and comes back
+inline constexpr int kRefboxUplink = 53;      ///< the worldstate uplink
+inline constexpr int kRefboxOptions = 54;     ///< bad options
+inline constexpr int kSecurityOutsider = 55;  ///< security_test: an unauthenticated participant
+inline constexpr int kSecurityReferee = 56;   ///< security_test: a robot forging a referee STOP
+inline constexpr int kSecurityMatch = 57;     ///< security_test: a secured simulated match
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
 // 137: tests/deploy (the multi-host match, in network namespaces of its own).
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
