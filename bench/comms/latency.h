@@ -26,13 +26,18 @@ class Pinger {
   virtual double RoundTrip(std::chrono::milliseconds timeout) = 0;
 };
 
+// @p security: a directory of deploy/security/make-pki.sh made with --replay
+// (pinger and echo are its "replay" identity: they talk on partitions "ping"
+// and "pong" no robot's grant covers; what a message costs depends on the
+// governance's topic rule, which is the robots'); "" for none.
 std::unique_ptr<Pinger> MakeRawPinger(Payload payload, Wire wire, int domain);
-std::unique_ptr<Pinger> MakeBusPinger(Payload payload, Wire wire, int domain);
+std::unique_ptr<Pinger> MakeBusPinger(Payload payload, Wire wire, int domain,
+                                      const std::string& security = "");
 
 // Answers pings (on DDS threads) until @p wait_until_stopped returns.
 void RunRawEcho(Payload payload, Wire wire, int domain,
                 const std::function<void()>& wait_until_stopped);
-void RunBusEcho(Payload payload, Wire wire, int domain,
+void RunBusEcho(Payload payload, Wire wire, int domain, const std::string& security,
                 const std::function<void()>& wait_until_stopped);
 
 }  // namespace petrel::bench

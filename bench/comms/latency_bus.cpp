@@ -9,8 +9,9 @@
 namespace petrel::bench {
 namespace {
 
-comms::ParticipantConfig Config(Wire wire, int domain, int robot) {
+comms::ParticipantConfig Config(Wire wire, int domain, int robot, const std::string& security) {
   comms::ParticipantConfig c;
+  if (!security.empty()) c.security = {security, "replay"};
   c.domain_id = domain;
   c.team = "ping";
   c.robot = robot;
@@ -50,8 +51,8 @@ wisdom::CommitmentMessage TypicalCommitment() {
 template <typename T>
 class BusPinger final : public Pinger {
  public:
-  BusPinger(Wire wire, int domain, T sample)
-      : participant_(comms::Participant::Create(Config(wire, domain, 1))),
+  BusPinger(Wire wire, int domain, const std::string& security, T sample)
+      : participant_(comms::Participant::Create(Config(wire, domain, 1, security))),
         writer_(participant_->CreateWriter<T>({"ping", 1})),
         reader_(participant_->CreateReader<T>({"pong", 1})),
         sample_(std::move(sample)) {
@@ -91,8 +92,9 @@ class BusPinger final : public Pinger {
 };
 
 template <typename T>
-void Echo(Wire wire, int domain, const std::function<void()>& wait_until_stopped) {
-  auto participant = comms::Participant::Create(Config(wire, domain, 2));
+void Echo(Wire wire, int domain, const std::string& security,
+          const std::function<void()>& wait_until_stopped) {
+  auto participant = comms::Participant::Create(Config(wire, domain, 2, security));
   auto writer = participant->CreateWriter<T>({"pong", 1});
   auto reader = participant->CreateReader<T>({"ping", 1});
   reader->SetListener([&](const T& s) { writer->Write(s); });
@@ -102,19 +104,22 @@ void Echo(Wire wire, int domain, const std::function<void()>& wait_until_stopped
 
 }  // namespace
 
-std::unique_ptr<Pinger> MakeBusPinger(Payload payload, Wire wire, int domain) {
+std::unique_ptr<Pinger> MakeBusPinger(Payload payload, Wire wire, int domain,
+                                      const std::string& security) {
   if (payload == Payload::kWorldInfo) {
-    return std::make_unique<BusPinger<wisdom::WorldInfo>>(wire, domain, TypicalWorldInfo());
+    return std::make_unique<BusPinger<wisdom::WorldInfo>>(wire, domain, security,
+                                                          TypicalWorldInfo());
   }
-  return std::make_unique<BusPinger<wisdom::CommitmentMessage>>(wire, domain, TypicalCommitment());
+  return std::make_unique<BusPinger<wisdom::CommitmentMessage>>(wire, domain, security,
+                                                                TypicalCommitment());
 }
 
-void RunBusEcho(Payload payload, Wire wire, int domain,
+void RunBusEcho(Payload payload, Wire wire, int domain, const std::string& security,
                 const std::function<void()>& wait_until_stopped) {
   if (payload == Payload::kWorldInfo) {
-    Echo<wisdom::WorldInfo>(wire, domain, wait_until_stopped);
+    Echo<wisdom::WorldInfo>(wire, domain, security, wait_until_stopped);
   } else {
-    Echo<wisdom::CommitmentMessage>(wire, domain, wait_until_stopped);
+    Echo<wisdom::CommitmentMessage>(wire, domain, security, wait_until_stopped);
   }
 }
 

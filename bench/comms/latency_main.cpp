@@ -2,9 +2,11 @@
 // two processes, through the team bus and through raw Fast DDS in the same run,
 // over shared memory and over UDP on loopback. Raw and bus round trips
 // alternate (one each, by default) so both see the same machine load. Prints a table and one JSON
-// line.
+// line. With --security DIR the comparison is the team bus in the clear against
+// the team bus with DDS Security (DIR from deploy/security/make-pki.sh --replay;
+// docs/security.md), alternating the same way.
 //
-//   comms_latency [--round-trips N] [--blocks B]
+//   comms_latency [--round-trips N] [--blocks B] [--security DIR]
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -48,10 +50,11 @@ struct Child {
 };
 
 void SpawnEcho(const std::string& self, const char* api, Payload payload, Wire wire, int domain,
-               Child* child) {
+               const std::string& security, Child* child) {
   std::vector<std::string> args = {
       self,     "--echo",       api,        "--payload",           PayloadName(payload),
       "--wire", WireName(wire), "--domain", std::to_string(domain)};
+  if (!security.empty()) args.insert(args.end(), {"--security", security});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -80,13 +83,16 @@ Stats Summarize(std::vector<double> v, int lost) {
   return s;
 }
 
+// "raw" and "bus" below are the baseline and the measured case: raw Fast DDS
+// and the team bus, or (with @p security) the team bus in the clear and secured.
 nlohmann::json Measure(const std::string& self, Payload payload, Wire wire, int domain,
-                       int round_trips, int blocks) {
+                       int round_trips, int blocks, const std::string& security) {
+  const bool secured = !security.empty();
   Child raw_echo, bus_echo;
-  SpawnEcho(self, "raw", payload, wire, domain, &raw_echo);
-  SpawnEcho(self, "bus", payload, wire, domain + 1, &bus_echo);
-  auto raw = MakeRawPinger(payload, wire, domain);
-  auto bus = MakeBusPinger(payload, wire, domain + 1);
+  SpawnEcho(self, secured ? "bus" : "raw", payload, wire, domain, "", &raw_echo);
+  SpawnEcho(self, "bus", payload, wire, domain + 1, security, &bus_echo);
+  auto raw = secured ? MakeBusPinger(payload, wire, domain) : MakeRawPinger(payload, wire, domain);
+  auto bus = MakeBusPinger(payload, wire, domain + 1, security);
   if (!raw->WaitMatched(std::chrono::seconds(30)) || !bus->WaitMatched(std::chrono::seconds(30))) {
     throw std::runtime_error("echo processes never matched");
   }
@@ -112,17 +118,19 @@ nlohmann::json Measure(const std::string& self, Payload payload, Wire wire, int 
   const Stats rs = Summarize(raw_rtt, raw_lost);
   const Stats bs = Summarize(bus_rtt, bus_lost);
   const double overhead = rs.median_us > 0 ? 100.0 * (bs.median_us / rs.median_us - 1.0) : 0;
+  const char* base = secured ? "bus" : "raw";
+  const char* measured = secured ? "secure" : "bus";
   std::printf(
-      "%-11s %-4s | raw median %7.1f us  p99 %7.1f us | bus median %7.1f us  p99 %7.1f us"
-      " | bus overhead %+5.1f %% | lost raw %d bus %d\n",
-      PayloadName(payload), WireName(wire), rs.median_us, rs.p99_us, bs.median_us, bs.p99_us,
-      overhead, rs.lost, bs.lost);
+      "%-11s %-4s | %s median %7.1f us  p99 %7.1f us | %s median %7.1f us  p99 %7.1f us"
+      " | %s overhead %+5.1f %% | lost %s %d %s %d\n",
+      PayloadName(payload), WireName(wire), base, rs.median_us, rs.p99_us, measured, bs.median_us,
+      bs.p99_us, measured, overhead, base, rs.lost, measured, bs.lost);
   std::fflush(stdout);
   return {{"payload", PayloadName(payload)},
           {"wire", WireName(wire)},
           {"round_trips", rs.n},
-          {"raw", {{"median_us", rs.median_us}, {"p99_us", rs.p99_us}, {"lost", rs.lost}}},
-          {"bus", {{"median_us", bs.median_us}, {"p99_us", bs.p99_us}, {"lost", bs.lost}}},
+          {base, {{"median_us", rs.median_us}, {"p99_us", rs.p99_us}, {"lost", rs.lost}}},
+          {measured, {{"median_us", bs.median_us}, {"p99_us", bs.p99_us}, {"lost", bs.lost}}},
           {"median_overhead_percent", overhead}};
 }
 
@@ -143,6 +151,10 @@ int main(int argc, char** argv) {
   app.add_option("--payload", payload_name, "internal");
   app.add_option("--wire", wire_name, "internal");
   app.add_option("--domain", domain, "internal");
+  std::string security;
+  app.add_option("--security", security,
+                 "compare the team bus in the clear with DDS Security: a directory of "
+                 "deploy/security/make-pki.sh --replay (docs/security.md)");
   CLI11_PARSE(app, argc, argv);
 
   if (!echo.empty()) {
@@ -154,7 +166,7 @@ int main(int argc, char** argv) {
       }
     };
     echo == "raw" ? RunRawEcho(payload, wire, domain, wait)
-                  : RunBusEcho(payload, wire, domain, wait);
+                  : RunBusEcho(payload, wire, domain, security, wait);
     return 0;
   }
 
@@ -166,7 +178,7 @@ int main(int argc, char** argv) {
   int next_domain = kFirstDomain;
   for (const Wire wire : {Wire::kSharedMemory, Wire::kUdpLoopback}) {
     for (const Payload payload : {Payload::kWorldInfo, Payload::kCommitment}) {
-      results.push_back(Measure(self, payload, wire, next_domain, round_trips, blocks));
+      results.push_back(Measure(self, payload, wire, next_domain, round_trips, blocks, security));
       next_domain += 2;
     }
   }
