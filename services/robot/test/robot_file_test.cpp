@@ -26,6 +26,7 @@ bus:
   domain: 7
   transport: network
   discovery_server: [coach.local:11811, 192.168.1.10:11812]
+  security: pki
 devices:
   motor_board: {port: /dev/ttyUSB0, baud: 230400}
   kicker_board: {port: /dev/ttyUSB1}
@@ -49,6 +50,14 @@ TEST(RobotFileTest, ReadsEveryKey) {
   EXPECT_EQ(dut.bus.robot, 3);
   EXPECT_EQ(dut.bus.transport, "network");
   EXPECT_EQ(dut.bus.discovery_servers, "coach.local:11811;192.168.1.10:11812");
+  EXPECT_EQ(dut.bus.security, "/etc/petrel/pki");  // relative to the file
+  EXPECT_EQ(dut.bus.identity, "");                 // the robot's own, robot-cyan-3
+  EXPECT_EQ(ToParticipantConfig(dut.bus, "r").security.identity, "robot-cyan-3");
+  const std::string named = std::string(kGood).replace(
+      std::string(kGood).find("  security: pki"), 15, "  security: /opt/pki\n  identity: tools");
+  const RobotFile tools = ParseRobotFile(named, "f.yaml", "/etc");
+  EXPECT_EQ(tools.bus.security, "/opt/pki");
+  EXPECT_EQ(ToParticipantConfig(tools.bus, "r").security.identity, "tools");
   EXPECT_EQ(dut.motor_board.port, "/dev/ttyUSB0");
   EXPECT_EQ(dut.motor_board.baud, 230400);
   EXPECT_EQ(dut.kicker_board.baud, 115200);
