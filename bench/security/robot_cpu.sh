@@ -27,12 +27,20 @@ results=()
 for run in $(seq 1 "$runs"); do
   for mode in clear secured; do
     log="$work/$mode-$run.txt"
+    # The match report's verdict on the play (did anyone get the ball) is not
+    # this benchmark's business; a robot without a summary is.
+    status=0
     if [ "$mode" = secured ]; then
       PETREL_SECURITY="$work/pki" "$here/deploy/launch/sim-match.sh" "$build" 158 "$per_team" \
-        "$work/game.txt" > "$log" 2>&1 || { cat "$log"; exit 1; }
+        "$work/game.txt" > "$log" 2>&1 || status=$?
     else
       env -u PETREL_SECURITY "$here/deploy/launch/sim-match.sh" "$build" 158 "$per_team" \
-        "$work/game.txt" > "$log" 2>&1 || { cat "$log"; exit 1; }
+        "$work/game.txt" > "$log" 2>&1 || status=$?
+    fi
+    if grep -q "no summary\|a robot failed" "$log"; then
+      cat "$log"
+      echo "robot_cpu: the $mode match $run failed (exit $status)" >&2
+      exit 1
     fi
     robot=$(sed -n 's/^match: a robot process used \([0-9.]*\) % of a core on average (max \([0-9.]*\) %).*/\1 \2/p' "$log")
     world=$(sed -n 's/^match: simworld used \([0-9.]*\) % of a core.*/\1/p' "$log")
