@@ -8,13 +8,16 @@
 # Prints a line per match and one JSON line; docs/measurements.md has numbers.
 #
 #   bench/security/robot_cpu.sh [BUILD_DIR] [PER_TEAM] [GAME_S] [RUNS]
-# Domain 158 (bench range 150-159).
+# Domain 158 (bench range 150-159). Transport: PETREL_TRANSPORT, default
+# udp-loopback for both (sim-match.sh's default shm does not authenticate
+# reliably in Fast DDS 2.9.1: docs/security.md, Limits).
 set -euo pipefail
 build=${1:-build/release}
 per_team=${2:-3}
 game_s=${3:-40}
 runs=${4:-2}
 here=$(cd "$(dirname "$0")/../.." && pwd)
+export PETREL_TRANSPORT=${PETREL_TRANSPORT:-udp-loopback}
 work=$(mktemp -d -t petrel-security-cpu.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 

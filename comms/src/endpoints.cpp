@@ -339,16 +339,17 @@ std::unique_ptr<Writer<T>> Participant::CreateWriter(const EndpointOptions& opti
   impl->topic_name = info.name;
   std::lock_guard<std::mutex> lock(core.mutex());
   dds::Topic* topic = core.TopicFor(info.id, MakeType<T>());
-  impl->publisher = core.PublisherFor(core.Partition(info.scope, options));
+  const std::string partition = core.Partition(info.scope, options);
+  impl->publisher = core.PublisherFor(partition);
   dds::DataWriterQos qos = internal::DefaultWriterQos(info.id);
   // An XML profile named after the topic replaces the built-in QoS entirely.
   impl->publisher->get_datawriter_qos_from_profile(internal::WriterProfileName(info.id), qos);
   impl->writer = impl->publisher->create_datawriter(topic, qos, impl.get(),
                                                     dds::StatusMask::publication_matched());
   if (impl->writer == nullptr) {
-    throw CommsError(std::string("Fast DDS refused a writer on ") + info.name +
-                     " (inconsistent QoS in profile " + internal::WriterProfileName(info.id) +
-                     "?)");
+    throw CommsError(
+        std::string("Fast DDS refused a writer on ") + info.name + " (" +
+        core.RefusalReason("publish", partition, internal::WriterProfileName(info.id)) + ")");
   }
   impl->best_effort = qos.reliability().kind == dds::BEST_EFFORT_RELIABILITY_QOS;
   return std::make_unique<Writer<T>>(std::move(impl));
@@ -370,7 +371,8 @@ std::unique_ptr<Reader<T>> Participant::CreateReader(const EndpointOptions& opti
   }
   std::lock_guard<std::mutex> lock(core.mutex());
   dds::Topic* topic = core.TopicFor(info.id, MakeType<T>());
-  impl->subscriber = core.SubscriberFor(core.Partition(info.scope, options));
+  const std::string partition = core.Partition(info.scope, options);
+  impl->subscriber = core.SubscriberFor(partition);
   dds::DataReaderQos qos = internal::DefaultReaderQos(info.id);
   impl->subscriber->get_datareader_qos_from_profile(internal::ReaderProfileName(info.id), qos);
   const dds::StatusMask mask = dds::StatusMask::data_available()
@@ -378,9 +380,9 @@ std::unique_ptr<Reader<T>> Participant::CreateReader(const EndpointOptions& opti
                                << dds::StatusMask::requested_deadline_missed();
   impl->reader = impl->subscriber->create_datareader(topic, qos, impl.get(), mask);
   if (impl->reader == nullptr) {
-    throw CommsError(std::string("Fast DDS refused a reader on ") + info.name +
-                     " (inconsistent QoS in profile " + internal::ReaderProfileName(info.id) +
-                     "?)");
+    throw CommsError(
+        std::string("Fast DDS refused a reader on ") + info.name + " (" +
+        core.RefusalReason("subscribe", partition, internal::ReaderProfileName(info.id)) + ")");
   }
   return std::make_unique<Reader<T>>(std::move(impl));
 }

@@ -218,6 +218,19 @@ ParticipantCore::~ParticipantCore() {
   }
 }
 
+std::string ParticipantCore::RefusalReason(const std::string& direction,
+                                           const std::string& partition,
+                                           const std::string& profile) const {
+  std::string reason;
+  if (config_.security.enabled()) {
+    reason = "security identity '" + config_.security.identity + "' may not " + direction +
+             " it in partition '" + partition + "' (its permissions.p7s in " +
+             config_.security.directory + "), or ";
+  }
+  return reason + (profile.empty() ? std::string("its QoS?")
+                                   : "inconsistent QoS in profile " + profile + "?");
+}
+
 std::string ParticipantCore::Partition(TopicScope scope, const EndpointOptions& options) const {
   const std::string& team = options.team.empty() ? config_.team : options.team;
   const int robot = options.robot < 0 ? config_.robot : options.robot;

@@ -39,6 +39,13 @@ class ParticipantCore {
   // @pre mutex() is held.
   eprosima::fastdds::dds::Topic* TopicFor(TopicId id, eprosima::fastdds::dds::TypeSupport type);
 
+  // Why DDS may have refused an endpoint that would @p direction ("publish" or
+  // "subscribe") in @p partition with the XML profile @p profile ("": no
+  // profile, its QoS are the code's): a sentence
+  // for a CommsError, naming the security identity's permissions when secured.
+  std::string RefusalReason(const std::string& direction, const std::string& partition,
+                            const std::string& profile) const;
+
   // The partition for a topic of @p scope, as @p options selects.
   std::string Partition(TopicScope scope, const EndpointOptions& options) const;
 

@@ -441,7 +441,10 @@ class DomainTap::Impl final : public dds::DomainParticipantListener {
     q.lifespan().duration = eprosima::fastrtps::c_TimeInfinite;
     reader->reader = reader->subscriber->create_datareader(dds_topic, q, reader.get(),
                                                            dds::StatusMask::data_available());
-    if (reader->reader == nullptr) throw CommsError("Fast DDS refused a raw reader");
+    if (reader->reader == nullptr) {
+      throw CommsError("Fast DDS refused a raw reader on " + w.topic_name + " (" +
+                       core_->RefusalReason("subscribe", w.partition, "") + ")");
+    }
     readers_.emplace(key, std::move(reader));
     cv_.notify_all();
   }
@@ -534,7 +537,11 @@ int WirePublisher::AddWriter(const std::string& topic_name, const std::string& t
   e->publisher->get_datawriter_qos_from_profile(internal::WriterProfileName(topic->id), q);
   e->writer = e->publisher->create_datawriter(dds_topic, q, e.get(),
                                               dds::StatusMask::publication_matched());
-  if (e->writer == nullptr) throw CommsError("Fast DDS refused a raw writer on " + topic_name);
+  if (e->writer == nullptr) {
+    throw CommsError(
+        "Fast DDS refused a raw writer on " + topic_name + " (" +
+        core.RefusalReason("publish", partition, internal::WriterProfileName(topic->id)) + ")");
+  }
   impl_->endpoints.push_back(std::move(e));
   return static_cast<int>(impl_->endpoints.size()) - 1;
 }
