@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
       "teams' bridges connect to"};
   Options o;
   o.bus.team = "referee";
-  services::AddBusOptions(&app, &o.bus);
+  services::AddBusOptions(&app, &o.bus, "referee");
   referee::RefereeConfig& r = o.rules;
   app.add_option("--listen", o.port, "TCP port of the box (0: any free port, printed)")
       ->check(CLI::Range(0, 65535));
