@@ -48,7 +48,10 @@ for run in $(seq 1 "$runs"); do
     robot=$(sed -n 's/^match: a robot process used \([0-9.]*\) % of a core on average (max \([0-9.]*\) %).*/\1 \2/p' "$log")
     world=$(sed -n 's/^match: simworld used \([0-9.]*\) % of a core.*/\1/p' "$log")
     read -r mean max <<< "$robot"
-    echo "run $run $mode: a robot used $mean % of a core on average (max $max %), simworld $world %"
+    verdict=$(grep '^match: \(every robot\|FAILED\)' "$log" | tail -1)
+    wrong=$(grep -m1 'WRONG' "$log" | sed 's/^ *//' || true)
+    [ -z "$wrong" ] || verdict="$verdict: $wrong"
+    echo "run $run $mode: a robot used $mean % of a core on average (max $max %), simworld $world % ($verdict)"
     results+=("{\"run\":$run,\"mode\":\"$mode\",\"robot_cpu_percent\":$mean,\"robot_cpu_max_percent\":$max,\"simworld_cpu_percent\":$world}")
   done
 done
