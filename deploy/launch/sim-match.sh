@@ -31,7 +31,13 @@ source "$here/deploy/launch/match-lib.sh"
 logs=$(match_logs_dir)
 trap match_stop_all EXIT
 
-export PETREL_TRANSPORT=${PETREL_TRANSPORT:-shm}
+# Secured (PETREL_SECURITY=DIR, docs/security.md): UDP on loopback, since
+# Fast DDS 2.9.1's security over shared memory alone leaves pairs unauthenticated.
+if [ -n "${PETREL_SECURITY:-}" ]; then
+  export PETREL_TRANSPORT=${PETREL_TRANSPORT:-udp-loopback}
+else
+  export PETREL_TRANSPORT=${PETREL_TRANSPORT:-shm}
+fi
 sensor_hz=${PETREL_SENSOR_HZ:-50}
 
 match_game "$game" || exit 2

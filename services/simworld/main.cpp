@@ -190,6 +190,10 @@ int main(int argc, char** argv) {
     config.participant.name = "petrel/simworld";
     config.participant.security =
         petrel::services::ToSecurityConfig(security, identity, "simulator");
+    if (const std::string w = petrel::services::SecurityTransportWarning(config.participant);
+        !w.empty()) {
+      spdlog::warn("simworld: {}", w);
+    }
     if (bench) return Bench(config, seconds > 0 ? seconds : 20.0, robots);
     if (print_start_poses) {
       for (std::size_t t = 0; t < config.spec.teams.size(); ++t) {

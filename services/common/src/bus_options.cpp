@@ -1,5 +1,6 @@
 #include "petrel/services/bus_options.h"
 
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -106,6 +107,9 @@ comms::ParticipantConfig ToParticipantConfig(const BusOptions& options, const st
                                      options.default_identity.empty()
                                          ? comms::RobotIdentity(options.team, options.robot)
                                          : options.default_identity);
+  if (const std::string w = SecurityTransportWarning(config); !w.empty()) {
+    std::cerr << name << ": warning: " << w << "\n";
+  }
   config.faults.seed = options.fault_seed;
   for (const std::string& spec : options.faults) {
     // The topic must exist: a misspelt topic would silently inject nothing.
@@ -115,6 +119,15 @@ comms::ParticipantConfig ToParticipantConfig(const BusOptions& options, const st
     config.faults.AddFromString(spec);
   }
   return config;
+}
+
+std::string SecurityTransportWarning(const comms::ParticipantConfig& config) {
+  if (config.security.directory.empty() || config.transport != comms::Transport::kSharedMemory) {
+    return "";
+  }
+  return "DDS Security over shared memory alone is unreliable in Fast DDS 2.9.1 (some pairs of "
+         "participants may stay unauthenticated and never hear each other); use --transport "
+         "loopback or udp-loopback (docs/security.md)";
 }
 
 }  // namespace petrel::services

@@ -53,7 +53,13 @@ const std::string& TransportNamesText();
 /// @throws std::invalid_argument naming the bad value and what was expected.
 comms::Transport ParseTransport(const std::string& name);
 
+/// A sentence for stderr when @p config combines DDS Security with shared
+/// memory alone: Fast DDS 2.9.1 then left some pairs of participants
+/// unauthenticated in 2 of 6 secured matches (docs/security.md); empty otherwise.
+std::string SecurityTransportWarning(const comms::ParticipantConfig& config);
+
 /// The participant configuration @p options describe, named @p name.
+/// Prints SecurityTransportWarning's sentence, if any, on stderr.
 /// @throws std::invalid_argument naming the bad option and what was expected.
 comms::ParticipantConfig ToParticipantConfig(const BusOptions& options, const std::string& name);
 
