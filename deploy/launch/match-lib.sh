@@ -12,6 +12,7 @@
 #   match_start_robots BIN PER_TEAM LOGS [petrel-robot options]
 #   match_wait_ready LOGS COUNT            until COUNT robots follow the world's clock
 #   match_wait_robots                      every robot's exit; 1 if one failed
+#   match_end WORLD_PID LOGS               the robots', then the referee's exit, the world stopped
 #   match_report LOGS PER_TEAM [options]   deploy/launch/match_report.py
 #   match_stop_all                         ends every process started (for a trap)
 # A launcher runs each robot through the function named by match_robot_launcher
@@ -177,6 +178,18 @@ match_wait_robots() {
     fi
   done
   return $status
+}
+
+# The end of a match: every robot's exit, then the referee's (a second after
+# END_GAME, with its summary), then the world is stopped (SIGTERM: its summary).
+# Exits 1, naming LOGS, if a robot or the referee failed.
+match_end() {  # WORLD_PID LOGS
+  local status=0
+  match_wait_robots || status=1
+  match_wait_referee || status=1
+  kill -TERM "$1" 2> /dev/null || true
+  wait "$1" || true
+  [ $status -eq 0 ] || { echo "match: a robot or the referee failed (see $2)"; exit 1; }
 }
 
 match_report() {  # LOGS PER_TEAM [match_report.py options]

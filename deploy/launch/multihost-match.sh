@@ -147,10 +147,5 @@ echo "match: $match_ready robots ready in $match_ready_s s (discovery across the
 match_start_bridges "$bin" "$logs" "${address[ref]}:$match_referee_port" $((2 * per_team)) \
   on_cyan on_magenta --domain "$domain" --transport udp --discovery-server "$servers_both"
 
-status=0
-match_wait_robots || status=1
-match_wait_referee || status=1
-kill -TERM "$world" 2>/dev/null || true
-wait "$world" || true
-[ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }
+match_end "$world" "$logs"
 match_report "$logs" "$per_team" --min-commitments "${PETREL_MIN_COMMITMENTS:-0}"

@@ -73,13 +73,7 @@ echo "match: $match_ready robots ready in $match_ready_s s; kick-off"
 match_start_bridges "$bin" "$logs" "127.0.0.1:$match_referee_port" $((2 * per_team)) \
   match_run_here match_run_here --domain "$domain" --transport "$PETREL_TRANSPORT"
 
-status=0
-match_wait_robots || status=1
-# The referee ends a second after END_GAME, with its summary.
-match_wait_referee || status=1
-kill -TERM "$world" 2>/dev/null || true
-wait "$world" || true
-[ $status -eq 0 ] || { echo "match: a robot failed (see $logs)"; exit 1; }
+match_end "$world" "$logs"
 
 report=0
 match_report "$logs" "$per_team" || report=$?
