@@ -49,20 +49,33 @@ void Event(const json& j) {
 class RefereePublisher {
  public:
   explicit RefereePublisher(comms::Participant* p)
-      : writer_(p->CreateWriter<wisdom::RefereeCommand>()) {}
+      : participant_(p), writer_(p->CreateWriter<wisdom::RefereeCommand>()) {}
   void Send(wisdom::RefereeCommand c) {
     c.sequence = ++sequence_;
     c.stamp = wisdom::SteadyClock::Instance().Now();
     writer_->Write(c);
     Event({{"event", "sent"}, {"command", c}});
   }
+  /// Has the simulator put the ball at @p at (world frame), at rest.
+  void PlaceBall(const wisdom::Vec2& at) {
+    if (!placement_) placement_ = participant_->CreateWriter<comms::BallPlacement>();
+    comms::BallPlacement p;
+    p.sequence_number = ++placements_;
+    p.stamp = wisdom::SteadyClock::Instance().Now();
+    p.position = at;
+    placement_->Write(p);
+    Event({{"event", "placed"}, {"ball_at", json::array({at.x, at.y})}});
+  }
   bool WaitForReaders(int count, std::chrono::milliseconds timeout) {
     return writer_->WaitForReaders(count, timeout);
   }
 
  private:
+  comms::Participant* participant_;
   std::unique_ptr<comms::Writer<wisdom::RefereeCommand>> writer_;
+  std::unique_ptr<comms::Writer<comms::BallPlacement>> placement_;  // made at the first ball=
   std::uint64_t sequence_ = 0;
+  std::uint64_t placements_ = 0;
 };
 
 int PlayScript(const std::vector<ScriptedCommand>& script, RefereePublisher* out,
@@ -73,6 +86,7 @@ int PlayScript(const std::vector<ScriptedCommand>& script, RefereePublisher* out
         start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(c.at_s));
     const auto wait = std::chrono::duration_cast<milliseconds>(due - Clock::now());
     if (wait.count() > 0 && shutdown->WaitFor(wait)) return 0;
+    if (c.ball_at) out->PlaceBall(*c.ball_at);
     out->Send(c.command);
   }
   Event({{"event", "script-done"}, {"commands", script.size()}});

@@ -1,9 +1,11 @@
 #include "referee_script.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace petrel::services {
 
@@ -49,17 +51,37 @@ std::vector<ScriptedCommand> ParseRefereeScript(const std::string& text, const s
     c.at_s = t;
     c.line = number;
     c.command.command = *kind;
-    std::string team, robot, extra;
-    if (words >> team) c.command.target_team = team;
-    if (words >> robot) {
+    // After the command: [team] [robot] in that order, and ball=X,Y anywhere.
+    std::vector<std::string> rest;
+    for (std::string word; words >> word;) {
+      if (word.rfind("ball=", 0) != 0) {
+        rest.push_back(word);
+        continue;
+      }
+      if (c.ball_at) Fail(file, number, "a second '" + word + "' (one ball=X,Y per command)");
+      const std::string xy = word.substr(5);
+      const char* p = xy.c_str();
+      const double x = std::strtod(p, &end);
+      const bool comma = end != p && *end == ',';
+      const double y = comma ? std::strtod(end + 1, &end) : 0.0;
+      if (!comma || *end != '\0' || !std::isfinite(x) || !std::isfinite(y)) {
+        Fail(file, number,
+             "'" + word + "' is not ball=X,Y (two numbers in metres, e.g. ball=8.5,5.5)");
+      }
+      c.ball_at = wisdom::Vec2{x, y};
+    }
+    if (!rest.empty()) c.command.target_team = rest[0];
+    if (rest.size() >= 2) {
+      const std::string& robot = rest[1];
       const long r = std::strtol(robot.c_str(), &end, 10);
       if (*end != '\0' || r < 0 || r > 255) {
         Fail(file, number, "robot '" + robot + "' is not a number in 0..255");
       }
       c.command.robot = static_cast<int>(r);
     }
-    if (words >> extra) {
-      Fail(file, number, "unexpected '" + extra + "' (expected: seconds COMMAND [team] [robot])");
+    if (rest.size() > 2) {
+      Fail(file, number,
+           "unexpected '" + rest[2] + "' (expected: seconds COMMAND [team] [robot] [ball=X,Y])");
     }
     last = t;
     out.push_back(c);

@@ -8,10 +8,17 @@
 //   2.0        START
 //   9.5        FREEKICK    magenta
 //   12         SUBSTITUTION cyan 3
+//   20         CORNER      cyan  ball=8.5,5.5
+//
+// ball=X,Y (anywhere after the command): the referee has the simulator put
+// the ball there, at rest, with this command (world frame, metres; a
+// simulated match only: BallPlacement).
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "petrel/wisdom/geometry.h"
 #include "petrel/wisdom/referee_command.h"
 
 namespace petrel::services {
@@ -19,7 +26,8 @@ namespace petrel::services {
 struct ScriptedCommand {
   double at_s = 0.0;  ///< seconds from the start of the script
   wisdom::RefereeCommand command;
-  int line = 0;  ///< where it was written
+  int line = 0;                         ///< where it was written
+  std::optional<wisdom::Vec2> ball_at;  ///< ball=X,Y: where the ball is put with it
 };
 
 /// Parses @p text (from @p file, for messages). Times must not decrease.

@@ -131,6 +131,7 @@ class Match {
       call.command = line.command.command;
       call.target_team = line.command.target_team;
       call.robot = line.command.robot;
+      call.place_ball = line.ball_at;
       call.reason = o_.script_file + ":" + std::to_string(line.line);
       Perform({call}, t);
     }

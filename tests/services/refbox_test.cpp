@@ -44,6 +44,29 @@ TEST(RefereeScriptTest, ParsesCommandsTeamsAndRobots) {
   EXPECT_EQ(dut[3].command.robot, 4);
 }
 
+TEST(RefereeScriptTest, ABallPlacementGoesWithItsCommand) {
+  const auto dut = ParseRefereeScript(
+      "1 CORNER cyan ball=8.5,-5.5\n2 DROP_BALL ball=-2,1.25\n3 START\n4 YELLOW_CARD cyan 2\n",
+      "g");
+  ASSERT_EQ(dut.size(), 4u);
+  ASSERT_TRUE(dut[0].ball_at);
+  EXPECT_EQ(dut[0].command.target_team, "cyan");
+  EXPECT_DOUBLE_EQ(dut[0].ball_at->x, 8.5);
+  EXPECT_DOUBLE_EQ(dut[0].ball_at->y, -5.5);
+  ASSERT_TRUE(dut[1].ball_at);
+  EXPECT_EQ(dut[1].command.target_team, "");
+  EXPECT_DOUBLE_EQ(dut[1].ball_at->y, 1.25);
+  EXPECT_FALSE(dut[2].ball_at);
+  EXPECT_EQ(dut[3].command.robot, 2);
+  EXPECT_THAT([] { ParseRefereeScript("1 CORNER cyan ball=8.5\n", "g"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("g:1: error: 'ball=8.5' is not ball=X,Y")));
+  EXPECT_THAT([] { ParseRefereeScript("1 CORNER ball=1,2 ball=3,4\n", "g"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("a second 'ball=3,4'")));
+  EXPECT_THAT([] { ParseRefereeScript("1 CORNER ball=1,nan\n", "g"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("is not ball=X,Y")));
+}
+
 TEST(RefereeScriptTest, ErrorsNameFileLineAndWhatWasExpected) {
   EXPECT_THAT([] { ParseRefereeScript("0 STOP\n1 KICK_OFF cyan\n", "game.txt"); },
               ::testing::ThrowsMessage<std::invalid_argument>(

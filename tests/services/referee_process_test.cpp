@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -157,6 +158,45 @@ TEST(RefereeProcessTest, RefereesAShortMatchOverTcpAndHasTheWorldPlaceTheBall) {
   EXPECT_EQ(s["clients"][0].at("team"), "cyan");
   EXPECT_EQ(s["clients"][0].at("worldstates"), 1);
   EXPECT_EQ(s["clients"][0].at("bad_frames"), 1);
+  world.Terminate();
+}
+
+TEST(RefereeProcessTest, PlaysAScriptOverTcpAndPlacesItsBalls) {
+  const std::string d = std::to_string(testing::domains::kRefereeProcess + 1);
+  const std::string script = std::string(PETREL_BINARY_DIR) + "/referee_process_test_game.txt";
+  {
+    std::ofstream out(script);
+    out << "0 STOP ball=-4,2\n0.5 FREEKICK cyan\n1 START\n1.5 STOP\n2 END_GAME\n";
+  }
+  Subprocess world({BinPath("simworld"), "--robots", "0", "--camera", "none", "--rtf", "2",
+                    "--transport", "shm", "--seconds", "300", "--domain", d});
+  comms::ParticipantConfig pc;
+  pc.domain_id = testing::domains::kRefereeProcess + 1;
+  pc.transport = comms::Transport::kSharedMemory;
+  pc.name = "referee_process_test";
+  auto participant = comms::Participant::Create(pc);
+  auto truth = participant->CreateReader<comms::GroundTruth>();
+  ASSERT_TRUE(truth->WaitForData(30000ms)) << "simworld publishes no ground truth";
+  Subprocess referee({BinPath("petrel-referee"), "--domain", d, "--transport", "shm", "--listen",
+                      "0", "--bind", "127.0.0.1", "--script", script});
+  const auto listening = referee.WaitForLine("\"event\":\"listening\"", 30s);
+  ASSERT_TRUE(listening);
+  BoxClient bridge(json::parse(*listening).at("port").get<int>());
+  ASSERT_TRUE(bridge.connected());
+  const std::vector<wisdom::RefereeCommand> got = bridge.ReadUntilEndGame(60s);
+  std::vector<K> kinds;
+  for (const auto& c : got) kinds.push_back(c.command);
+  EXPECT_EQ(kinds, (std::vector<K>{K::kStop, K::kFreeKick, K::kStart, K::kStop, K::kEndGame}));
+  ASSERT_EQ(got.size(), 5u);
+  EXPECT_EQ(got[1].target_team, "cyan");
+  const auto now = truth->TakeLatest();
+  ASSERT_TRUE(now);
+  EXPECT_NEAR(now->ball.position[0], -4.0, 0.05);
+  EXPECT_NEAR(now->ball.position[1], 2.0, 0.05);
+  const auto summary = referee.WaitForLine("\"event\":\"summary\"", 30s);
+  ASSERT_TRUE(summary);
+  EXPECT_EQ(referee.Wait(30s), 0);
+  EXPECT_EQ(json::parse(*summary).at("placements"), 1);
   world.Terminate();
 }
 

@@ -33,7 +33,7 @@ inline constexpr int kTeamLab = 22;
 inline constexpr int kRecordMatch = 23;     ///< petrel-record on a simulated match
 inline constexpr int kRecordReplay = 24;    ///< that recording replayed and recorded again
 inline constexpr int kRecordCrash = 25;     ///< petrel-record killed while recording
-inline constexpr int kRefereeProcess = 30;  ///< petrel-referee on an empty simulated world
+inline constexpr int kRefereeProcess = 30;  ///< petrel-referee on an empty simulated world (and 31)
 // 51-54: petrel-refbox against a fake referee box (tests/services/refbox_test;
 // kRefboxBridge: every command relayed).
 inline constexpr int kRefboxBadFrames = 51;   ///< bad frames, a 10 MB frame
