@@ -70,7 +70,11 @@ match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 match_wait_ready "$logs" $((2 * per_team))
 echo "match: $match_ready robots ready in $match_ready_s s; kick-off"
 # The teams' bridges to the box, as at a tournament (match-lib.sh).
-match_start_bridges "$bin" "$logs" "127.0.0.1:$match_referee_port" $((2 * per_team)) \
+# The recorder reads the referee topic too: the bridge waits for every robot
+# and it.
+readers=$((2 * per_team))
+[ -z "$recorder" ] || readers=$((readers + 1))
+match_start_bridges "$bin" "$logs" "127.0.0.1:$match_referee_port" "$readers" \
   match_run_here match_run_here --domain "$domain" --transport "$PETREL_TRANSPORT"
 
 match_end "$world" "$logs"

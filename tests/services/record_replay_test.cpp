@@ -57,7 +57,9 @@ class SimMatch {
     }
     for (auto& r : robots_) EXPECT_TRUE(r->WaitForLine("\"event\":\"status\"", 60s));
     referee_ = std::make_unique<Subprocess>(
-        std::vector<std::string>{BinPath("petrel-refbox"), "--domain", d, "--script", script}, env);
+        std::vector<std::string>{BinPath("petrel-refbox"), "--domain", d, "--script", script,
+                                 "--wait-for", "2", "--wait-s", "60"},
+        env);  // once both robots hear it: a late reader gets only the newest command
   }
 
  private:

@@ -75,7 +75,13 @@ echo "petrel-view at $url (logs in $logs)"
 for f in "$logs"/cyan-*.jsonl "$logs"/magenta-*.jsonl; do
   await_line "$f" 40 '"event":"status"' || { echo "robot $f not ready"; exit 1; }
 done
+# It starts its script once every robot's referee reader has matched its
+# writer: a robot matched late gets only the newest command (keep last 1), and
+# one that missed START stands still (seen on a loaded CI machine: every robot
+# heard one command and the ball never moved). The view and the recorder read
+# the referee too: every robot is among robots + 2 readers.
 "$bin/petrel-refbox" --domain "$domain" --transport shm --script "$here/view-game.txt" \
+  --wait-for $((robots + 2)) --wait-s 60 \
   > "$logs/refbox.jsonl" 2> "$logs/refbox.log" &
 pids+=($!)
 
