@@ -75,16 +75,35 @@ class BoxClient {
   bool connected_ = false;
 };
 
+// simworld with no robots on @p domain (shared memory) and a reader of its
+// ground truth that has seen the first sample.
+struct EmptyWorld {
+  EmptyWorld(int domain, std::vector<std::string> more)
+      : world([&] {
+          std::vector<std::string> argv{
+              BinPath("simworld"),   "--robots", "0",         "--camera", "none",
+              "--transport",         "shm",      "--seconds", "300",      "--domain",
+              std::to_string(domain)};
+          argv.insert(argv.end(), more.begin(), more.end());
+          return argv;
+        }()),
+        participant([&] {
+          comms::ParticipantConfig pc;
+          pc.domain_id = domain;
+          pc.transport = comms::Transport::kSharedMemory;
+          pc.name = "referee_process_test";
+          return comms::Participant::Create(pc);
+        }()),
+        truth(participant->CreateReader<comms::GroundTruth>()) {}
+  Subprocess world;
+  std::unique_ptr<comms::Participant> participant;
+  std::unique_ptr<comms::Reader<comms::GroundTruth>> truth;
+};
+
 TEST(RefereeProcessTest, RefereesAShortMatchOverTcpAndHasTheWorldPlaceTheBall) {
   const std::string d = std::to_string(testing::domains::kRefereeProcess);
-  Subprocess world({BinPath("simworld"), "--robots", "0", "--camera", "none", "--ball", "3,2",
-                    "--rtf", "4", "--transport", "shm", "--seconds", "300", "--domain", d});
-  comms::ParticipantConfig pc;
-  pc.domain_id = testing::domains::kRefereeProcess;
-  pc.transport = comms::Transport::kSharedMemory;
-  pc.name = "referee_process_test";
-  auto participant = comms::Participant::Create(pc);
-  auto truth = participant->CreateReader<comms::GroundTruth>();
+  EmptyWorld w(testing::domains::kRefereeProcess, {"--ball", "3,2", "--rtf", "4"});
+  auto& truth = w.truth;
   ASSERT_TRUE(truth->WaitForData(30000ms)) << "simworld publishes no ground truth";
   const auto first = truth->TakeLatest();
   ASSERT_TRUE(first);
@@ -158,7 +177,7 @@ TEST(RefereeProcessTest, RefereesAShortMatchOverTcpAndHasTheWorldPlaceTheBall) {
   EXPECT_EQ(s["clients"][0].at("team"), "cyan");
   EXPECT_EQ(s["clients"][0].at("worldstates"), 1);
   EXPECT_EQ(s["clients"][0].at("bad_frames"), 1);
-  world.Terminate();
+  w.world.Terminate();
 }
 
 TEST(RefereeProcessTest, PlaysAScriptOverTcpAndPlacesItsBalls) {
@@ -168,14 +187,8 @@ TEST(RefereeProcessTest, PlaysAScriptOverTcpAndPlacesItsBalls) {
     std::ofstream out(script);
     out << "0 STOP ball=-4,2\n0.5 FREEKICK cyan\n1 START\n1.5 STOP\n2 END_GAME\n";
   }
-  Subprocess world({BinPath("simworld"), "--robots", "0", "--camera", "none", "--rtf", "2",
-                    "--transport", "shm", "--seconds", "300", "--domain", d});
-  comms::ParticipantConfig pc;
-  pc.domain_id = testing::domains::kRefereeProcess + 1;
-  pc.transport = comms::Transport::kSharedMemory;
-  pc.name = "referee_process_test";
-  auto participant = comms::Participant::Create(pc);
-  auto truth = participant->CreateReader<comms::GroundTruth>();
+  EmptyWorld w(testing::domains::kRefereeProcess + 1, {"--rtf", "2"});
+  auto& truth = w.truth;
   ASSERT_TRUE(truth->WaitForData(30000ms)) << "simworld publishes no ground truth";
   Subprocess referee({BinPath("petrel-referee"), "--domain", d, "--transport", "shm", "--listen",
                       "0", "--bind", "127.0.0.1", "--script", script});
@@ -197,7 +210,7 @@ TEST(RefereeProcessTest, PlaysAScriptOverTcpAndPlacesItsBalls) {
   ASSERT_TRUE(summary);
   EXPECT_EQ(referee.Wait(30s), 0);
   EXPECT_EQ(json::parse(*summary).at("placements"), 1);
-  world.Terminate();
+  w.world.Terminate();
 }
 
 TEST(RefereeProcessTest, BadOptionsSayWhatWasExpected) {

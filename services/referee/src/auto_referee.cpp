@@ -106,26 +106,29 @@ std::vector<RefereeCall> AutoReferee::Begin(double t) {
   return calls;
 }
 
+int AutoReferee::TeamIndex(const std::string& team) const {
+  const auto it = std::find(config_.teams.begin(), config_.teams.end(), team);
+  return it == config_.teams.end() ? -1 : static_cast<int>(it - config_.teams.begin());
+}
+
 void AutoReferee::Touches(const comms::GroundTruth& truth) {
   const wisdom::Vec2 ball = BallXY(truth.ball);
   int team = -1, robot = -1;
   double nearest = config_.robot_radius + config_.field.ball_radius + config_.touch_margin;
   for (const comms::BodyTruth& b : truth.robots) {
-    const auto it = std::find(config_.teams.begin(), config_.teams.end(), b.team);
-    if (it == config_.teams.end()) continue;
+    const int index = TeamIndex(b.team);
+    if (index < 0) continue;
     const double d = Distance(wisdom::Vec2{b.pose.x, b.pose.y}, ball);
     if (d <= nearest) {
       nearest = d;
-      team = static_cast<int>(it - config_.teams.begin());
+      team = index;
       robot = b.robot;
     }
   }
-  if (!truth.ball.held_by_team.empty()) {  // the simulator says who holds it
-    const auto it = std::find(config_.teams.begin(), config_.teams.end(), truth.ball.held_by_team);
-    if (it != config_.teams.end()) {
-      team = static_cast<int>(it - config_.teams.begin());
-      robot = truth.ball.held_by_robot;
-    }
+  // The simulator says who holds it.
+  if (const int holder = TeamIndex(truth.ball.held_by_team); holder >= 0) {
+    team = holder;
+    robot = truth.ball.held_by_robot;
   }
   if (team < 0 || robot < 0) return;
   last_team_ = team;
@@ -245,13 +248,9 @@ std::vector<RefereeCall> AutoReferee::Observe(const comms::GroundTruth& truth) {
     EndHalf(t);
   } else if (phase_ == Phase::kTaking) {
     if (!Watch(truth, t)) {
-      if (Distance(ball, spot_) >= config_.played_distance) {
-        ++record_.played_in_time;
-        phase_ = Phase::kPlaying;
-        stuck_anchor_ = ball;
-        stuck_since_ = t;
-      } else if (t - taking_since_ >= config_.set_piece_s) {
-        ++record_.timer_expired;
+      const bool played = Distance(ball, spot_) >= config_.played_distance;
+      if (played || t - taking_since_ >= config_.set_piece_s) {
+        ++(played ? record_.played_in_time : record_.timer_expired);
         phase_ = Phase::kPlaying;
         stuck_anchor_ = ball;
         stuck_since_ = t;

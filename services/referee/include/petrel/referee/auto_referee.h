@@ -123,6 +123,7 @@ class AutoReferee {
     RefereeCall call;
   };
 
+  int TeamIndex(const std::string& team) const;  // -1: not one of config_.teams
   void Touches(const comms::GroundTruth& truth);
   // Stops play at t and queues a set piece of `kind` for `team` (-1: both) with
   // the ball on `spot`; the ball is placed at once.
