@@ -1,7 +1,7 @@
 # simworld: the MuJoCo world as a service on the bus (sim + comms). The world
 # server is a library too, for the multi-robot tests and benchmarks; the
 # benchmark mode links atlas only to run vision on the rendered frames.
-add_library(petrel_simworld_server STATIC world_server.cpp team_frame.cpp)
+add_library(petrel_simworld_server STATIC world_server.cpp team_frame.cpp start_poses.cpp)
 target_include_directories(petrel_simworld_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(petrel_simworld_server PUBLIC cxx_std_17)
 target_link_libraries(petrel_simworld_server PUBLIC petrel::sim petrel::comms)

@@ -19,6 +19,7 @@
 #include "petrel/services/bus_options.h"
 #include "petrel/services/shutdown_signal.h"
 #include "sim_to_atlas.h"
+#include "start_poses.h"
 #include "team_frame.h"
 #include "world_server.h"
 
@@ -158,6 +159,11 @@ int main(int argc, char** argv) {
                  "where the ball starts, X,Y in the world frame [m] (default 0,0)")
       ->delimiter(',')
       ->expected(2);
+  std::string start_poses;
+  app.add_option("--start-poses", start_poses,
+                 "where robots start: JSON lines as --print-start-poses writes them (team, robot, "
+                 "pose in the team's field frame); robots not named keep the kick-off formation")
+      ->check(CLI::ExistingFile);
   bool print_start_poses = false;
   app.add_flag("--print-start-poses", print_start_poses,
                "print where every robot starts (JSON lines, its team's field frame) and exit");
@@ -179,6 +185,14 @@ int main(int argc, char** argv) {
       config.spec.ball_start = {ball_at[0], ball_at[1]};
     }
     config.spec.seed = seed;
+    if (!start_poses.empty()) {
+      try {
+        petrel::simworld::ApplyStartPoses(start_poses, &config.spec);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "simworld: --start-poses " << e.what() << "\n";
+        return 2;
+      }
+    }
     config.spec.robot.camera.width = width;
     config.spec.robot.camera.height_px = height;
     config.camera = petrel::simworld::ParseCameraMode(camera);
