@@ -19,13 +19,13 @@
 
 namespace {
 
-petrel::wisdom::Pose2D ParsePose(const std::string& text) {
+petrel::wisdom::Pose2D ParsePose(const std::string& option, const std::string& text) {
   std::istringstream in(text);
   petrel::wisdom::Pose2D p;
   char c1 = 0, c2 = 0;
   if (!(in >> p.x >> c1 >> p.y >> c2 >> p.theta) || c1 != ',' || c2 != ',' ||
       !(in >> std::ws).eof()) {
-    throw std::invalid_argument("--start-pose " + text +
+    throw std::invalid_argument(option + " " + text +
                                 ": expected x,y,theta (metres and radians, e.g. -3,1.5,0)");
   }
   return p;
@@ -60,7 +60,14 @@ int main(int argc, char** argv) {
   std::string start = "0,0,0";
   double rate_hz = 50.0;
   services::SimModeOptions sim_options;
-  app.add_option("--start-pose", start, "--sim: x,y,theta in the team's field frame [m, m, rad]");
+  app.add_option("--start-pose", start,
+                 "--sim: the robot's start posture (where it goes for a kick-off), x,y,theta in "
+                 "the team's field frame [m, m, rad]; it stands there when it starts unless "
+                 "--placed-at says otherwise");
+  std::string placed_at;
+  app.add_option("--placed-at", placed_at,
+                 "--sim: where the robot stands when it starts, if not at its --start-pose "
+                 "(x,y,theta; self-localization starts there)");
   app.add_option("--rate", rate_hz, "--sim: control ticks per second of sim time")
       ->check(CLI::Range(1.0, 1000.0));
   app.add_option("--world-info-hz", sim_options.world_info_hz,
@@ -71,6 +78,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(-1, 255));
   app.add_option("--team-size", sim_options.team_size, "--sim: robots in the team")
       ->check(CLI::Range(1, 16));
+  app.add_flag("--long-passes", sim_options.long_passes,
+               "--sim: the team wants long passes (WeWantLongPass: a free supporter asks for one)");
   app.add_option("--report", sim_options.report_s, "--sim: a status line every this many s")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
@@ -89,7 +98,8 @@ int main(int argc, char** argv) {
     }
     if (sim) {
       sim_options.bus = bus;
-      sim_options.start = ParsePose(start);
+      sim_options.start = ParsePose("--start-pose", start);
+      if (!placed_at.empty()) sim_options.placed_at = ParsePose("--placed-at", placed_at);
       sim_options.control_hz = rate_hz;
       sim_options.run_s = run_s;
       sim_options.nets = nets;

@@ -53,6 +53,8 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   setup.world.team_size = o.team_size;
   setup.world.goalkeeper = o.goalkeeper;
   setup.world.start_positions[o.bus.robot] = o.start;
+  setup.placed_at = o.placed_at;
+  setup.world.we_want_long_pass = o.long_passes;
   const bool keeper = o.bus.robot == o.goalkeeper;
   setup.manifest = o.nets + (keeper ? "/keeper.yaml" : "/robot.yaml");
   setup.world_info_period = wisdom::Seconds(1.0 / o.world_info_hz);

@@ -4,6 +4,7 @@
 // the team's nets; its team talks over the team bus. Time is the simulator's
 // clock, so a match runs the same at any real-time factor.
 
+#include <optional>
 #include <string>
 
 #include "petrel/services/bus_options.h"
@@ -14,9 +15,13 @@ namespace petrel::services {
 
 struct SimModeOptions {
   BusOptions bus;
-  /// Where the robot stands at the start, in its team's field frame (own goal
-  /// at -x): the operator's placement, where self-localization starts.
+  /// The robot's start posture, in its team's field frame (own goal at -x):
+  /// where it goes for a kick-off, and where it stands when it starts unless
+  /// placed_at says otherwise.
   wisdom::Pose2D start;
+  /// Where the operator placed the robot, if not at its start posture
+  /// (self-localization starts there).
+  std::optional<wisdom::Pose2D> placed_at;
   int goalkeeper = 0;         ///< the team's keeper (runs keeper.yaml); -1 for none
   int team_size = 5;          ///< robots in the team, keeper included
   double control_hz = 50;     ///< control ticks per sim second
@@ -25,6 +30,9 @@ struct SimModeOptions {
   double report_s = 1.0;      ///< a status line every this many sim seconds (0: none)
   std::string nets;           ///< the folder with robot.yaml and keeper.yaml
   double discovery_s = 30;    ///< wait this long (real time) for the world's endpoints
+  /// The team wants long passes (WeWantLongPass, thesis 3.3): a supporter
+  /// free of the attacker asks for one.
+  bool long_passes = false;
 };
 
 /// Runs the robot until the game ends (END_GAME / GAMEOVER), @p run_s sim

@@ -54,6 +54,10 @@ struct RobotSetup {
   /// The body's constants. Its team, number, field, rules and start pose are
   /// taken from `world` (one source for each).
   atlas::BodyConfig body;
+  /// Where the robot stands when it starts, if not at its start position
+  /// (world.start_positions): self-localization starts here. The thesis'
+  /// tests place robots anywhere; their kick-off posture stays the team's.
+  std::optional<wisdom::Pose2D> placed_at;
   /// The robot's hierarchy manifest, e.g. cortex/nets/team/robot.yaml. Empty:
   /// no nets; the body runs the action Command() gives (tests of actions in
   /// the world, teleoperation).
