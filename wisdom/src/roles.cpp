@@ -109,6 +109,12 @@ Candidate MakeCandidate(const WorldModel& world, int robot, const Pose2D& pose, 
   return c;
 }
 
+int ActiveFieldTeammates(const WorldModel& world) {
+  int n = 0;
+  for (const TeammateRecord* r : world.ActiveTeammates()) n += !world.IsGoalkeeper(r->info.robot);
+  return n;
+}
+
 // This robot and the active field teammates (no goalkeepers).
 std::vector<Candidate> Others(const WorldModel& world, const std::optional<TeamBall>& team_ball,
                               const std::optional<RankBall>& ball) {
@@ -241,7 +247,10 @@ RoleDecision EvaluateRolesNow(const WorldModel& world, PredicateMemory* memory) 
   d.goal_rank = RankByGoalDistance(world, memory);
   d.closest_to_ball = ball.tier == BallTier::kOwn && ball.rank == 0;
   d.second_closest_to_ball = ball.tier != BallTier::kUnknown && ball.rank == 1;
-  const bool defender_place = d.goal_rank < world.thresholds().num_defenders;
+  // Every field robot defending would leave a ball nobody sees unsought.
+  const int field_robots = 1 + ActiveFieldTeammates(world);
+  const int defenders = std::min(world.thresholds().num_defenders, field_robots - 1);
+  const bool defender_place = d.goal_rank < defenders;
   if (d.closest_to_ball) {
     d.role = Role::kAttacker;
   } else if (defender_place && !d.second_closest_to_ball) {
@@ -323,6 +332,7 @@ const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory)
     if (lock.alone) lock.decision = Alone(world, live);
     lock.active = true;
     lock.without_ball = !world.OwnKnowsBall();
+    lock.team_without_ball = !world.BallOfTeam().has_value();
     lock.episode = world.referee().episode();
   } else if (!in_commitment && lock.decision.role == Role::kAttacker &&
              lock.episode == world.referee().episode() &&
@@ -333,16 +343,21 @@ const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory)
     // Neither would yield on its own; the one that decided alone, else the
     // higher number, does.
     lock.decision = Alone(world, lock.decision);
-  } else if (!in_commitment && lock.without_ball && world.OwnKnowsBall() &&
-             lock.episode == world.referee().episode()) {
+  } else if (!in_commitment && lock.episode == world.referee().episode() &&
+             ((lock.without_ball && world.OwnKnowsBall()) ||
+              (lock.team_without_ball && world.BallOfTeam()))) {
+    // The ball is found: by this robot, or by a teammate when nobody knew it
+    // (the defender that did not search must now receive or defend by it).
     lock.decision = Alone(world, live);
-    lock.without_ball = false;
+    lock.without_ball = !world.OwnKnowsBall();
+    lock.team_without_ball = false;
   } else if (!in_commitment && lock.episode != world.referee().episode()) {
     // A new episode fixes the roles again for everyone at once: the
     // teammates' published roles are the old episode's.
     lock.decision = live;
     lock.alone = false;
     lock.without_ball = !world.OwnKnowsBall();
+    lock.team_without_ball = !world.BallOfTeam().has_value();
     lock.episode = world.referee().episode();
   }
   return lock.decision;

@@ -354,6 +354,62 @@ TEST(RolesTeamTest, ARobotThatFindsTheBallIsEvaluatedAgainOnce) {
   EXPECT_TRUE(dut.Eval("ShouldIGo"));
 }
 
+// A team of two field robots that nobody sees the ball of keeps one of them
+// out of defence, so it looks for the ball; a lone field robot never defends.
+TEST(RolesTeamTest, AFieldRobotLooksForTheBallInATeamTooSmallForTwoDefenders) {
+  TestTeam team(3);  // the keeper and two field robots
+  team.robot(2).Place({-6.0, 1.0, 0.0});
+  team.robot(3).Place({-3.0, -1.0, 0.0});
+  team.ShareWorldInfo();
+  EXPECT_TRUE(team.robot(2).Eval("ShouldIDefend"));  // nearer our goal
+  EXPECT_TRUE(team.robot(3).Eval("ShouldISupport"));
+  EXPECT_FALSE(team.robot(3).Eval("ShouldIDefend"));
+
+  TestTeam two(2);  // the keeper and one field robot
+  two.robot(2).Place({-6.0, 1.0, 0.0});
+  two.ShareWorldInfo();
+  EXPECT_TRUE(two.robot(2).Eval("ShouldISupport"));
+  EXPECT_FALSE(two.robot(2).Eval("ShouldIDefend"));
+
+  // Five robots keep the thesis' two defenders.
+  TestTeam five(5);
+  for (int r = 2; r <= 5; ++r) five.robot(r).Place({-7.0 + 2.0 * r, 0.0, 0.0});
+  five.ShareWorldInfo();
+  EXPECT_TRUE(five.robot(2).Eval("ShouldIDefend"));
+  EXPECT_TRUE(five.robot(3).Eval("ShouldIDefend"));
+  EXPECT_TRUE(five.robot(4).Eval("ShouldISupport"));
+}
+
+// Roles fixed while nobody knew the ball are decided again when a searcher
+// finds it: the robot that did not search (the defender nearest our goal)
+// becomes the receiver, second closest to the ball the searcher found.
+TEST(RolesTeamTest, RolesFixedWhileNobodyKnewTheBallAreDecidedAgainWhenATeammateFindsIt) {
+  TestTeam team(3);
+  Robot& defender = team.robot(2);
+  Robot& searcher = team.robot(3);
+  defender.Place({-6.0, 0.0, 0.0});
+  searcher.Place({3.0, 3.0, 0.0});
+  team.ShareWorldInfo();
+  team.Referee(RefereeCommandKind::kCorner, testing::kOurTeam);
+  ASSERT_TRUE(defender.Eval("ShouldIDefend"));
+  ASSERT_FALSE(defender.Eval("ShouldIFindFoulPosition"));  // the defender nearest our goal stays
+  ASSERT_TRUE(searcher.Eval("ShouldIFindFoulPosition"));
+  team.Advance(2.0);
+  searcher.Place({6.5, 4.5, 0.0});
+  searcher.See({8.5, 5.5});
+  team.ShareWorldInfo();
+  EXPECT_TRUE(searcher.Eval("ShouldITakeFoul"));
+  EXPECT_FALSE(defender.Eval("ShouldIDefend"));
+  EXPECT_TRUE(defender.Eval("ShouldISupport"));
+  EXPECT_TRUE(defender.Eval("ShouldIReceiveFoul"));
+  // and fixed again: the searcher losing sight of it changes nothing now
+  team.Advance(0.5);
+  searcher.Blind();
+  team.ShareWorldInfo();
+  EXPECT_TRUE(defender.Eval("ShouldIReceiveFoul"));
+  EXPECT_TRUE(searcher.Eval("ShouldITakeFoul"));
+}
+
 // Robot 2 of @p team sees @p ball from @p pose when our set piece @p kind
 // fixes the roles: it takes it and publishes RoleAttacker. Robot 3 is away.
 void FixTakerAttacking(TestTeam* team, RefereeCommandKind kind, Pose2D pose, Vec2 ball) {

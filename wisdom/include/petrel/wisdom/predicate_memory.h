@@ -28,11 +28,12 @@ struct PostureHysteresis {
 struct RoleLock {
   bool active = false;
   RoleDecision decision;
-  bool without_ball = false;  ///< fixed while this robot did not see the ball
-  std::uint64_t episode = 0;  ///< referee episode the decision was fixed in
-  bool alone = false;         ///< fixed without a recent live evaluation (just joined)
-  bool has_live = false;      ///< decision holds a live evaluation...
-  Time live_time{0};          ///< ...made at this time
+  bool without_ball = false;       ///< fixed while this robot did not see the ball
+  bool team_without_ball = false;  ///< ... and nobody in the team knew it
+  std::uint64_t episode = 0;       ///< referee episode the decision was fixed in
+  bool alone = false;              ///< fixed without a recent live evaluation (just joined)
+  bool has_live = false;           ///< decision holds a live evaluation...
+  Time live_time{0};               ///< ...made at this time
 };
 
 /// "The ball moved since the set piece started" (OppFoulTaken), latched per episode.

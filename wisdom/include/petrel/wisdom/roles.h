@@ -68,8 +68,11 @@ int RankByGoalDistance(const WorldModel& world, PredicateMemory* memory);
 /// The role predicates as they are now (thesis 3.2.1): Attacker if closest to
 /// the ball (and seeing it), Defender if among the num_defenders robots
 /// closest to our goal and neither closest nor second closest to the ball,
-/// Supporter otherwise; the goalkeeper gets kNone. Computed once per
-/// PredicateMemory::evaluation when that is set.
+/// Supporter otherwise; the goalkeeper gets kNone. A team of at most
+/// num_defenders field robots keeps one of them out of defence (the one
+/// farthest from our goal): only an attacker or a supporter looks for and
+/// goes to a ball nobody sees, and with every field robot defending nobody
+/// would. Computed once per PredicateMemory::evaluation when that is set.
 RoleDecision EvaluateRoles(const WorldModel& world, PredicateMemory* memory);
 
 /// Whether roles are fixed now: during a set piece (FoulSituation or
@@ -82,10 +85,12 @@ bool RolesFixedNow(const WorldModel& world, PredicateMemory* memory);
 /// while roles are not fixed; once fixing starts, the decision of the last
 /// evaluation before it began (the robot entered the pass or set piece in that
 /// role; predicates are evaluated every tick, and one older than 1 s is
-/// replaced by a fresh evaluation), held until fixing ends. A robot that did not see the ball when
-/// the decision was fixed re-evaluates once when it sees the ball ("when the ball is found, a new
-/// evaluation is made and fixed"), unless a commitment started meanwhile; a new set piece without a
-/// STOP between re-fixes too.
+/// replaced by a fresh evaluation), held until fixing ends. When the ball is found ("a new
+/// evaluation is made and fixed"), the decision is made again: by a robot that did not see the
+/// ball when it was fixed, once it sees it, and by every robot of a team none of whose robots
+/// knew the ball then, once the team knows it (a searcher found it: the others take their places
+/// around it, the second closest receives); not once a commitment started. A new set piece
+/// without a STOP between re-fixes too.
 const RoleDecision& FixedRoles(const WorldModel& world, PredicateMemory* memory);
 
 }  // namespace petrel::wisdom
