@@ -256,9 +256,14 @@ TEST(SetPiecesTeamTest, SearchOnlyInSearchedSituationsAndNotByTheLastDefender) {
       {RefereeCommandKind::kCorner, kTheirTeam, true},
       {RefereeCommandKind::kGoalKick, kOurTeam, true},
       {RefereeCommandKind::kGoalKick, kTheirTeam, false},
-      {RefereeCommandKind::kFreeKick, kOurTeam, false},
-      {RefereeCommandKind::kThrowIn, kTheirTeam, false},
+      // Beyond the thesis' table 5 (docs/nets.md, FindFoulPosition): a free
+      // kick or a throw-in nobody sees is searched too.
+      {RefereeCommandKind::kFreeKick, kOurTeam, true},
+      {RefereeCommandKind::kFreeKick, kTheirTeam, true},
+      {RefereeCommandKind::kThrowIn, kOurTeam, true},
+      {RefereeCommandKind::kThrowIn, kTheirTeam, true},
       {RefereeCommandKind::kPenalty, kOurTeam, false},
+      {RefereeCommandKind::kPenalty, kTheirTeam, false},
       {RefereeCommandKind::kDropBall, "", true},
   };
   for (const Case& c : kCases) {

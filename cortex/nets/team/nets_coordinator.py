@@ -278,13 +278,17 @@ def find_foul_position():
     net = _macro("FindFoulPosition", "3.2.2, table 5, A.7",
                  "Searches the ball in a set piece nobody sees it in, by set-piece type: our "
                  "kickoff at midfield, a corner in the corners, a dropped ball at the dropped-ball "
-                 "points, our goal kick in our penalty area. Reached when the ball is found, not "
-                 "reached at START or STOP.",
+                 "points, our goal kick in our penalty area, a free kick or a throw-in all over "
+                 "the field. Reached when the ball is found, not reached at START or STOP.",
                  ["The goal is reached at `BallPositionKnown` (the robot or a teammate found "
                   "it): wisdom's ShouldIFindFoulPosition turns false as soon as anyone knows the "
                   "ball, and the role must then place the robot relative to it.",
-                  "Free kicks and throw-ins are not searched (3.2.2); the roles do not select "
-                  "the macro then, and from `BehaviorStop` it ends at START or STOP anyway.",
+                  "Free kicks and throw-ins are searched too, all over the field "
+                  "(BehaviorSearchDroppedBallPoints), unlike 3.2.2 (\"almost always a robot "
+                  "sees the ball\"): the thesis' Test01 places the robots anywhere, and a "
+                  "team that waits for a ball nobody sees lets the set-piece time run out "
+                  "(docs/thesis-tests.md). Their kick-off, goal kick and penalty are not: the "
+                  "start positions keep the rule distances from a ball whose spot is known.",
                   "One priority per type orders the choice (they exclude each other); the "
                   "exits (found 10, START 9, STOP 8) come before it, so a ball known at once "
                   "ends the macro without a search."])
@@ -293,7 +297,11 @@ def find_foul_position():
                 ("OurCornerKick", A("BehaviorFindBallInCorner")),
                 ("OppCornerKick", A("BehaviorFindBallInCorner")),
                 ("DroppedBall", A("BehaviorSearchDroppedBallPoints")),
-                ("OurGoalKick", A("BehaviorMove2OwnPenaltyArea"))]
+                ("OurGoalKick", A("BehaviorMove2OwnPenaltyArea")),
+                ("OurFreeKick", A("BehaviorSearchDroppedBallPoints")),
+                ("OppFreeKick", A("BehaviorSearchDroppedBallPoints")),
+                ("OurThrowIn", A("BehaviorSearchDroppedBallPoints")),
+                ("OppThrowIn", A("BehaviorSearchDroppedBallPoints"))]
     for i, (kind, b) in enumerate(searches):
         net.t([stop], [b], [kind], priority=len(searches) - i)
     places = [stop]

@@ -71,7 +71,8 @@ bool ShouldITakeFoul(const WorldModel& world, PredicateMemory* memory);
 /// closest to the ball when the role was fixed: it receives (macro ReceiveFoul).
 bool ShouldIReceiveFoul(const WorldModel& world, PredicateMemory* memory);
 /// Nobody in the team knows the ball, the situation is one the team searches
-/// (dropped ball, our kickoff, a corner, our goal kick; thesis table 5), and
+/// (dropped ball, our kickoff, a corner, our goal kick: thesis table 5; and,
+/// beyond it, a free kick or a throw-in, docs/nets.md), and
 /// this robot is a Defender or Supporter but not the defender closest to our
 /// goal, who stays home.
 bool ShouldIFindFoulPosition(const WorldModel& world, PredicateMemory* memory);
