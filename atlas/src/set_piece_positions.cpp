@@ -72,6 +72,27 @@ Vec2 AlongPenaltyEdge(const ActionContext& c, const Vec2& ball, const Vec2& p, d
   return best;
 }
 
+// The point at distance d from the ball in direction u, or, when that is in
+// our goal area (or off the field), the nearest one round the circle of radius
+// d that is not: the rule distance is kept and the goal area left free. Only
+// if the whole half circle towards u is blocked is the distance given up, as
+// little as needed (a ball near our goal line).
+Vec2 OnRuleCircle(const ActionContext& c, const Vec2& ball, const Vec2& u, double d) {
+  const auto free = [&](const Vec2& p) {
+    return !InOwnGoalAreaBody(c, p) && c.field.InField(p, -c.robot_radius);
+  };
+  for (int step = 0; step <= 18; ++step) {
+    for (const double sign : {1.0, -1.0}) {
+      const Vec2 p = ball + d * Rotate(u, sign * step * 5.0 * kPi / 180.0);
+      if (free(p)) return p;
+      if (step == 0) break;
+    }
+  }
+  double s = d;
+  while (s > 0.0 && InOwnGoalAreaBody(c, ball + s * u)) s -= 0.05;
+  return ClampToField(c, ball + s * u);
+}
+
 // Rank of this robot among the running non-keepers with the same role.
 int RankInRole(const ActionContext& c) {
   int rank = 0;
@@ -114,9 +135,7 @@ Pose2D FreeKickDefendPosition(const ActionContext& c) {
   const Vec2 u = Unit(c.field.own_goal() - ball);
   if (c.team.role == Role::kAttacker || c.team.role == Role::kNone) {
     // Towards our goal at the rule distance, but never into our goal area.
-    double s = d;
-    while (s > 0.0 && InOwnGoalAreaBody(c, ball + s * u)) s -= 0.05;
-    return Facing(ClampToField(c, ball + s * u), ball);
+    return Facing(OnRuleCircle(c, ball, u, d), ball);
   }
   // Slot: supporter on the side of the centre line, defender opposite.
   const Vec2 left = ball + d * Rotate(u, kSlotAngle), right = ball + d * Rotate(u, -kSlotAngle);
@@ -141,10 +160,7 @@ Pose2D CornerKickDefendPosition(const ActionContext& c) {
     switch (c.team.role) {
       case Role::kAttacker:
       case Role::kNone: {
-        const Vec2 u = Unit(c.field.own_penalty_mark() - ball);
-        double k = d;
-        while (k > 0.0 && InOwnGoalAreaBody(c, ball + k * u)) k -= 0.05;
-        p = ball + k * u;
+        p = OnRuleCircle(c, ball, Unit(c.field.own_penalty_mark() - ball), d);
         break;
       }
       case Role::kDefender: p = {-hl + c.field.goal_area_depth + r + 0.1, s * 0.9}; break;
@@ -174,11 +190,7 @@ Pose2D ThrowInDefendPosition(const ActionContext& c) {
   const double d = RuleDistance(c);
   const int rank = RankByBallDistance(c);
   const Vec2 to_goal = Unit(c.field.own_goal() - ball);
-  if (rank == 0) {
-    double k = d;
-    while (k > 0.0 && InOwnGoalAreaBody(c, ball + k * to_goal)) k -= 0.05;
-    return Facing(ClampToField(c, ball + k * to_goal), ball);
-  }
+  if (rank == 0) return Facing(OnRuleCircle(c, ball, to_goal, d), ball);
   if (rank == 1) {
     Vec2 inward = Unit(Vec2{ball.x, 0.0} - ball);
     // At least 40 degrees from the first robot's direction, turned away from our goal.

@@ -85,6 +85,25 @@ TEST(FreeKickDefendTest, CloseToThePenaltyAreaTheOthersFollowItsEdge) {
   EXPECT_FALSE(c.field.InOwnGoalArea(a.position(), c.robot_radius));
 }
 
+// A free kick near our penalty area (thesis Test01, found by
+// deploy/launch/thesis-test.sh): the way to our goal at the rule distance
+// ends in our goal area; the attacker moves round the ball instead of closer.
+TEST(FreeKickDefendTest, NearOurGoalAreaTheAttackerKeepsTheDistanceBesideIt) {
+  const double d = wisdom::RuleDistances{}.set_piece_opponent_distance;
+  for (double x = -6.75; x <= -4.5; x += 0.25) {
+    for (double y = -4.0; y <= 4.0; y += 0.5) {
+      const ActionContext c = WithBall(x, y, Role::kAttacker);
+      const wisdom::Pose2D p = FreeKickDefendPosition(c);
+      ExpectLegal(c, p, d);
+      EXPECT_FALSE(c.field.InOwnGoalArea(p.position(), c.robot_radius));
+    }
+  }
+  const ActionContext c = WithBall(-5.66, 1.84, Role::kAttacker);
+  const wisdom::Pose2D p = FreeKickDefendPosition(c);
+  EXPECT_NEAR(wisdom::Distance(p.position(), c.ball.position), d + kRuleMargin, 1e-9);
+  EXPECT_LT(p.x, c.ball.position.x);  // still between the ball and our goal line
+}
+
 TEST(CornerKickDefendTest, EveryRoleKeepsTheDistance) {
   for (const double sx : {-1.0, 1.0}) {
     for (const double sy : {-1.0, 1.0}) {
