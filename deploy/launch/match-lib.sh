@@ -129,21 +129,43 @@ match_stop_all() {
 
 # Starts one petrel-robot --sim per robot simworld places (--print-start-poses),
 # each at its start pose, logging to LOGS/TEAM-ROBOT.jsonl (stdout) and .log.
+# match_world_args: the world's options that place the robots (default
+# --per-team PER_TEAM; e.g. --robots 8 --start-poses FILE); only the teams in
+# match_playing_teams get processes (the others' bodies stand where they are).
+# match_formation_args: when the world places the robots elsewhere than their
+# kick-off formation, the world's options of the formation (e.g. --robots 5):
+# each robot gets its formation pose as --start-pose and where it stands as
+# --placed-at.
+match_world_args=()
+match_formation_args=()
+match_playing_teams="cyan magenta"
 match_start_robots() {  # BIN PER_TEAM LOGS [more petrel-robot options]
-  local bin=$1 per_team=$2 logs=$3 team robot pose
+  local bin=$1 per_team=$2 logs=$3 team robot pose placed
   shift 3
-  while read -r team robot pose; do
+  local world=("${match_world_args[@]}")
+  [ ${#world[@]} -gt 0 ] || world=(--per-team "$per_team")
+  local formation=("${match_formation_args[@]}")
+  [ ${#formation[@]} -gt 0 ] || formation=("${world[@]}")
+  while read -r team robot pose placed; do
+    [[ " $match_playing_teams " == *" $team "* ]] || continue
+    local where=()
+    [ "$placed" = "$pose" ] || where=(--placed-at "$placed")
     "$match_robot_launcher" "$team" "$robot" "$bin/petrel-robot" --sim --team "$team" \
-      --robot "$robot" --start-pose "$pose" --team-size "$per_team" --goalkeeper 0 --report 5 \
-      "$@" > "$logs/$team-$robot.jsonl" 2> "$logs/$team-$robot.log" &
+      --robot "$robot" --start-pose "$pose" "${where[@]}" --team-size "$per_team" \
+      --goalkeeper 0 --report 5 "$@" > "$logs/$team-$robot.jsonl" 2> "$logs/$team-$robot.log" &
     match_pids+=("$!")
     match_robots+=("$!")
     match_robot_names+=("$team-$robot")
-  done < <("$bin/simworld" --per-team "$per_team" --print-start-poses | python3 -c '
+  done < <(python3 -c '
 import json, sys
-for line in sys.stdin:
-    d = json.loads(line)
-    print(d["team"], d["robot"], ",".join("%.4f" % v for v in d["pose"]))')
+def poses(path):
+    return {(d["team"], d["robot"]): ",".join("%.4f" % v for v in d["pose"])
+            for d in map(json.loads, open(path))}
+formation, placed = poses(sys.argv[1]), poses(sys.argv[2])
+for (team, robot), pose in placed.items():
+    print(team, robot, formation.get((team, robot), pose), pose)' \
+    <("$bin/simworld" "${formation[@]}" --print-start-poses) \
+    <("$bin/simworld" "${world[@]}" --print-start-poses))
 }
 
 # Waits (at most 60 s) until COUNT robots have written a status line: they
