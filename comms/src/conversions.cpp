@@ -390,6 +390,15 @@ void FromIdl(const idl::SimClock& in, SimClockTick* out) {
   out->paused = in.paused();
 }
 
+void ToIdl(const SimTickDone& in, idl::SimTickDone* out) {
+  out->sim_time_ns(in.sim_time.count());
+  out->ticks(in.ticks);
+}
+void FromIdl(const idl::SimTickDone& in, SimTickDone* out) {
+  out->sim_time = wisdom::Time(in.sim_time_ns());
+  out->ticks = in.ticks();
+}
+
 void ToIdl(const BallPlacement& in, idl::BallPlacement* out) {
   out->sequence_number(in.sequence_number);
   out->stamp_ns(in.stamp.count());

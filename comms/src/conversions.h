@@ -47,6 +47,8 @@ void ToIdl(const wisdom::NetStateMessage& in, idl::NetState* out);
 void FromIdl(const idl::NetState& in, wisdom::NetStateMessage* out);
 void ToIdl(const SimClockTick& in, idl::SimClock* out);
 void FromIdl(const idl::SimClock& in, SimClockTick* out);
+void ToIdl(const SimTickDone& in, idl::SimTickDone* out);
+void FromIdl(const idl::SimTickDone& in, SimTickDone* out);
 void ToIdl(const BallPlacement& in, idl::BallPlacement* out);
 void FromIdl(const idl::BallPlacement& in, BallPlacement* out);
 void ToIdl(const GroundTruth& in, idl::GroundTruth* out);
@@ -74,6 +76,7 @@ PETREL_WIRE_TYPE(wisdom::NetStateMessage, NetState);
 PETREL_WIRE_TYPE(SimClockTick, SimClock);
 PETREL_WIRE_TYPE(GroundTruth, GroundTruth);
 PETREL_WIRE_TYPE(BallPlacement, BallPlacement);
+PETREL_WIRE_TYPE(SimTickDone, SimTickDone);
 #undef PETREL_WIRE_TYPE
 
 }  // namespace petrel::comms::internal

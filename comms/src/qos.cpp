@@ -94,6 +94,10 @@ TopicQos QosOf(TopicId id) {
       q.writer_depth = 8;
       q.reader_depth = 32;
       break;
+    case TopicId::kSimTickDone:
+      // A state, like the clock it answers: the newest supersedes a lost one,
+      // and a robot whose world waits on it says it again (docs/sim.md).
+      break;
     case TopicId::kBallPlacement:
       // Rare and each one matters (a set piece waits for its ball); volatile:
       // a simulator that starts late must not move the ball of an old one.

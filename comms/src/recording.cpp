@@ -60,7 +60,8 @@ const char* IdlFileOf(TopicId id) {
     case TopicId::kCameraDetections: return "Devices.idl";
     case TopicId::kSimClock:
     case TopicId::kGroundTruth:
-    case TopicId::kBallPlacement: return "Sim.idl";
+    case TopicId::kBallPlacement:
+    case TopicId::kSimTickDone: return "Sim.idl";
     case TopicId::kNetState: return "NetState.idl";
   }
   return "";
@@ -247,6 +248,7 @@ PETREL_COMMS_DECODE(wisdom::NetStateMessage);
 PETREL_COMMS_DECODE(SimClockTick);
 PETREL_COMMS_DECODE(GroundTruth);
 PETREL_COMMS_DECODE(BallPlacement);
+PETREL_COMMS_DECODE(SimTickDone);
 #undef PETREL_COMMS_DECODE
 
 //-------------------------------- DomainTap --------------------------------

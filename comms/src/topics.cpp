@@ -22,6 +22,7 @@ const std::array<TopicInfo, kNumTopics>& AllTopics() {
       {TopicId::kGroundTruth, "petrel/GroundTruth", "ground_truth", TopicScope::kSim},
       {TopicId::kNetState, "petrel/NetState", "net_state", TopicScope::kTeam},
       {TopicId::kBallPlacement, "petrel/BallPlacement", "ball_placement", TopicScope::kSim},
+      {TopicId::kSimTickDone, "petrel/SimTickDone", "sim_tick_done", TopicScope::kDevices},
   }};
   return kTopics;
 }

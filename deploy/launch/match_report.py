@@ -5,7 +5,9 @@ the automatic referee refereed), simworld and the robots wrote.
 Exit status 1 if the match did not run as a match: a robot that did not follow
 the game to its end, did not hear its whole team, never left RoleStop, or whose
 team actions failed; or nobody ever had the ball; or (--min-commitments N) a
-team established fewer than N commitments.
+team established fewer than N commitments. Writes LOG_DIR/report.json: the
+run's real-time factor, the CPU of simworld and the robots, their ticks per
+sim second, and ok.
 Usage: match_report.py LOG_DIR PER_TEAM [--min-commitments N]"""
 import argparse
 import json
@@ -94,7 +96,10 @@ for team in ("cyan", "magenta"):
         ok &= not problems
         had_ball |= s["has_ball_s"] > 0
         if s.get("wall_s"):
-            cpu.append((s["cpu_s"] / s["wall_s"], s["control_ticks"] / s["wall_s"]))
+            # Ticks per second of the robot's own clock (sim seconds): its control rate.
+            clock_s = s.get("clock_s") or s["wall_s"]
+            cpu.append((s["cpu_s"] / s["wall_s"], s["periodic_ticks"] / clock_s,
+                        s["cpu_ms_per_tick"], clock_s / s["wall_s"]))
         passes += s["commitments"]
         print(f"  {team:7s} {robot}: " +
               ", ".join(f"{k[4:]} {v:.0f} s" for k, v in roles.items()) +
@@ -108,14 +113,35 @@ for team in ("cyan", "magenta"):
           (f"  WRONG: fewer than {args.min_commitments}" if made < args.min_commitments else ""))
     ok &= made >= args.min_commitments
     anyone_had_ball |= had_ball
+report = {"ok": False}
 if summary and summary[-1].get("wall_s"):
     w = summary[-1]
-    print(f"match: simworld used {100 * w['cpu_s'] / w['wall_s']:.1f} % of a core, "
-          f"{w['t_s'] / w['wall_s']:.2f} sim seconds per second")
+    # The whole run's real-time factor: the world's sim seconds over its wall
+    # seconds, robots' start-up included; in lockstep up to the moment the
+    # last robot left (after it the world runs unpaced until it is stopped).
+    sim_s, wall_s = w["t_s"], w["wall_s"]
+    if w.get("robots_gone_wall_s", -1) > 0:
+        sim_s, wall_s = w["robots_gone_t_s"], w["robots_gone_wall_s"]
+    report.update(real_time_factor=sim_s / wall_s, sim_s=sim_s, wall_s=wall_s,
+                  simworld_cpu=w["cpu_s"] / w["wall_s"], lockstep=w.get("lockstep", False),
+                  rtf_target=w.get("rtf_target"), gate_wait_s=w.get("gate_wait_s"))
+    print(f"match: real-time factor {report['real_time_factor']:.2f} ({sim_s:.1f} sim s in "
+          f"{wall_s:.1f} s, start-up included"
+          + (", lockstep" if report["lockstep"] else "") + "); "
+          f"simworld used {100 * report['simworld_cpu']:.1f} % of a core")
 if cpu:
-    print(f"match: a robot process used {100 * sum(c for c, _ in cpu) / len(cpu):.1f} % of a core "
-          f"on average (max {100 * max(c for c, _ in cpu):.1f} %) at "
-          f"{sum(t for _, t in cpu) / len(cpu):.1f} control ticks per second")
+    n = len(cpu)
+    report.update(robot_cpu=sum(c[0] for c in cpu) / n, robot_cpu_max=max(c[0] for c in cpu),
+                  ticks_per_sim_s=sum(c[1] for c in cpu) / n,
+                  ticks_per_sim_s_min=min(c[1] for c in cpu),
+                  cpu_ms_per_tick=sum(c[2] for c in cpu) / n,
+                  play_real_time_factor=sum(c[3] for c in cpu) / n)
+    print(f"match: a robot process used {100 * report['robot_cpu']:.1f} % of a core "
+          f"on average (max {100 * report['robot_cpu_max']:.1f} %, "
+          f"{report['cpu_ms_per_tick']:.2f} ms per tick) at "
+          f"{report['ticks_per_sim_s']:.1f} control ticks per sim second (min "
+          f"{report['ticks_per_sim_s_min']:.1f}); {report['play_real_time_factor']:.2f} sim "
+          f"seconds per second while it ran")
 ready = logs / "ready.json"
 if ready.exists():
     r = json.loads(ready.read_text())
@@ -125,4 +151,6 @@ if not anyone_had_ball:
     print("  WRONG: nobody ever had the ball")
 ok &= anyone_had_ball
 print("match: " + ("every robot played the game to its end" if ok else "FAILED"))
+report["ok"] = bool(ok)
+(logs / "report.json").write_text(json.dumps(report) + "\n")
 sys.exit(0 if ok else 1)

@@ -16,6 +16,10 @@
 # "loopback"), PETREL_SENSOR_HZ (default 50: odometry and the clock at the
 # robots' control rate, one sample per tick), PETREL_SIMWORLD_ARGS (more
 # simworld options). docs/measurements-robot.md says what each costs.
+# PETREL_RTF (default 0: as fast as the machine allows) paces the world to that
+# many sim seconds per second at most; PETREL_LOCKSTEP (default 1) has the world
+# step on only when every robot is done with the clock's tick (simworld
+# --lockstep, docs/sim.md), so robots keep 50 ticks per sim second at any pace.
 # PETREL_RECORD=FILE.mcap records the whole match (petrel-record, every topic;
 # docs/recording.md) and says how to watch it afterwards. PETREL_LOGS=DIR keeps
 # the logs there (default: a new temporary folder).
@@ -39,6 +43,8 @@ else
   export PETREL_TRANSPORT=${PETREL_TRANSPORT:-shm}
 fi
 sensor_hz=${PETREL_SENSOR_HZ:-50}
+pacing=(--rtf "${PETREL_RTF:-0}")
+[ "${PETREL_LOCKSTEP:-1}" = 0 ] || pacing+=(--lockstep)
 
 match_game "$game" || exit 2
 game_s=$match_game_s
@@ -54,7 +60,7 @@ if [ -n "${PETREL_RECORD:-}" ]; then
   for _ in $(seq 1 100); do grep -q '"event":"ready"' "$logs/record.jsonl" 2>/dev/null && break; sleep 0.1; done
 fi
 match_clock_start
-"$bin/simworld" --per-team "$per_team" --camera synthetic --rtf 1 \
+"$bin/simworld" --per-team "$per_team" --camera synthetic "${pacing[@]}" \
   --transport "$PETREL_TRANSPORT" --sensor-hz "$sensor_hz" ${PETREL_SIMWORLD_ARGS:-} \
   --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!

@@ -196,7 +196,7 @@ rule() { # rule publish|subscribe "TOPIC..." "PARTITION..."
 
 # The DDS topic names (comms/src/topics.cpp).
 team_topics="petrel/WorldInfo petrel/Commitment petrel/NetState"
-command_topics="petrel/WheelVelocityCommand petrel/KickerCommand petrel/BallHandlerCommand"
+command_topics="petrel/WheelVelocityCommand petrel/KickerCommand petrel/BallHandlerCommand petrel/SimTickDone"
 reading_topics="petrel/Odometry petrel/CameraFrame petrel/CameraDetections"
 all_team_partitions=$(for t in "${teams[@]}"; do printf 'petrel/team/%s ' "$t"; done)
 all_device_partitions=$(for t in "${teams[@]}"; do printf 'petrel/robot/%s/* ' "$t"; done)

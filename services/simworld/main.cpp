@@ -1,6 +1,7 @@
 // simworld: the simulated MSL world as a service on the bus, or its benchmark.
 //
 //   simworld [--domain 0] [--per-team 5] [--camera synthetic] [--rtf 1] [--seconds 0]
+//            [--lockstep [--lockstep-slack S] [--lockstep-wait-s S]]
 //            [--security DIR [--identity simulator]]
 //   simworld --bench --robots 10 --seconds 20 --camera none|synthetic|rendered
 #include <spdlog/spdlog.h>
@@ -138,6 +139,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 5));
   app.add_option("--seconds", seconds, "sim seconds to run (0: forever; bench default 20)");
   app.add_option("--rtf", rtf, "real-time factor to pace to (0: as fast as possible)");
+  bool lockstep = false;
+  double lockstep_slack = 0.0, lockstep_wait_s = 60.0;
+  app.add_flag("--lockstep", lockstep,
+               "step past a clock tick only when every robot is done with it (SimTickDone)");
+  app.add_option("--lockstep-slack", lockstep_slack,
+                 "sim seconds the world may run ahead of the last tick every robot is done with")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--lockstep-wait-s", lockstep_wait_s,
+                 "real seconds to wait for a robot that has not answered yet")
+      ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--camera", camera, "none, synthetic or rendered");
   app.add_option("--camera-hz", camera_hz, "camera rate (default 30 synthetic, 10 rendered)");
   app.add_option("--sensor-hz", sensor_hz,
@@ -185,6 +196,9 @@ int main(int argc, char** argv) {
     config.sensor_period = 1.0 / sensor_hz;
     config.camera_period =
         1.0 / (camera_hz > 0 ? camera_hz : (config.camera == CameraMode::kRendered ? 10.0 : 30.0));
+    config.lockstep = lockstep;
+    config.lockstep_slack = lockstep_slack;
+    config.lockstep_wait_s = lockstep_wait_s;
     config.participant.domain_id = domain;
     config.participant.transport = petrel::services::ParseTransport(transport);
     config.participant.name = "petrel/simworld";
@@ -211,8 +225,8 @@ int main(int argc, char** argv) {
     }
 
     WorldServer world(config);
-    spdlog::info("simworld: {} robots, dt {} s, camera {}, domain {}, rtf {}",
-                 world.model().num_robots(), dt, camera, domain, rtf);
+    spdlog::info("simworld: {} robots, dt {} s, camera {}, domain {}, rtf {}{}",
+                 world.model().num_robots(), dt, camera, domain, rtf, lockstep ? ", lockstep" : "");
     const auto started = std::chrono::steady_clock::now();
     // The ball moves by physics and by the referee's BallPlacement only
     // (petrel-referee puts it on each set piece's spot). Run in slices, for
@@ -241,6 +255,12 @@ int main(int argc, char** argv) {
                                 {"cpu_s", cpu_s},
                                 {"wall_s", wall_s},
                                 {"real_time_factor", wall_s > 0 ? world.time() / wall_s : 0.0},
+                                {"rtf_target", rtf},
+                                {"lockstep", lockstep},
+                                {"gate_wait_s", world.stats().gate_wait_s},
+                                {"gate_skipped", world.stats().gate_skipped},
+                                {"robots_gone_t_s", world.stats().robots_gone_t_s},
+                                {"robots_gone_wall_s", world.stats().robots_gone_wall_s},
                                 {"ball_placements", world.stats().ball_placements},
                                 {"placements_refused", world.stats().placements_refused},
                                 {"ball",

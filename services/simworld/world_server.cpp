@@ -42,6 +42,11 @@ struct WorldServer::Robot {
   std::unique_ptr<comms::Writer<wisdom::CameraFrame>> frames;
   std::unique_ptr<comms::Writer<wisdom::CameraDetections>> detections;
   std::unique_ptr<sim::SyntheticCamera> camera;
+  std::unique_ptr<comms::Reader<comms::SimTickDone>> done;  // lockstep only
+  wisdom::Time done_at{-1};                                 // the newest time it is done with
+  Clock::time_point done_wall;                              // when that came (real time)
+  bool skipped = false;                                     // the gate gave up on it (said once)
+  bool matched = false;  // its answers' writer matched once (answers can come before the match)
   double last_command = 0.0;
   std::uint64_t sequence = 0;
   std::vector<wisdom::KickerCommand> kicks;
@@ -66,6 +71,10 @@ WorldServer::WorldServer(const WorldServerConfig& config) : config_(config) {
     r->kicker = participant_->CreateReader<wisdom::KickerCommand>(at);
     r->handler = participant_->CreateReader<wisdom::BallHandlerCommand>(at);
     r->odometry = participant_->CreateWriter<wisdom::OdometryReading>(at);
+    if (config.lockstep) {
+      r->done = participant_->CreateReader<comms::SimTickDone>(at);
+      r->done->SetWakeup(&gate_wakeup_);
+    }
     if (config.camera == CameraMode::kRendered) {
       r->frames = participant_->CreateWriter<wisdom::CameraFrame>(at);
     } else if (config.camera == CameraMode::kSynthetic) {
@@ -78,7 +87,11 @@ WorldServer::WorldServer(const WorldServerConfig& config) : config_(config) {
   started_ = Clock::now();
 }
 
-WorldServer::~WorldServer() = default;
+WorldServer::~WorldServer() {
+  for (const auto& r : robots_) {
+    if (r->done) r->done->SetWakeup(nullptr);
+  }
+}
 
 bool WorldServer::WaitForRobots(std::chrono::milliseconds timeout) {
   const auto deadline = Clock::now() + timeout;
@@ -162,6 +175,9 @@ void WorldServer::Publish() {
     const double wall = Since(started_);
     tick.real_time_factor = wall > 0 ? t / wall : 0.0;
     clock_writer_->Write(tick);
+    last_tick_ = tick;
+    last_tick_wall_ = Clock::now();
+    if (config_.lockstep) ungated_.push_back(stamp);
   }
   if (config_.camera != CameraMode::kNone && t + eps >= next_camera_) {
     next_camera_ += config_.camera_period;
@@ -235,11 +251,89 @@ void WorldServer::Step() {
   ++stats_.steps;
 }
 
+bool WorldServer::RobotsDone(wisdom::Time tick) {
+  const auto now = Clock::now();
+  bool done = true;
+  std::size_t gone = 0;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = *robots_[i];
+    while (auto d = r.done->TakeLatest()) {
+      if (d->sim_time > r.done_at) {
+        r.done_at = d->sim_time;
+        r.done_wall = now;
+      }
+    }
+    if (r.done_at >= tick) {
+      r.skipped = false;
+      continue;
+    }
+    // Whom not to wait for: a robot whose process is gone, one never heard
+    // after lockstep_wait_s, one silent for lockstep_stall_s (real time: the
+    // world must not stop for a robot that is not there).
+    const bool heard = r.done_at.count() >= 0;
+    const bool matched = r.done->matched_writers() > 0;
+    const char* why = nullptr;
+    if (r.matched && !matched) {
+      why = "its process is gone";
+      ++gone;
+    } else if (!heard && now - started_ > std::chrono::duration<double>(config_.lockstep_wait_s)) {
+      why = "it never said it is done with a tick";
+    } else if (heard &&
+               now - r.done_wall > std::chrono::duration<double>(config_.lockstep_stall_s)) {
+      why = "it stopped answering";
+    }
+    r.matched |= matched;
+    if (why == nullptr) {
+      done = false;
+    } else if (!r.skipped) {
+      r.skipped = true;
+      ++stats_.gate_skipped;
+      const sim::RobotHandle& h = model_->robot(static_cast<int>(i));
+      std::fprintf(stderr, "simworld: lockstep goes on without robot %s/%d at t = %.3f s: %s\n",
+                   h.team.c_str(), h.number, wisdom::ToSeconds(tick), why);
+    }
+  }
+  if (gone == robots_.size() && stats_.robots_gone_t_s < 0) {
+    stats_.robots_gone_t_s = state_->time();
+    stats_.robots_gone_wall_s = Since(started_);
+  }
+  return done;
+}
+
+void WorldServer::Gate() {
+  const double t = state_->time();
+  bool waited = false;
+  const auto t0 = Clock::now();
+  while (!ungated_.empty() &&
+         wisdom::ToSeconds(ungated_.front()) + config_.lockstep_slack <= t + 1e-9) {
+    if (RobotsDone(ungated_.front())) {
+      ungated_.pop_front();
+      continue;
+    }
+    waited = true;
+    // Woken by any robot's answer; every 100 ms the last tick again, for a
+    // robot that joins late (the clock is volatile) or lost its answer, and
+    // so that the robots know the world is still there.
+    const auto repeat = last_tick_wall_ + std::chrono::milliseconds(100);
+    if (Clock::now() >= repeat) {
+      clock_writer_->Write(last_tick_);
+      last_tick_wall_ = Clock::now();
+      continue;
+    }
+    gate_wakeup_.WaitUntil(repeat);
+  }
+  if (waited) {
+    ++stats_.gate_waits;
+    stats_.gate_wait_s += Since(t0);
+  }
+}
+
 void WorldServer::Run(double seconds, double real_time_factor) {
   const double end = state_->time() + seconds;
   const auto wall0 = Clock::now();
   const double sim0 = state_->time();
   while (state_->time() + 1e-9 < end) {
+    if (config_.lockstep) Gate();
     Step();
     if (real_time_factor > 0.0) {
       const auto due =

@@ -8,12 +8,14 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "petrel/comms/participant.h"
+#include "petrel/comms/wakeup.h"
 #include "petrel/sim/model.h"
 #include "petrel/sim/renderer.h"
 #include "petrel/sim/simulation.h"
@@ -40,6 +42,16 @@ struct WorldServerConfig {
   double truth_period = 0.02;         ///< ground truth [s]
   double command_timeout = 0.5;       ///< motor boards stop without commands this long [s]
   sim::SyntheticCameraSpec synthetic;
+  /// The lockstep gate: the world does not step past a clock tick's time +
+  /// lockstep_slack until every robot said it is done with that time
+  /// (SimTickDone), so robots keep their control rate however fast the world
+  /// runs. Real-time limits keep a missing robot from stopping the world:
+  /// one never heard is waited for lockstep_wait_s from the start, one that
+  /// stops answering lockstep_stall_s, one whose process is gone not at all.
+  bool lockstep = false;
+  double lockstep_slack = 0.0;    ///< sim seconds the world may run ahead of a tick
+  double lockstep_wait_s = 60.0;  ///< real seconds to wait for a robot's first answer
+  double lockstep_stall_s = 2.0;  ///< real seconds to wait for a robot that answered before
 };
 
 /// Running averages of where the time goes.
@@ -51,6 +63,12 @@ struct WorldServerStats {
   double frame_s = 0.0;                  ///< wall time rendering or synthesising camera output
   std::uint64_t ball_placements = 0;     ///< BallPlacement requests carried out
   std::uint64_t placements_refused = 0;  ///< requests off the floor (reported once)
+  double gate_wait_s = 0.0;              ///< wall time waiting for robots (lockstep)
+  std::uint64_t gate_waits = 0;          ///< clock ticks the gate waited on
+  std::uint64_t gate_skipped = 0;        ///< robots the gate stopped waiting for (each once)
+  /// Lockstep: sim time and wall time since the start when the last robot's
+  /// process went (the end of the game; -1 while any is there).
+  double robots_gone_t_s = -1.0, robots_gone_wall_s = -1.0;
 };
 
 /// The world service. Single-threaded: call Step from one thread. The ball
@@ -70,7 +88,8 @@ class WorldServer {
   /// and publishes what is due (at the end of the step, stamped with its time).
   void Step();
   /// Steps until the sim time has advanced by @p seconds; with @p real_time_factor
-  /// > 0 it paces itself to that many sim seconds per wall second.
+  /// > 0 it paces itself to that many sim seconds per wall second (at most:
+  /// the lockstep gate may hold it back).
   void Run(double seconds, double real_time_factor = 0.0);
 
   /// Sim time [s].
@@ -94,6 +113,10 @@ class WorldServer {
   struct Robot;
   void TakeCommands();
   void Publish();
+  // Lockstep: waits until the world may step on (every robot done with the
+  // clock ticks it must not outrun).
+  void Gate();
+  bool RobotsDone(wisdom::Time tick);
 
   WorldServerConfig config_;
   std::shared_ptr<const sim::Model> model_;
@@ -105,6 +128,10 @@ class WorldServer {
   std::unique_ptr<comms::Writer<comms::GroundTruth>> truth_writer_;
   std::unique_ptr<comms::Reader<comms::BallPlacement>> placement_reader_;
   std::vector<comms::BallPlacement> placements_;
+  comms::SimClockTick last_tick_;
+  std::chrono::steady_clock::time_point last_tick_wall_;
+  std::deque<wisdom::Time> ungated_;  // clock ticks published, not yet answered by every robot
+  comms::Wakeup gate_wakeup_;
   double next_sensor_ = 0.0, next_camera_ = 0.0, next_truth_ = 0.0;
   WorldServerStats stats_;
   std::chrono::steady_clock::time_point started_;

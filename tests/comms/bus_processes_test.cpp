@@ -98,6 +98,7 @@ TEST(BusProcessesTest, EveryTopicTypeCrossesProcesses) {
   ExpectCrosses<comms::GroundTruth>(in.get(), out.get());
   ExpectCrosses<wisdom::NetStateMessage>(in.get(), out.get());
   ExpectCrosses<comms::BallPlacement>(in.get(), out.get());
+  ExpectCrosses<comms::SimTickDone>(in.get(), out.get());
 }
 
 //----------------------------------------------------------------------------

@@ -33,7 +33,7 @@ int main() {
   if (std::abs(steady.probabilities[0] - 2.0 / 3.0) > 1e-12) return 1;
 
   const auto& topics = petrel::comms::AllTopics();
-  if (topics.size() != 13 || !petrel::wisdom::ParseRefereeCommand("DROP_BALL")) return 1;
+  if (topics.size() != 14 || !petrel::wisdom::ParseRefereeCommand("DROP_BALL")) return 1;
   petrel::comms::ParticipantConfig config;
   config.domain_id = 39;
   config.team = "consumer";

@@ -119,11 +119,15 @@ DdsDevices::DdsDevices(comms::Participant& p, const DeviceAddress& a)
       detections(p, a) {}
 
 SimClockFollower::SimClockFollower(comms::Participant& p)
-    : reader_(p.CreateReader<comms::SimClockTick>()) {}
+    : reader_(p.CreateReader<comms::SimClockTick>()), done_(p.CreateWriter<comms::SimTickDone>()) {}
+
+void SimClockFollower::Done(wisdom::Time t, std::uint64_t ticks) {
+  done_->Write(comms::SimTickDone{t, ticks});
+}
 
 bool SimClockFollower::Update() {
   scratch_.clear();
-  reader_->Take(&scratch_);
+  received_ += reader_->Take(&scratch_);
   const wisdom::Time before = clock_.Now();
   for (const comms::SimClockTick& t : scratch_) {
     if (t.sim_time >= clock_.Now()) {

@@ -474,6 +474,13 @@ void from_json(const json& j, BallTruth& v) {
       .Done();
 }
 
+void to_json(json& j, const SimTickDone& v) {
+  j = {{"sim_time_ns", v.sim_time.count()}, {"ticks", v.ticks}};
+}
+void from_json(const json& j, SimTickDone& v) {
+  StrictObject(j, "SimTickDone").GetNanos("sim_time_ns", &v.sim_time).Get("ticks", &v.ticks).Done();
+}
+
 void to_json(json& j, const BallPlacement& v) {
   j = {{"sequence_number", v.sequence_number},
        {"stamp_ns", v.stamp.count()},

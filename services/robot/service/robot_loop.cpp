@@ -67,6 +67,7 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
     const bool urgent = bus.HasUrgent();
     const bool due = now >= next_tick;
     if (!urgent && !due) {
+      time.Done(now, periodic + woken);
       // Sleep until the next tick, a referee command, a commitment message or
       // (simulated time) the world's next clock tick; look at the signals at
       // least every 100 ms.
@@ -85,6 +86,7 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
     } else {
       ++woken;
     }
+    time.Done(now, periodic + woken);
     const double t = wisdom::ToSeconds(now - begin);
     if (o.report_s > 0 && now >= next_report) {
       out << json{{"event", "status"},
@@ -118,6 +120,9 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
   for (const auto& [k, v] : r.behavior_s) behaviors[k] = v;
   const double cpu_s = CpuSeconds() - cpu_at_start;
   const std::uint64_t ticks = periodic + woken;
+  // The robot's own clock: sim seconds in sim mode. Periodic ticks per second
+  // of it show whether the robot kept its control rate.
+  const double clock_s = wisdom::ToSeconds(time.Now() - begin);
   out << json{{"event", "summary"},
               {"mode", o.mode},
               {"team", team},
@@ -146,6 +151,8 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
               {"world_info_refused", bus.world_info_writer().refused()},
               {"control_ticks", ticks},
               {"periodic_ticks", periodic},
+              {"clock_s", clock_s},
+              {"periodic_hz", clock_s > 0 ? static_cast<double>(periodic) / clock_s : 0.0},
               {"arrival_ticks", woken},
               {"cpu_s", cpu_s},
               {"cpu_ms_per_tick", ticks > 0 ? 1e3 * cpu_s / static_cast<double>(ticks) : 0.0},

@@ -5,6 +5,7 @@
 // and then and a summary at the end, as JSON lines.
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -26,6 +27,9 @@ class LoopTime {
   virtual std::chrono::steady_clock::time_point WakeBy(wisdom::Time next) = 0;
   /// Why time stopped, or empty while it runs (a simulated world that went away).
   virtual std::string Stopped() = 0;
+  /// The loop is done with @p now: it ticked if a tick was due (@p ticks so
+  /// far). A simulated world steps on when every robot is done (lockstep).
+  virtual void Done(wisdom::Time /*now*/, std::uint64_t /*ticks*/) {}
 };
 
 /// The machine's steady clock (a real robot).

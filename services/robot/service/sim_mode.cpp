@@ -14,12 +14,17 @@ namespace {
 using std::chrono::milliseconds;
 
 // The simulator's clock: it moves with the world's SimClockTicks, which also
-// wake the loop; five real seconds without one mean the world went away.
+// wake the loop; five real seconds without one mean the world went away (a
+// world in lockstep that waits for a robot repeats its last tick).
 class SimLoopTime final : public LoopTime {
  public:
   explicit SimLoopTime(atlas::SimClockFollower* clock) : clock_(clock) {}
   wisdom::Time Now() override {
-    if (clock_->Update()) last_move_ = std::chrono::steady_clock::now();
+    clock_->Update();
+    if (clock_->received() != received_) {
+      received_ = clock_->received();
+      last_move_ = std::chrono::steady_clock::now();
+    }
     return clock_->clock().Now();
   }
   std::chrono::steady_clock::time_point WakeBy(wisdom::Time /*next*/) override {
@@ -30,10 +35,22 @@ class SimLoopTime final : public LoopTime {
                ? "the world's clock stopped"
                : "";
   }
+  // Once per sim time; again after 100 ms (real time) on the same one, since
+  // the world may wait on it and a best-effort sample can be lost.
+  void Done(wisdom::Time now, std::uint64_t ticks) override {
+    const auto wall = std::chrono::steady_clock::now();
+    if (now == done_at_ && wall - done_sent_ < milliseconds(100)) return;
+    clock_->Done(now, ticks);
+    done_at_ = now;
+    done_sent_ = wall;
+  }
 
  private:
   atlas::SimClockFollower* clock_;
   std::chrono::steady_clock::time_point last_move_ = std::chrono::steady_clock::now();
+  std::uint64_t received_ = 0;
+  wisdom::Time done_at_{-1};
+  std::chrono::steady_clock::time_point done_sent_;
 };
 
 }  // namespace

@@ -138,6 +138,11 @@ comms::GroundTruth Sample<comms::GroundTruth>(int seed) {
 }
 
 template <>
+comms::SimTickDone Sample<comms::SimTickDone>(int seed) {
+  return {Time(20'000'000 + seed), 7u + static_cast<unsigned>(seed)};
+}
+
+template <>
 comms::BallPlacement Sample<comms::BallPlacement>(int seed) {
   return {5u + static_cast<unsigned>(seed), Time(9500 + seed), {-2.5, 1.25 * seed}};
 }

@@ -25,6 +25,18 @@ struct SimClockTick {
   }
 };
 
+/// A robot's word to the simulator that it is done with sim time @c sim_time:
+/// it has ticked at that time if a tick was due, and sent what that tick
+/// commands. simworld's lockstep gate (docs/sim.md) steps on only when every
+/// robot is done; written in the robot's own device partition.
+struct SimTickDone {
+  wisdom::Time sim_time{0};
+  std::uint64_t ticks = 0;  ///< the robot's control ticks so far
+  friend bool operator==(const SimTickDone& a, const SimTickDone& b) {
+    return a.sim_time == b.sim_time && a.ticks == b.ticks;
+  }
+};
+
 /// True state of one robot.
 struct BodyTruth {
   std::string team;

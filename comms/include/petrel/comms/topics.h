@@ -41,8 +41,9 @@ enum class TopicId {
   kGroundTruth,
   kNetState,
   kBallPlacement,
+  kSimTickDone,
 };
-inline constexpr int kNumTopics = 13;
+inline constexpr int kNumTopics = 14;
 
 /// Static description of a topic.
 struct TopicInfo {
@@ -82,6 +83,7 @@ PETREL_COMMS_TOPIC(SimClockTick, kSimClock);
 PETREL_COMMS_TOPIC(GroundTruth, kGroundTruth);
 PETREL_COMMS_TOPIC(wisdom::NetStateMessage, kNetState);
 PETREL_COMMS_TOPIC(BallPlacement, kBallPlacement);
+PETREL_COMMS_TOPIC(SimTickDone, kSimTickDone);
 #undef PETREL_COMMS_TOPIC
 
 /// Calls @p fn with a value-initialized sample of the plain type of @p topic
@@ -102,6 +104,7 @@ decltype(auto) VisitTopicType(TopicId topic, Fn&& fn) {
     case TopicId::kGroundTruth: return fn(GroundTruth{});
     case TopicId::kNetState: return fn(wisdom::NetStateMessage{});
     case TopicId::kBallPlacement: return fn(BallPlacement{});
+    case TopicId::kSimTickDone: return fn(SimTickDone{});
   }
   return fn(wisdom::WorldInfo{});
 }

@@ -129,11 +129,19 @@ struct DdsDevices {
 
 /// Follows the world's SimClockTick: a robot process run against the simulator
 /// reads its time from clock() (a ManualClock), so it runs as fast as the world.
+/// It answers with SimTickDone in the robot's device partition, which
+/// simworld's lockstep gate waits for (docs/sim.md).
 class SimClockFollower {
  public:
   explicit SimClockFollower(comms::Participant& participant);
   /// Applies every tick received; returns true if the clock moved.
   bool Update();
+  /// Ticks received so far (a world that waits in lockstep repeats its last).
+  std::uint64_t received() const { return received_; }
+  /// Tells the world this robot is done with sim time @p t (it ticked at @p t
+  /// if a tick was due and sent what the tick commands); @p ticks: its control
+  /// ticks so far.
+  void Done(wisdom::Time t, std::uint64_t ticks);
   const wisdom::ManualClock& clock() const { return clock_; }
   /// The last tick applied (step 0 before any).
   const comms::SimClockTick& last_tick() const { return last_; }
@@ -141,8 +149,10 @@ class SimClockFollower {
 
  private:
   std::unique_ptr<comms::Reader<comms::SimClockTick>> reader_;
+  std::unique_ptr<comms::Writer<comms::SimTickDone>> done_;
   wisdom::ManualClock clock_;
   comms::SimClockTick last_;
+  std::uint64_t received_ = 0;
   std::vector<comms::SimClockTick> scratch_;
 };
 

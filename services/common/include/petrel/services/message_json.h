@@ -59,6 +59,8 @@ void to_json(nlohmann::json& j, const BodyTruth& v);
 void from_json(const nlohmann::json& j, BodyTruth& v);
 void to_json(nlohmann::json& j, const BallTruth& v);
 void from_json(const nlohmann::json& j, BallTruth& v);
+void to_json(nlohmann::json& j, const SimTickDone& v);
+void from_json(const nlohmann::json& j, SimTickDone& v);
 void to_json(nlohmann::json& j, const BallPlacement& v);
 void from_json(const nlohmann::json& j, BallPlacement& v);
 void to_json(nlohmann::json& j, const GroundTruth& v);
