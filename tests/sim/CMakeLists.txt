@@ -16,11 +16,19 @@ add_dependencies(sim_camera_video_test sim-camera-video)
 
 # The main demo, short: simworld, three petrel-robot --sim processes per team,
 # the automatic referee (two halves of 10 s) and the bridge to it, each its own
-# process, on domain 135.
+# process, on domain 135; paced to real time without the lockstep gate (the
+# pacing of simworld --rtf 1).
 add_test(NAME sim_match_processes
          COMMAND ${PROJECT_SOURCE_DIR}/deploy/launch/sim-match.sh ${PROJECT_BINARY_DIR} 135 3 10)
 set_tests_properties(sim_match_processes PROPERTIES LABELS multiprocess TIMEOUT 300
+                     ENVIRONMENT "PETREL_RTF=1;PETREL_LOCKSTEP=0"
                      RUN_SERIAL TRUE)  # eight processes: alone, so the world keeps real time
+# The same as fast as the machine allows (simworld --rtf 0 --lockstep), three a
+# team, domain 138: every robot keeps 50 ticks per sim second.
+add_test(NAME sim_match_lockstep
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/sim/lockstep_match_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(sim_match_lockstep PROPERTIES LABELS multiprocess TIMEOUT 300
+                     RUN_SERIAL TRUE)
 
 # petrel-robot's real mode on a robot file: the board emulator's ptys, a video
 # rendered by the sim's camera model, the referee box over DDS (domain 141).

@@ -118,8 +118,12 @@ DdsDevices::DdsDevices(comms::Participant& p, const DeviceAddress& a)
       camera(p, a),
       detections(p, a) {}
 
-SimClockFollower::SimClockFollower(comms::Participant& p)
-    : reader_(p.CreateReader<comms::SimClockTick>()), done_(p.CreateWriter<comms::SimTickDone>()) {}
+SimClockFollower::SimClockFollower(comms::Participant& p) : SimClockFollower(p, nullptr) {}
+
+SimClockFollower::SimClockFollower(comms::Participant& p, wisdom::ManualClock* clock)
+    : reader_(p.CreateReader<comms::SimClockTick>()),
+      done_(p.CreateWriter<comms::SimTickDone>()),
+      clock_(clock != nullptr ? clock : &own_clock_) {}
 
 void SimClockFollower::Done(wisdom::Time t, std::uint64_t ticks) {
   done_->Write(comms::SimTickDone{t, ticks});
@@ -128,14 +132,14 @@ void SimClockFollower::Done(wisdom::Time t, std::uint64_t ticks) {
 bool SimClockFollower::Update() {
   scratch_.clear();
   received_ += reader_->Take(&scratch_);
-  const wisdom::Time before = clock_.Now();
+  const wisdom::Time before = clock_->Now();
   for (const comms::SimClockTick& t : scratch_) {
-    if (t.sim_time >= clock_.Now()) {
-      clock_.Set(t.sim_time);
+    if (t.sim_time >= clock_->Now()) {
+      clock_->Set(t.sim_time);
       last_ = t;
     }
   }
-  return clock_.Now() != before;
+  return clock_->Now() != before;
 }
 
 }  // namespace petrel::atlas

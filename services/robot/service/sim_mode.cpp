@@ -57,9 +57,13 @@ class SimLoopTime final : public LoopTime {
 
 int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   const std::string who = o.bus.team + "/" + std::to_string(o.bus.robot);
-  comms::TeamBus bus(ToParticipantConfig(o.bus, "petrel-robot/" + who));
+  // Everything on the world's clock, the bus's injected delays (--fault) too.
+  wisdom::ManualClock sim_clock;
+  comms::ParticipantConfig bus_config = ToParticipantConfig(o.bus, "petrel-robot/" + who);
+  bus_config.clock = &sim_clock;
+  comms::TeamBus bus(bus_config);
   atlas::DdsDevices devices(bus.participant(), atlas::DeviceAddress{});
-  atlas::SimClockFollower clock(bus.participant());
+  atlas::SimClockFollower clock(bus.participant(), &sim_clock);
   comms::Wakeup wakeup;
   bus.SetWakeup(&wakeup);
   clock.reader().SetWakeup(&wakeup);

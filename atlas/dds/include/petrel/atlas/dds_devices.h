@@ -134,6 +134,10 @@ struct DdsDevices {
 class SimClockFollower {
  public:
   explicit SimClockFollower(comms::Participant& participant);
+  /// Moves @p clock (which must outlive it) rather than a clock of its own:
+  /// for a participant created before it that must run on the sim clock too
+  /// (ParticipantConfig::clock: injected delays in sim seconds).
+  SimClockFollower(comms::Participant& participant, wisdom::ManualClock* clock);
   /// Applies every tick received; returns true if the clock moved.
   bool Update();
   /// Ticks received so far (a world that waits in lockstep repeats its last).
@@ -142,7 +146,7 @@ class SimClockFollower {
   /// if a tick was due and sent what the tick commands); @p ticks: its control
   /// ticks so far.
   void Done(wisdom::Time t, std::uint64_t ticks);
-  const wisdom::ManualClock& clock() const { return clock_; }
+  const wisdom::ManualClock& clock() const { return *clock_; }
   /// The last tick applied (step 0 before any).
   const comms::SimClockTick& last_tick() const { return last_; }
   comms::Reader<comms::SimClockTick>& reader() { return *reader_; }
@@ -150,7 +154,8 @@ class SimClockFollower {
  private:
   std::unique_ptr<comms::Reader<comms::SimClockTick>> reader_;
   std::unique_ptr<comms::Writer<comms::SimTickDone>> done_;
-  wisdom::ManualClock clock_;
+  wisdom::ManualClock own_clock_;
+  wisdom::ManualClock* clock_;
   comms::SimClockTick last_;
   std::uint64_t received_ = 0;
   std::vector<comms::SimClockTick> scratch_;
