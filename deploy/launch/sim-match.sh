@@ -19,7 +19,9 @@
 # PETREL_RTF (default 0: as fast as the machine allows) paces the world to that
 # many sim seconds per second at most; PETREL_LOCKSTEP (default 1) has the world
 # step on only when every robot is done with the clock's tick (simworld
-# --lockstep, docs/sim.md), so robots keep 50 ticks per sim second at any pace.
+# --lockstep, docs/sim.md), so robots keep 50 ticks per sim second at any pace;
+# PETREL_LOCKSTEP_SLACK (default 0.02: the world steps the next period while
+# the robots tick) how far the world may run ahead of them.
 # PETREL_RECORD=FILE.mcap records the whole match (petrel-record, every topic;
 # docs/recording.md) and says how to watch it afterwards. PETREL_LOGS=DIR keeps
 # the logs there (default: a new temporary folder).
@@ -44,7 +46,7 @@ else
 fi
 sensor_hz=${PETREL_SENSOR_HZ:-50}
 pacing=(--rtf "${PETREL_RTF:-0}")
-[ "${PETREL_LOCKSTEP:-1}" = 0 ] || pacing+=(--lockstep)
+[ "${PETREL_LOCKSTEP:-1}" = 0 ] || pacing+=(--lockstep --lockstep-slack "${PETREL_LOCKSTEP_SLACK:-0.02}")
 
 match_game "$game" || exit 2
 game_s=$match_game_s

@@ -19,7 +19,8 @@ using Messages =
     ::testing::Types<wisdom::WorldInfo, wisdom::CommitmentMessage, wisdom::RefereeCommand,
                      wisdom::WheelVelocityCommand, wisdom::KickerCommand,
                      wisdom::BallHandlerCommand, wisdom::OdometryReading, wisdom::CameraDetections,
-                     comms::SimClockTick, comms::GroundTruth, wisdom::NetStateMessage>;
+                     comms::SimClockTick, comms::GroundTruth, wisdom::NetStateMessage,
+                     comms::BallPlacement, comms::SimTickDone>;
 TYPED_TEST_SUITE(MessageJsonTest, Messages);
 
 TYPED_TEST(MessageJsonTest, RoundTripsEveryField) {
