@@ -30,8 +30,9 @@ Body::Body(const BodyConfig& config, const RobotDevices& devices)
       !devices.gyro || !devices.camera) {
     throw std::invalid_argument("Body: every device must be given");
   }
-  localization_.Reset(config.start_pose);
-  odometry_.SetPose(config.start_pose);  // dead reckoning alongside, for comparison
+  const wisdom::Pose2D& at = config.placed_at ? *config.placed_at : config.start_pose;
+  localization_.Reset(at);
+  odometry_.SetPose(at);  // dead reckoning alongside, for comparison
   own_.team = config.team;
   own_.robot = config.robot;
 }

@@ -128,6 +128,24 @@ int RankByBallDistance(const ActionContext& c) {
   return rank;
 }
 
+Pose2D StartPositionClearOfBall(const ActionContext& c) {
+  const wisdom::SetPieceType type = c.team.set_piece;
+  const bool kept = type != wisdom::SetPieceType::kNone &&
+                    (!c.team.set_piece_ours() || type == wisdom::SetPieceType::kPenalty);
+  if (!kept || !c.ball_known()) return c.start_pose;
+  const bool kickoff = type == wisdom::SetPieceType::kKickOff;
+  const double d =
+      (kickoff ? c.rules.kickoff_opponent_distance : c.rules.set_piece_opponent_distance) +
+      kRuleMargin;
+  const Vec2 ball = c.ball.position;
+  if (wisdom::Distance(c.start_pose.position(), ball) >= d) return c.start_pose;
+  Vec2 away = c.start_pose.position() - ball;
+  if (away.norm() < 1e-6) away = c.field.own_goal() - ball;
+  Vec2 p = OnRuleCircle(c, ball, Unit(away), d);
+  if (kickoff) p.x = std::min(p.x, -c.robot_radius);
+  return Pose2D{p.x, p.y, c.start_pose.theta};
+}
+
 Pose2D FreeKickDefendPosition(const ActionContext& c) {
   const Vec2 ball = c.ball.position;
   if (c.team.goalkeeper) return KeeperPosition(c, ball);

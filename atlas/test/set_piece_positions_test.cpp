@@ -104,6 +104,38 @@ TEST(FreeKickDefendTest, NearOurGoalAreaTheAttackerKeepsTheDistanceBesideIt) {
   EXPECT_LT(p.x, c.ball.position.x);  // still between the ball and our goal line
 }
 
+// Their penalty at our end: the kick-off formation puts a robot 1.8 m from our
+// penalty mark (thesis Test01, deploy/launch/thesis-test.sh seed 11).
+TEST(StartPositionTest, KeptTheRuleDistanceFromTheBallAtTheirSetPieces) {
+  ActionContext c = WithBall(-6.0, 0.0, Role::kSupporter);
+  c.start_pose = {-5.0, 1.5, 0.0};
+  c.team.set_piece = wisdom::SetPieceType::kPenalty;
+  c.team.set_piece_side = wisdom::Side::kTheirs;
+  const wisdom::Pose2D p = StartPositionClearOfBall(c);
+  EXPECT_NEAR(wisdom::Distance(p.position(), c.ball.position), 3.0 + kRuleMargin, 1e-9);
+  EXPECT_TRUE(c.field.InField(p.position(), -c.robot_radius));
+  EXPECT_FALSE(c.field.InOwnGoalArea(p.position(), c.robot_radius));
+  c.team.set_piece_side = wisdom::Side::kOurs;  // our penalty: the others keep away too
+  EXPECT_GE(wisdom::Distance(StartPositionClearOfBall(c).position(), c.ball.position), 3.0);
+
+  // Their kick-off: outside the centre circle and in our half.
+  c = WithBall(0.0, 0.0, Role::kDefender);
+  c.start_pose = {-1.0, 0.5, 0.0};
+  c.team.set_piece = wisdom::SetPieceType::kKickOff;
+  c.team.set_piece_side = wisdom::Side::kTheirs;
+  const wisdom::Pose2D k = StartPositionClearOfBall(c);
+  EXPECT_GE(wisdom::Distance(k.position(), c.ball.position), 2.0);
+  EXPECT_LT(k.x, 0.0);
+
+  // Our free kick, or no ball known: the posture itself.
+  c.team.set_piece = wisdom::SetPieceType::kFreeKick;
+  c.team.set_piece_side = wisdom::Side::kOurs;
+  EXPECT_EQ(StartPositionClearOfBall(c).position(), c.start_pose.position());
+  c.team.set_piece_side = wisdom::Side::kTheirs;
+  c.ball.confidence = 0.0;
+  EXPECT_EQ(StartPositionClearOfBall(c).position(), c.start_pose.position());
+}
+
 TEST(CornerKickDefendTest, EveryRoleKeepsTheDistance) {
   for (const double sx : {-1.0, 1.0}) {
     for (const double sy : {-1.0, 1.0}) {

@@ -10,13 +10,18 @@
 # TEST: test01 (every foul, for us and for them), test02 (dropped ball, the
 # short pass), test03 (only START, the long pass). Prints one line per run and
 # at the end one JSON line (--json: only that line on stdout): test, runs,
-# passed, pass_rate, failures [{seed, reason, logs}], real_time_factor
-# (each run's sim seconds per wall second) and exits 0; 2 for bad usage.
+# passed, pass_rate, failures [{seed, reason, logs}], real_time_factor (the
+# world's sim seconds per wall second while the robots ran: min, mean, max
+# over the runs), series_real_time_factor (game seconds per wall second, each
+# run's start-up included) and exits 0; 2 for bad usage. LOGS/runs.jsonl has
+# every run's result (thesis_judge.py: checks, and times from START).
 # A failed run keeps its logs and recording in LOGS/seed-N; a passed one only
 # its logs (--keep: the recording too).
 # Environment: BUILD_DIR (default build/release), PETREL_LOGS (default a new
 # temporary folder), PETREL_DOMAIN (default 201), PETREL_RTF (the world's
-# real-time factor, default 0: as fast as the robots keep up, docs/sim.md).
+# real-time factor, default 0: as fast as it goes), PETREL_LOCKSTEP (default 1:
+# the world waits for every robot's tick, so as fast as the robots keep up)
+# and PETREL_LOCKSTEP_SLACK (default 0), docs/sim.md.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 usage() {
@@ -45,7 +50,9 @@ for p in simworld petrel-robot petrel-referee petrel-refbox petrel-record; do
   [ -x "$bin/$p" ] || { echo "thesis-test: no $p in $bin (set BUILD_DIR to a build directory)" >&2; exit 2; }
 done
 domain=${PETREL_DOMAIN:-201}
-rtf=${PETREL_RTF:-1}
+rtf=${PETREL_RTF:-0}
+lockstep=()
+[ "${PETREL_LOCKSTEP:-1}" = 0 ] || lockstep=(--lockstep --lockstep-slack "${PETREL_LOCKSTEP_SLACK:-0}" --lockstep-team cyan)
 if [ -n "${PETREL_LOGS:-}" ]; then logs=$PETREL_LOGS; mkdir -p "$logs"; else logs=$(mktemp -d -t petrel-thesis.XXXXXX); fi
 logs=$(cd "$logs" && pwd)
 : > "$logs/runs.jsonl"
@@ -79,7 +86,7 @@ run_one() {  # SEED DIR
   for _ in $(seq 1 100); do grep -q '"event":"ready"' "$dir/record.out.jsonl" 2>/dev/null && break; sleep 0.1; done
   match_clock_start
   local game_s=$match_game_s
-  "$bin/simworld" "${match_world_args[@]}" --seed "$seed" --camera synthetic --rtf "$rtf" \
+  "$bin/simworld" "${match_world_args[@]}" --seed "$seed" --camera synthetic --rtf "$rtf" "${lockstep[@]}" \
     --transport shm --sensor-hz 50 --seconds $((game_s + 30)) --domain "$domain" \
     > "$dir/simworld.jsonl" 2> "$dir/simworld.log" &
   local world=$!
@@ -134,11 +141,16 @@ test, path = sys.argv[1], sys.argv[2]
 runs = [json.loads(l) for l in open(path) if l.strip()]
 passed = sum(1 for r in runs if r["passed"])
 rtf = [r.get("real_time_factor") for r in runs if r.get("real_time_factor")]
+wall = sum(r.get("wall_s", 0) for r in runs)
+game = sum(r.get("game_s", 0) for r in runs)
 print(json.dumps({
     "test": test, "runs": len(runs), "passed": passed,
     "pass_rate": passed / len(runs) if runs else 0.0,
     "failures": [{"seed": r["seed"], "reason": r["reason"], "logs": r.get("logs", "")}
                  for r in runs if not r["passed"]],
+    # The world's sim seconds per wall second while the robots ran, per run;
+    # and the whole series' game seconds per wall second, start-up included.
     "real_time_factor": {"min": min(rtf), "mean": sum(rtf) / len(rtf), "max": max(rtf)} if rtf else None,
+    "series_real_time_factor": game / wall if wall > 0 else None, "wall_s": wall,
     "runs_file": path}))
 PY

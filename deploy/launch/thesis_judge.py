@@ -149,6 +149,28 @@ class Run:
                 return t
         return None
 
+    def search_check(self, after, before, field_players):
+        """(searchers, reason or None): the right robots searched in [after,
+        before): not the keeper, and every field player but the one nearest our
+        goal (it stays home, wisdom's ShouldIFindFoulPosition), unless two are
+        about as near (0.5 m: the roles rank by estimates, with a margin)."""
+        found = self.searchers(after, before, field_players)
+        if self.ran(KEEPER, "FindFoulPosition", after - 0.1, before):
+            return found, "the keeper searched the ball"
+        at = self.truth_at(after)
+        own_goal = (-9.0, 0.0)
+        by_goal = sorted((math.dist(at[4][r], own_goal), r) for r in field_players if r in at[4])
+        home = by_goal[0][1] if by_goal else None
+        clear = len(by_goal) < 2 or by_goal[1][0] - by_goal[0][0] > 0.5
+        if clear and home in found:
+            return found, f"robot {home}, the nearest our goal, searched instead of staying home"
+        missing = [r for _, r in by_goal[1:] if r not in found] if clear else []
+        if missing:
+            return found, f"robot {missing[0]} did not search (FindFoulPosition) the ball nobody saw"
+        if not found:
+            return found, "nobody saw the ball and nobody searched it (FindFoulPosition)"
+        return found, None
+
     def searchers(self, after, before, field_players):
         """The field players that searched the ball (FindFoulPosition) in
         [after, before); a robot takes the command in the tick it arrives,
@@ -192,7 +214,7 @@ def judge(run_dir):
     test = plan["test"]
     what = test if test != "test01" else f"{plan['foul'].lower()} {plan['side']}"
     out = {"test": test, "seed": plan["seed"], "what": what, "passed": False, "reason": "",
-           "checks": {}, "times": {}}
+           "checks": {}, "times": {}, "game_s": plan["t_end_s"] + 1.0}
     rtf = None
     try:
         with open(os.path.join(run_dir, "simworld.jsonl")) as f:
@@ -200,7 +222,11 @@ def judge(run_dir):
                 if line.startswith("{"):  # its log lines share the stream
                     d = json.loads(line)
                     if d.get("event") == "summary":
-                        rtf = d.get("real_time_factor")
+                        # While the robots ran: in lockstep the world runs on
+                        # alone, unpaced, once they have left.
+                        gone_t, gone_wall = d.get("robots_gone_t_s", -1), d.get("robots_gone_wall_s", 0)
+                        rtf = (gone_t / gone_wall if gone_t > 0 and gone_wall > 0
+                               else d.get("real_time_factor"))
     except OSError:
         pass
     out["real_time_factor"] = rtf
@@ -231,12 +257,9 @@ def judge(run_dir):
         seen = run.first_seen(t_foul, t_foul + 0.5)
         checks["seen_at_foul"] = seen is not None
         if seen is None and (kind, side) in SEARCHED:
-            searchers = run.searchers(t_foul, t_start + 0.5, field_players)
-            checks["searchers"] = searchers
-            if run.ran(KEEPER, "FindFoulPosition", t_foul, t_start):
-                return failed("the keeper searched the ball")
-            if not searchers:
-                return failed("nobody saw the ball and nobody searched it (FindFoulPosition)")
+            checks["searchers"], reason = run.search_check(t_foul, t_start + 0.5, field_players)
+            if reason:
+                return failed(reason)
             found = run.first_seen(t_foul)
             times["found_s"] = rel(found)
             if found is None or found > t_start:
@@ -266,10 +289,10 @@ def judge(run_dir):
         seen = run.first_seen(t_set, t_set + 0.5)
         checks["seen_at_start"] = seen is not None
         if test == "test02":
-            searchers = run.searchers(t_set, t_start + 0.5, field_players)
-            checks["searchers"] = searchers
-            if seen is None and not searchers:
-                return failed("nobody saw the ball and nobody searched it (FindFoulPosition)")
+            if seen is None:
+                checks["searchers"], reason = run.search_check(t_set, t_start + 0.5, field_players)
+                if reason:
+                    return failed(reason)
         found = run.first_seen(t_set)
         times["found_s"] = rel(found)
         if found is None:

@@ -150,6 +150,10 @@ int main(int argc, char** argv) {
   app.add_option("--lockstep-wait-s", lockstep_wait_s,
                  "real seconds to wait for a robot that has not answered yet")
       ->check(CLI::Range(0.0, 3600.0));
+  std::vector<std::string> lockstep_teams;
+  app.add_option("--lockstep-team", lockstep_teams,
+                 "wait only for this team's robots (repeatable; default every team): the "
+                 "others' bodies stand without a process");
   app.add_option("--camera", camera, "none, synthetic or rendered");
   app.add_option("--camera-hz", camera_hz, "camera rate (default 30 synthetic, 10 rendered)");
   app.add_option("--sensor-hz", sensor_hz,
@@ -213,6 +217,7 @@ int main(int argc, char** argv) {
     config.lockstep = lockstep;
     config.lockstep_slack = lockstep_slack;
     config.lockstep_wait_s = lockstep_wait_s;
+    config.lockstep_teams = lockstep_teams;
     config.participant.domain_id = domain;
     config.participant.transport = petrel::services::ParseTransport(transport);
     config.participant.name = "petrel/simworld";

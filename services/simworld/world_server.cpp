@@ -1,5 +1,6 @@
 #include "world_server.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -71,7 +72,9 @@ WorldServer::WorldServer(const WorldServerConfig& config) : config_(config) {
     r->kicker = participant_->CreateReader<wisdom::KickerCommand>(at);
     r->handler = participant_->CreateReader<wisdom::BallHandlerCommand>(at);
     r->odometry = participant_->CreateWriter<wisdom::OdometryReading>(at);
-    if (config.lockstep) {
+    const auto& gated = config.lockstep_teams;
+    if (config.lockstep &&
+        (gated.empty() || std::find(gated.begin(), gated.end(), h.team) != gated.end())) {
       r->done = participant_->CreateReader<comms::SimTickDone>(at);
       r->done->SetWakeup(&gate_wakeup_);
     }
@@ -255,8 +258,11 @@ bool WorldServer::RobotsDone(wisdom::Time tick) {
   const auto now = Clock::now();
   bool done = true;
   std::size_t gone = 0;
+  std::size_t gated = 0;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = *robots_[i];
+    if (!r.done) continue;  // a team the gate does not wait for
+    ++gated;
     while (auto d = r.done->TakeLatest()) {
       if (d->sim_time > r.done_at) {
         r.done_at = d->sim_time;
@@ -293,7 +299,7 @@ bool WorldServer::RobotsDone(wisdom::Time tick) {
                    h.team.c_str(), h.number, wisdom::ToSeconds(tick), why);
     }
   }
-  if (gone == robots_.size() && stats_.robots_gone_t_s < 0) {
+  if (gone == gated && stats_.robots_gone_t_s < 0) {
     stats_.robots_gone_t_s = state_->time();
     stats_.robots_gone_wall_s = Since(started_);
   }

@@ -52,6 +52,10 @@ struct WorldServerConfig {
   double lockstep_slack = 0.0;    ///< sim seconds the world may run ahead of a tick
   double lockstep_wait_s = 60.0;  ///< real seconds to wait for a robot's first answer
   double lockstep_stall_s = 2.0;  ///< real seconds to wait for a robot that answered before
+  /// The teams whose robots the gate waits for (empty: every team). Robots of
+  /// other teams have no process (bodies that stand, e.g. opponents of the
+  /// thesis' Test03) and are not waited for.
+  std::vector<std::string> lockstep_teams;
 };
 
 /// Running averages of where the time goes.

@@ -93,13 +93,17 @@ class Move2StartPosition final : public Action {
  public:
   explicit Move2StartPosition(const ActionArgs&) {}
   static ArgList ProvidedArgs() { return {}; }
-  static const char* Doc() { return "Goes to the robot's start position (from its WorldInfo)."; }
+  static const char* Doc() {
+    return "Goes to the robot's start position (from its WorldInfo), kept the rule distance "
+           "from the ball at the other team's set piece and at a penalty.";
+  }
   ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
     ReleaseBall(out);
-    NavigationGoal& g = Navigate(out, c.start_pose);
+    const Pose2D target = StartPositionClearOfBall(c);
+    NavigationGoal& g = Navigate(out, target);
     g.ball_is_obstacle = true;
     g.ball_clearance = 0.6;
-    return AtPose(c, c.start_pose) ? ActionStatus::kSucceeded : ActionStatus::kRunning;
+    return AtPose(c, target) ? ActionStatus::kSucceeded : ActionStatus::kRunning;
   }
 };
 

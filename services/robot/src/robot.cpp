@@ -45,10 +45,10 @@ atlas::BodyConfig BodyConfigOf(const RobotSetup& s) {
   b.field = s.world.field;
   b.rules = s.world.rules;
   const auto start = s.world.start_positions.find(s.world.robot);
-  b.start_pose = s.placed_at ? *s.placed_at
-                 : start != s.world.start_positions.end()
+  b.start_pose = start != s.world.start_positions.end()
                      ? start->second
                      : wisdom::DefaultStartPosition(s.world, s.world.robot);
+  b.placed_at = s.placed_at;
   return b;
 }
 

@@ -39,7 +39,10 @@ struct BodyConfig {
   int robot = 0;
   wisdom::FieldGeometry field;
   wisdom::RuleDistances rules;
-  wisdom::Pose2D start_pose;  ///< also where self-localization starts
+  wisdom::Pose2D start_pose;  ///< the start posture (kick-off; Move2StartPosition)
+  /// Where the robot stands when the body starts, if not at start_pose:
+  /// self-localization (and dead reckoning) start here.
+  std::optional<wisdom::Pose2D> placed_at;
   BaseGeometry base;
   OdometryParams odometry;
   LocalizationParams localization;

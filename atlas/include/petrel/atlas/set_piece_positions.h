@@ -18,6 +18,14 @@ inline constexpr double kRuleMargin = 0.25;
 /// Ties go to the lower robot number.
 int RankByBallDistance(const ActionContext& c);
 
+/// The robot's start posture, clear of the ball by the rules: at the other
+/// team's set piece (and at any penalty) a start posture within the rule
+/// distance of the known ball (2 m at a kick-off, else 3 m, plus kRuleMargin)
+/// is pushed out radially to it, inside the field, out of our goal area and,
+/// at a kick-off, in our half. Otherwise, or with the ball unknown, the
+/// posture itself. (A formation posture can be near a penalty mark.)
+wisdom::Pose2D StartPositionClearOfBall(const ActionContext& c);
+
 /// Free kick or goal kick (Figure 11): the attacker between the ball and our
 /// goal at the rule distance, or at the edge of our goal area if the ball is
 /// closer; the others at the rule distance beside it (28 degrees around the
