@@ -10,15 +10,46 @@ Field positions: X1, X2 across the 12 m width, Y1..Y3 along the 18 m length
 (6 m squares); robot 1 also has XY, outside the squares (MoveAwayFromBall).
 """
 
+import argparse
+import json
 import os
+import sys
 
 from pipe2 import Net
 
 CELLS = ["X%dY%d" % (x, y) for y in (1, 2, 3) for x in (1, 2)]
 STEP = 3.5 / 6.0  # 1/s: one 6 m square at 3.5 m/s
-MESSAGE = 10.0  # 1/s: 0.1 s to send a message over the team bus
-RESET = 2.0  # 1/s: a message predicate reads true for 0.5 s
 RUN = "action.BehaviorDynamicPass"
+
+# Every rate of the model by name: the thesis-style guesses (docs/analysis-models.md
+# says why each). The nets are written with these; --calibrated replaces some by
+# rates measured in simulated play (CALIBRATION below) and prints them as pnet
+# --set overrides, so there is one set of nets.
+GUESSED = {
+    "establish": 2.0,  # macro.CommitmentEstablishment: 0.5 s for request and accept
+    "breaking": 2.0,  # macro.CommitmentBreaking: 0.5 s
+    "message": 10.0,  # Send* actions: 0.1 s on the team bus
+    "reset": 2.0,  # a message predicate reads true for 0.5 s
+    "roll_stop": 0.5,  # B.1.1: 2 s of rolling
+    "roll_start": 0.05,  # B.1.1: someone else touches the ball
+    "drift": 0.3,  # B.1.2: a rolling free ball to a neighbouring square
+    "close_lost": 1.0,  # B.1.8/12: no longer close to a rolling ball
+    "r1_lose": 0.1,  # B.1.9: robot 1 loses the ball (turning with it)
+    "r2_lose": 0.02,  # B.1.13: robot 2 loses the ball it stands with
+    "turn_drift": 0.2,  # B.1.10: the heading drifts off the partner after 5 s
+    "stop_pass": 1.0 / 20.0,  # B.1.16: the time allotted to a pass
+    "r1_catch_still": 1.0, "r1_catch_rolling": 0.25,  # B.2.1
+    "r2_catch_still": 1.0, "r2_catch_rolling": 0.25,  # B.2.5
+    "kick": 5.0,  # B.2.2: 0.2 s to kick
+    "kick_reach": 0.6,  # B.2.2: share of kicks to the square two rows ahead (the receiver's)
+    "move_away": 2.0,  # B.2.3
+    "turn": 1.0,  # B.2.4
+    "receive_step": STEP,  # B.2.6: one square towards the receiving square
+    "r1_step": STEP, "r2_step": STEP,  # B.2.10: one square towards the ball
+    "r1_close_still": 2.0, "r1_close_rolling": 0.5,  # B.2.10: close to the ball on its square
+    "r2_close_still": 2.0, "r2_close_rolling": 0.5,
+}
+R = dict(GUESSED)  # the rates the nets are built with
 
 
 def pred(name, value=True):
@@ -70,12 +101,12 @@ def coordinator():
     net.immediate("T1", inputs=["DynamicPassControl"], outputs=["macro.CommitmentEstablishment"],
                   reads=[pred("DynamicPassConditionsMet"), pred("GameIsStarted")])
     # The macros' durations: a request and an acceptance over the bus.
-    net.timed("CommitmentEstablished", 2.0, inputs=["macro.CommitmentEstablishment"], outputs=[RUN])
+    net.timed("CommitmentEstablished", R["establish"], inputs=["macro.CommitmentEstablishment"], outputs=[RUN])
     net.immediate("T2", inputs=[RUN], outputs=["macro.CommitmentBreaking"],
                   reads=[pred("DynamicPassEnded")])
     net.immediate("T3", inputs=[RUN], outputs=["macro.CommitmentBreaking"],
                   reads=[pred("StopDynamicPass")], priority=2)
-    net.timed("CommitmentBroken", 2.0, inputs=["macro.CommitmentBreaking"], outputs=["PassOver"])
+    net.timed("CommitmentBroken", R["breaking"], inputs=["macro.CommitmentBreaking"], outputs=["PassOver"])
     return net
 
 
@@ -142,8 +173,8 @@ def ball_movement():
     net = Net("BallMovement", columns=4)
     pair(net, "BallMoving", "HasBall")
     free = [pred("HasBall", False)]
-    flip(net, "T1", 0.5, "BallMoving", False, reads=free)  # friction: 2 s of rolling
-    flip(net, "T2", 0.05, "BallMoving", True, reads=free)  # someone else touches it
+    flip(net, "T1", R["roll_stop"], "BallMoving", False, reads=free)  # friction
+    flip(net, "T2", R["roll_start"], "BallMoving", True, reads=free)  # someone else touches it
     return net
 
 
@@ -156,7 +187,7 @@ def ball_position():
     for a in CELLS:
         for b in neighbours(a):
             k += 1
-            move(net, "T%d" % k, 0.3, "Ball", a, b, [pred("HasBall", False), pred("BallMoving")])
+            move(net, "T%d" % k, R["drift"], "Ball", a, b, [pred("HasBall", False), pred("BallMoving")])
     return net
 
 
@@ -176,7 +207,7 @@ def resetting(name):
     """B.1.4, B.1.6, B.1.7: a message predicate reads false again after a while."""
     net = Net(name, columns=4)
     pair(net, name)
-    flip(net, "T1", RESET, name, False)
+    flip(net, "T1", R["reset"], name, False)
     return net
 
 
@@ -195,16 +226,16 @@ def close_to_ball(robot):
     """B.1.8, B.1.12: a robot not holding the ball stops being close to a rolling one."""
     net = Net(robot + "CloseToBall", columns=4)
     pair(net, robot + "CloseToBall", robot + "HasBall", "BallMoving")
-    flip(net, "T1", 1.0, robot + "CloseToBall", False,
+    flip(net, "T1", R["close_lost"], robot + "CloseToBall", False,
          reads=[pred(robot + "HasBall", False), pred("BallMoving")])
     return net
 
 
-def robot_has_ball(robot, lose):
+def robot_has_ball(robot):
     """B.1.9, B.1.13: as Case 1's HasBall: the ball can be lost at any time."""
     net = Net(robot + "HasBall", columns=4)
     pair(net, robot + "HasBall")
-    flip(net, "T1", lose, robot + "HasBall", False)
+    flip(net, "T1", R[robot.lower() + "_lose"], robot + "HasBall", False)
     return net
 
 
@@ -212,7 +243,7 @@ def turned_to_partner():
     """B.1.10: the robot's heading drifts off its partner after a while."""
     net = Net("R1IsTurnedToPartner", columns=4)
     pair(net, "R1IsTurnedToPartner")
-    flip(net, "T1", 0.2, "R1IsTurnedToPartner", False)
+    flip(net, "T1", R["turn_drift"], "R1IsTurnedToPartner", False)
     return net
 
 
@@ -238,7 +269,7 @@ def stop_dynamic_pass():
     """B.1.16: the time allotted to the pass runs out (20 s on average)."""
     net = Net("StopDynamicPass", columns=4)
     pair(net, "StopDynamicPass", "GameIsStarted")
-    flip(net, "T1", 1.0 / 20.0, "StopDynamicPass", True, reads=[pred("GameIsStarted")])
+    flip(net, "T1", R["stop_pass"], "StopDynamicPass", True, reads=[pred("GameIsStarted")])
     return net
 
 
@@ -250,8 +281,11 @@ def catch_ball(robot):
     net.place("action." + robot + "CatchBall")
     pair(net, robot + "CloseToBall", robot + "HasBall", "BallMoving")
     run = ["action." + robot + "CatchBall", pred(robot + "CloseToBall")]
-    flip(net, "s1", 1.0, robot + "HasBall", True, reads=run + [pred("BallMoving", False)])
-    flip(net, "s2", 0.25, robot + "HasBall", True, reads=run + [pred("BallMoving")])
+    r = robot.lower()
+    flip(net, "s1", R[r + "_catch_still"], robot + "HasBall", True,
+         reads=run + [pred("BallMoving", False)])
+    flip(net, "s2", R[r + "_catch_rolling"], robot + "HasBall", True,
+         reads=run + [pred("BallMoving")])
     return net
 
 
@@ -264,8 +298,9 @@ def kick():
     for a in CELLS:
         x, y = int(a[1]), int(a[3])
         far = min(y + 2, 3)
-        targets = [("s", "X%dY%d" % (x, far), 0.6), ("f", "X%dY%d" % (3 - x, far), 0.2),
-                   ("f", "X%dY%d" % (x, min(y + 1, 3)), 0.2)]
+        miss = (1.0 - R["kick_reach"]) / 2
+        targets = [("s", "X%dY%d" % (x, far), R["kick_reach"]),
+                   ("f", "X%dY%d" % (3 - x, far), miss), ("f", "X%dY%d" % (x, min(y + 1, 3)), miss)]
         for kind, b, share in targets:
             k += 1
             ins = [pred("R1HasBall"), pred("R1CloseToBall")]
@@ -273,7 +308,7 @@ def kick():
             if b != a:
                 ins += [pred("Ball" + a), pred("Ball" + b, False)]
                 outs += [pred("Ball" + a, False), pred("Ball" + b)]
-            net.timed("%s%d" % (kind, k), 5.0 * share, inputs=ins, outputs=outs,
+            net.timed("%s%d" % (kind, k), round(R["kick"] * share, 12), inputs=ins, outputs=outs,
                       reads=["action.R1Kick"] + ([] if b != a else [pred("Ball" + a)]))
     # A kicked ball that lay still now rolls.
     net.immediate("T1", inputs=[pred("BallMoving", False)], outputs=[pred("BallMoving")],
@@ -287,7 +322,7 @@ def move_away():
     net.place("action.R1MoveAwayFromBall")
     pair(net, "R1AtXY", "R1HasBall", "R1CloseToBall", *["R1" + c for c in CELLS])
     for k, c in enumerate(CELLS, 1):
-        net.timed("s%d" % k, 2.0, inputs=[pred("R1" + c), pred("R1AtXY", False), pred("R1HasBall"),
+        net.timed("s%d" % k, R["move_away"], inputs=[pred("R1" + c), pred("R1AtXY", False), pred("R1HasBall"),
                                           pred("R1CloseToBall")],
                   outputs=[pred("R1" + c, False), pred("R1AtXY"), pred("R1HasBall", False),
                            pred("R1CloseToBall", False)],
@@ -300,7 +335,7 @@ def turn_to_partner():
     net = Net("R1TurnToPartner", columns=4)
     net.place("action.R1TurnToPartner")
     pair(net, "R1IsTurnedToPartner")
-    flip(net, "s1", 1.0, "R1IsTurnedToPartner", True, reads=["action.R1TurnToPartner"])
+    flip(net, "s1", R["turn"], "R1IsTurnedToPartner", True, reads=["action.R1TurnToPartner"])
     return net
 
 
@@ -316,7 +351,7 @@ def move_to_receive():
             for b in neighbours(a):
                 if distance(b, goal) < distance(a, goal):
                     k += 1
-                    move(net, "s%d" % k, STEP, "R2", a, b,
+                    move(net, "s%d" % k, R["receive_step"], "R2", a, b,
                          ["action.R2Move2ReceivePosition", pred(kind)])
         k += 1
         flip(net, "T%d" % k, 0, "R2IsAtReceivePosition", True, immediate=True,
@@ -329,7 +364,7 @@ def send(name, predicate):
     net = Net(name, columns=4)
     net.place("action." + name)
     pair(net, predicate)
-    flip(net, "s1", MESSAGE, predicate, True, reads=["action." + name])
+    flip(net, "s1", R["message"], predicate, True, reads=["action." + name])
     return net
 
 
@@ -349,10 +384,12 @@ def move_to_ball(robot, squares):
             for b in neighbours(a):
                 if distance(b, ball) < distance(a, ball):
                     k += 1
-                    move(net, "s%d" % k, STEP, robot, a, b, [run, pred("Ball" + ball)])
+                    move(net, "s%d" % k, R[robot.lower() + "_step"], robot, a, b,
+                         [run, pred("Ball" + ball)])
                     break  # one path per pair of squares
     for ball in CELLS:
-        for still, rate in ((True, 2.0), (False, 0.5)):
+        for still, rate in ((True, R[robot.lower() + "_close_still"]),
+                            (False, R[robot.lower() + "_close_rolling"])):
             k += 1
             flip(net, "s%d" % k, rate, robot + "CloseToBall", True,
                  reads=[run, pred("Ball" + ball), pred(robot + ball), pred("BallMoving", not still)])
@@ -372,20 +409,183 @@ SHORT = ["BallX2Y1", "R1X2Y2", "R2X1Y3", "DoingShortPass", "DynamicPassCondition
 LONG = ["BallX1Y1", "R1X1Y1", "R2X1Y3", "DoingLongPass", "DynamicPassConditionsMet",
         "GameIsStarted", "HasBall", "R1HasBall", "R1CloseToBall", "SeeBall"]
 
-if __name__ == "__main__":
-    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "case2")
-    nets = [coordinator(), receiver(), taker(), ball_movement(), ball_position(),
+def build():
+    """Every net of Case 2, with the rates in R."""
+    return [coordinator(), receiver(), taker(), ball_movement(), ball_position(),
             conditions_met(), resetting("DynamicPassEnded"), has_ball(),
             resetting("PartnerReady2Receive"), resetting("PassDone"), close_to_ball("R1"),
-            robot_has_ball("R1", 0.1), turned_to_partner(), positions("R1", ["R1AtXY"]),
-            close_to_ball("R2"), robot_has_ball("R2", 0.02), at_receive_position(),
+            robot_has_ball("R1"), turned_to_partner(), positions("R1", ["R1AtXY"]),
+            close_to_ball("R2"), robot_has_ball("R2"), at_receive_position(),
             positions("R2"), stop_dynamic_pass(), catch_ball("R1"), kick(), move_away(),
             turn_to_partner(), catch_ball("R2"), move_to_receive(),
             send("SendDynamicPassEnded", "DynamicPassEnded"), send("SendPassDone", "PassDone"),
             send("SendReady2Receive", "PartnerReady2Receive"), move_to_ball("R1", CELLS),
             move_to_ball("R2", CELLS)]
+
+
+# ---------------------------------------------------------------- calibration
+
+def _action(m, key, what="success"):
+    """(rate, mean duration, n) of an action of scripts/calibrate-gspn.py's JSON: the
+    exponential rate of its successes (or failures) per second spent in it."""
+    a = m["actions"][key]
+    r = a[what + "_rate"]
+    d = a["duration_s"]
+    if not r or d["n"] == 0:
+        return None
+    return r["rate"], d.get("mean"), d["n"]
+
+
+def _mean(m, key, squares=1):
+    """`squares`/(mean duration) of an action: the model's path of `squares` steps
+    takes the measured time."""
+    d = m["actions"][key]["duration_s"]
+    if d["n"] == 0 or not d["mean"]:
+        return None
+    return squares / d["mean"], d["mean"], d["n"]
+
+
+def _passes(m, field):
+    both = [m["passes"][k] for k in ("short", "long")]
+    n = sum(p[field]["n"] for p in both)
+    if n == 0:
+        return None
+    mean = sum(p[field]["mean"] * p[field]["n"] for p in both if p[field]["n"]) / n
+    return 1.0 / mean, mean, n
+
+
+def _reach(m):
+    """The long pass's kick reaching its receiver; the set pieces' kicks when no
+    long pass was measured (then marked as such in the table)."""
+    for kind in ("long", "static"):
+        r = m["passes"][kind]["reaches_receiver"]
+        if r and r["n"]:
+            return r["p"], None, r["n"], kind
+    return None
+
+
+def _roll(m):
+    r = m["ball_roll"]["stop_rate"]
+    d = m["ball_roll"]["duration_s"]
+    return (r["rate"], d.get("mean"), d["n"]) if r and d["n"] else None
+
+
+# (rate name, quantity as measured, how the rate follows from it)
+CALIBRATION = [
+    ("establish", "commitment establishment (REQUEST to COMMITTED)", lambda m: _passes(
+        m, "establishment_s"), "1 / mean"),
+    ("breaking", "commitment breaking (macro.CommitmentBreakingBC)",
+     lambda m: _mean(m, "commitment.breaking"), "1 / mean"),
+    ("stop_pass", "pass stopped (RoleAttacker T14 or partner STOPPED)",
+     lambda m: _action(m, "pass.taker", "failure"), "stops / time in the pass"),
+    ("turn", "TurnAroundBallToPartner to IsTurnedToPartner",
+     lambda m: _action(m, "taker.TurnAroundBallToPartner"), "successes / time turning"),
+    ("r1_lose", "ball lost while turning (TurnAroundBallToPartner to Move2Ball)",
+     lambda m: _action(m, "taker.TurnAroundBallToPartner", "failure"), "losses / time turning"),
+    ("move_away", "taker MoveAwayFromBall", lambda m: _mean(m, "taker.MoveAwayFromBall"),
+     "1 / mean"),
+    ("kick", "taker Kick (ball away)", lambda m: _mean(m, "taker.Kick"), "1 / mean"),
+    ("kick_reach", "kick: next holder is the receiver", _reach, "fraction"),
+    ("message", "Send* (SendReady2Receive, SendPassDone, SendDynamicPassEnded)",
+     lambda m: _mean(m, "receiver.SendReady2Receive"), "1 / mean"),
+    ("receive_step", "Move2DynamicPassReceivePosition (short pass: 2 squares in the model)",
+     lambda m: _mean(m, "receiver.Move2DynamicPassReceivePosition", 2), "2 / mean"),
+    ("r2_step", "receiver Move2Ball (1 square + close in the model)",
+     lambda m: _mean(m, "receiver.Move2Ball", 2), "2 / mean (half each)"),
+    ("r2_close_still", "receiver Move2Ball (as above)",
+     lambda m: _mean(m, "receiver.Move2Ball", 2), "2 / mean"),
+    ("r2_close_rolling", "receiver Move2Ball (as above)",
+     lambda m: _mean(m, "receiver.Move2Ball", 2), "2 / mean"),
+    ("r2_catch_still", "receiver CatchBall to HasBall",
+     lambda m: _action(m, "receiver.CatchBall"), "catches / time catching"),
+    ("r2_catch_rolling", "receiver CatchBall to HasBall (not split by ball speed)",
+     lambda m: _action(m, "receiver.CatchBall"), "catches / time catching"),
+    ("r1_catch_still", "attacker CatchBall to HasBall (BehaviorBaseAttack)",
+     lambda m: _action(m, "attack.CatchBall"), "catches / time catching"),
+    ("r1_catch_rolling", "attacker CatchBall to HasBall (not split by ball speed)",
+     lambda m: _action(m, "attack.CatchBall"), "catches / time catching"),
+    ("roll_stop", "free ball rolling (> 0.5 m/s) until < 0.1 m/s", _roll,
+     "stops / rolling time"),
+    ("r2_lose", "receiver holds the caught ball",
+     lambda m: (lambda h: (h["loss_rate"]["rate"], h["duration_s"].get("mean"),
+                           h["duration_s"]["n"]) if h["loss_rate"] and h["duration_s"]["n"]
+                else None)(m["receiver_hold_after_catch"]), "releases / time held"),
+]
+
+
+def calibrate(measured):
+    """The rates measured (rate name -> value) and the table rows that say how."""
+    rates, rows = {}, []
+    for name, quantity, get, how in CALIBRATION:
+        got = get(measured)
+        if got is None:
+            rows.append((name, quantity, GUESSED[name], None, 0, None, how))
+            continue
+        value, mean, n = got[0], got[1], got[2]
+        if len(got) > 3 and got[3] != "long":
+            quantity += " (proxy: %s passes)" % got[3]
+        rates[name] = value
+        rows.append((name, quantity, GUESSED[name], mean, n, value, how))
+    return rates, rows
+
+
+def overrides(rates):
+    """pnet --set arguments that turn the nets built with GUESSED into those built
+    with `rates` (every timed transition whose rate differs)."""
+    R.clear()
+    R.update(GUESSED)
+    base = {(n.id, t["id"]): t["rate"] for n in build() for t in n.transitions if t["timed"]}
+    R.update(rates)
+    out = []
+    for net in build():
+        for t in net.transitions:
+            if t["timed"] and t["rate"] != base[(net.id, t["id"])]:
+                out.append("%s:%s.rate=%.6g" % (net.id, t["id"], t["rate"]))
+    R.clear()
+    R.update(GUESSED)
+    return out
+
+
+def _g(v):
+    return "-" if v is None else "%.3g" % v
+
+
+def main():
+    ap = argparse.ArgumentParser(description="Writes the Case 2 nets (case2/*.pnml); with "
+                                 "--calibrated, prints pnet --set overrides instead.")
+    ap.add_argument("--calibrated", metavar="FILE.json",
+                    help="scripts/calibrate-gspn.py --json output: print one pnet --set "
+                    "override a line (the calibrated variant of the nets)")
+    ap.add_argument("--table", action="store_true",
+                    help="with --calibrated: print the markdown table of guessed and measured "
+                    "rates instead")
+    args = ap.parse_args()
+    if args.calibrated:
+        try:
+            with open(args.calibrated, encoding="utf-8") as f:
+                measured = json.load(f)
+            rates, rows = calibrate(measured)
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            sys.exit("case2.py: %s: not calibrate-gspn.py --json output (%s: %s)" %
+                     (args.calibrated, type(e).__name__, e))
+        if args.table:
+            print("| rate | quantity measured | guessed [1/s] | measured mean [s] | n | "
+                  "calibrated | how |")
+            print("| --- | --- | --- | --- | --- | --- | --- |")
+            for name, quantity, guess, mean, n, value, how in rows:
+                print("| %s | %s | %s | %s | %d | %s | %s |" % (name, quantity, _g(guess),
+                                                             _g(mean), n, _g(value), how))
+        else:
+            for line in overrides(rates):
+                print(line)
+        return
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "case2")
     os.makedirs(os.path.join(here, "scenarios"), exist_ok=True)
-    for net in nets:
+    for net in build():
         net.write(os.path.join(here, net.id + ".pnml"))
     scenario("short_pass", SHORT).write(os.path.join(here, "scenarios", "short_pass.pnml"))
     scenario("long_pass", LONG).write(os.path.join(here, "scenarios", "long_pass.pnml"))
+
+
+if __name__ == "__main__":
+    main()
