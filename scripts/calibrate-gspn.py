@@ -8,7 +8,7 @@ from its REQUEST to the receiver holding the ball (the measured success curve).
   scripts/calibrate-gspn.py RECORDING... [--json] [--petrel-record BIN]
 
 RECORDING: an MCAP file of petrel-record (read with `petrel-record --dump`),
-or the JSON lines such a dump printed (.jsonl). Times are sim seconds
+or the JSON lines such a dump printed (.jsonl, or .jsonl.gz). Times are sim seconds
 (NetState/Commitment stamp_ns, GroundTruth sim_time_ns). Sources:
   NetState    the marked places of every running net: an action lasts from
               the first sample in which its place is marked to the first in
@@ -26,6 +26,7 @@ chi-square (Wilson-Hilferty) one. Proportions carry a Wilson 95 % interval.
 """
 
 import argparse
+import gzip
 import json
 import math
 import os
@@ -139,9 +140,10 @@ def read_lines(path, petrel_record):
         lines = proc.stdout.splitlines()
     else:
         try:
-            with open(path, encoding="utf-8") as f:
+            opener = gzip.open if path.endswith(".gz") else open
+            with opener(path, "rt", encoding="utf-8") as f:
                 lines = f.read().splitlines()
-        except OSError as e:
+        except (OSError, UnicodeDecodeError) as e:
             fail("%s: %s" % (path, e))
     out = []
     for number, line in enumerate(lines, 1):

@@ -17,6 +17,7 @@ petrel_set_warnings(petrel_test_support)
 add_subdirectory(comms)
 add_subdirectory(services)
 add_subdirectory(nets)       # the team's Petri nets (docs/nets.md)
+add_subdirectory(gspn)       # the GSPN models calibrated from recordings
 add_subdirectory(protocol)   # the commitment protocol, model-checked (docs/protocol-model-check.md)
 add_subdirectory(scenarios)  # whole-hierarchy scenarios: robots, an in-memory channel, a referee
 
