@@ -8,8 +8,10 @@ the fraction whose receiver had the ball by t seconds after the commitment
 SOURCE: either the JSON of scripts/calibrate-gspn.py --json (its pass_runs:
 seconds from the REQUEST to the receiver holding the ball, null if not while
 committed), or the runs.jsonl of deploy/launch/thesis-test.sh (one run a
-line: pass, t_commit_s, t_caught_s in sim seconds from START; runs without a
-commitment are left out). Prints CSV: t,measured (and the count on stderr).
+line: pass, and times.request_s, commit_s and caught_s in sim seconds from
+START; the time of a catch is from the REQUEST, as in the model, where
+recorded, else from the commitment; runs without a commitment are left out).
+Prints CSV: t,measured (and the count on stderr).
 """
 
 import argparse
@@ -57,13 +59,16 @@ def catches(path, kind):
             continue
         try:
             run = json.loads(line)
-            if run.get("pass") != kind or run.get("t_commit_s") is None:
+            times = run["times"]
+            if run.get("pass") != kind or times.get("commit_s") is None:
                 continue
-            caught = run.get("t_caught_s")
-            out.append(None if caught is None else caught - run["t_commit_s"])
+            start = times.get("request_s")
+            start = times["commit_s"] if start is None else start
+            caught = times.get("caught_s")
+            out.append(None if caught is None else caught - start)
         except (ValueError, AttributeError, TypeError, KeyError) as e:
-            fail("%s:%d: not a thesis-test run (JSON with pass, t_commit_s, t_caught_s): %s" %
-                 (path, number, e))
+            fail("%s:%d: not a thesis-test run (JSON with pass and times: commit_s, caught_s): %s"
+                 % (path, number, e))
     return out
 
 

@@ -117,7 +117,15 @@ class Run:
             if back is not None:
                 r = m["requester"]
                 partner = m["addressee"] if m["sender"] == r else m["sender"]
-                return max(t, back), r, partner
+                return max(t, back), r, partner, self.request_time(r, m["attempt"], behavior)
+        return None
+
+    def request_time(self, requester, attempt, behavior):
+        """When the requester asked for the attempt (its REQUEST), if recorded."""
+        for t, m in self.commitments:
+            if (m["kind"] == "REQUEST" and m["sender"] == requester and m["attempt"] == attempt
+                    and m["behavior"] == behavior):
+                return t
         return None
 
     def ball_moved(self, after, limit=BALL_MOVED):
@@ -302,7 +310,8 @@ def judge(run_dir):
         pair = run.committed(behavior, t_start)
         if pair is None:
             return failed(f"no {out['pass']} pass was committed")
-        t_commit, a, b = pair
+        t_commit, a, b, t_request = pair
+        times["request_s"] = rel(t_request)
         # The taker is the one of the two nearer the ball when they committed.
         at = run.truth_at(t_commit)
         near = lambda r: math.dist(at[4].get(r, (math.inf, math.inf)), at[1])  # noqa: E731

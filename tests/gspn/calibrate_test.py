@@ -64,9 +64,11 @@ with tempfile.TemporaryDirectory() as tmp:
           "pass-curve: 2 of 3 by 4 s (got %s)" % curve)
     runs = os.path.join(tmp, "runs.jsonl")
     with open(runs, "w") as f:
-        f.write('{"test":"test03","seed":1,"pass":"long","t_commit_s":2.0,"t_caught_s":5.5}\n'
-                '{"test":"test03","seed":2,"pass":"long","t_commit_s":null,"t_caught_s":null}\n'
-                '{"test":"test03","seed":3,"pass":"long","t_commit_s":1.0,"t_caught_s":null}\n')
+        # thesis_judge.py's lines: times from START; a catch timed from the REQUEST.
+        f.write('{"test":"test03","seed":1,"pass":"long",'
+                '"times":{"request_s":2.0,"commit_s":2.1,"caught_s":5.5}}\n'
+                '{"test":"test03","seed":2,"pass":"long","times":{}}\n'
+                '{"test":"test03","seed":3,"pass":"long","times":{"commit_s":1.0}}\n')
     curve = run(sys.executable, os.path.join(root, "scripts", "pass-curve.py"), runs,
                 "--pass", "long", "--times", "3:1:4").stdout.split()
     check(curve == ["t,measured", "3,0", "4,0.5"],
