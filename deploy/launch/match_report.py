@@ -46,15 +46,19 @@ if refereed:
     else:
         r = ref[-1]
         ref_ok = r["finished"]
-        print("match: score " + ", ".join(f"{t} {n}" for t, n in r["score"].items()) +
-              "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" +
-                      ("" if g["given"] else " (not given: no pass after a dropped ball)")
-                      for g in r["goals"]))
-        pieces = ", ".join(f"{p['command']} {p['team'] or 'both'} x{p['count']}"
-                           for p in r["set_pieces"])
-        print(f"match: refereed by petrel-referee: {pieces}; the ball left the field "
-              f"{r['outs']} times, was stuck {r['stuck']} times; set pieces played in time "
-              f"{r['played_in_time']}, released by the timer {r['timer_expired']}")
+        if str(r.get("refereed", "")).startswith("script "):
+            print(f"match: refereed by petrel-referee playing the {r['refereed']}: no score "
+                  "kept, set pieces as the script gives them")
+        else:
+            print("match: score " + ", ".join(f"{t} {n}" for t, n in r["score"].items()) +
+                  "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" +
+                          ("" if g["given"] else " (not given: no pass after a dropped ball)")
+                          for g in r["goals"]))
+            pieces = ", ".join(f"{p['command']} {p['team'] or 'both'} x{p['count']}"
+                               for p in r["set_pieces"])
+            print(f"match: refereed by petrel-referee: {pieces}; the ball left the field "
+                  f"{r['outs']} times, was stuck {r['stuck']} times; set pieces played in time "
+                  f"{r['played_in_time']}, released by the timer {r['timer_expired']}")
         for c in r["clients"]:
             print(f"  bridge {c['peer']}: {c['worldstates']} worldstate frames"
                   + (f" of {c['team']}" if c["team"] else "")
