@@ -8,3 +8,21 @@ add_test(NAME multihost_match
                  ${CMAKE_CURRENT_BINARY_DIR}/multihost-match-logs)
 set_tests_properties(multihost_match PROPERTIES LABELS multihost TIMEOUT 240
                      SKIP_RETURN_CODE 77 RUN_SERIAL TRUE RESOURCE_LOCK network_namespaces)
+
+# The thesis' tests (deploy/launch/thesis-test.sh, docs/thesis-tests.md), a
+# few seeds each (about 2.5 minutes in all): Test01 six of the twelve fouls
+# (seeds 3-8: their free kick, both goal kicks and throw-ins, our corner),
+# Test02 and Test03 two seeds. Alone: five robots and the world in lockstep.
+foreach(spec "test01;6;3;5;139" "test02;2;1;1;140" "test03;2;1;1;142")
+  list(GET spec 0 name)
+  list(GET spec 1 seeds)
+  list(GET spec 2 first)
+  list(GET spec 3 need)
+  list(GET spec 4 domain)
+  add_test(NAME thesis_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/thesis-test-short.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/thesis-${name}-logs ${domain} ${name} ${seeds}
+                   ${first} ${need})
+  set_tests_properties(thesis_${name} PROPERTIES LABELS "thesis;multiprocess" TIMEOUT 400
+                       RUN_SERIAL TRUE)
+endforeach()

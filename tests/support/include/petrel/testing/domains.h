@@ -3,7 +3,7 @@
 /// DDS domain ids of the tests. Every test that opens a participant uses its own
 /// domain, so tests running in parallel (ctest -j) never hear each other.
 /// Ranges: 1-59 comms and services tests, 60-99 robot/team scenario tests,
-/// 100-140 simulator and atlas tests (141: the real robot mode), 150-159 the
+/// 100-142 simulator and atlas tests (141: the real robot mode), 150-159 the
 /// robot benchmarks. Fast DDS allows 0..232.
 
 namespace petrel::testing::domains {
@@ -46,6 +46,8 @@ inline constexpr int kSecurityMatch = 57;     ///< security_test: a secured simu
 // 135: tests/sim sim_match_processes; 138: sim_match_lockstep (both sim-match.sh).
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
 // 137: tests/deploy (the multi-host match, in network namespaces of its own).
+// 139, 140, 142: tests/deploy thesis_test01, 02, 03 (deploy/launch/thesis-test.sh).
+// 201-204: deploy/launch/thesis-test.sh's default and the documented series.
 // 39: tests/find-package (the installed-package consumer). 40-49: bench/comms.
 
 }  // namespace petrel::testing::domains
