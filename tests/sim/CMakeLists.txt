@@ -37,3 +37,8 @@ petrel_add_test(real_robot_mode_test SOURCES real_robot_mode_test.cpp
                 TIMEOUT 180)
 add_dependencies(real_robot_mode_test petrel-robot petrel-board-emulator petrel-refbox
                  sim-camera-video petrel-bus)
+
+# simworld --start-poses: a file's placements, and its bad lines refused by file:line.
+add_test(NAME simworld_start_poses
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/start_poses_test.sh ${PROJECT_BINARY_DIR}/bin)
+set_tests_properties(simworld_start_poses PROPERTIES LABELS sim TIMEOUT 60)
