@@ -21,8 +21,16 @@ bool BallPositionKnown(const WorldModel& world, PredicateMemory* /*memory*/) {
 }
 
 bool HasBall(const WorldModel& world, PredicateMemory* memory) {
-  return HoldTrue(world.own().has_ball, world.now(), world.thresholds().has_ball_release,
+  const bool raw = world.own().has_ball;
+  if (raw && !memory->has_ball_raw) memory->has_ball_since = world.now();
+  memory->has_ball_raw = raw;
+  return HoldTrue(raw, world.now(), world.thresholds().has_ball_release,
                   &memory->has_ball_last_true, &memory->has_ball);
+}
+
+bool HeldBallFor(const WorldModel& world, PredicateMemory* memory, Duration hold) {
+  return HasBall(world, memory) && memory->has_ball_raw &&
+         world.now() - memory->has_ball_since >= hold;
 }
 
 bool CloseToBall(const WorldModel& world, PredicateMemory* memory) {

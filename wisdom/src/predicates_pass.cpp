@@ -33,7 +33,7 @@ bool DynamicPassRequest(const WorldModel& world, PredicateMemory* /*memory*/) {
 }
 
 bool ShortPassConditionsOK(const WorldModel& world, PredicateMemory* memory) {
-  const bool has_ball = HasBall(world, memory);
+  const bool has_ball = HeldBallFor(world, memory, world.thresholds().short_pass_hold);
   return GameIsStarted(world, memory) && LastWasDroppedBall(world, memory) &&
          !world.short_pass_done() && has_ball;
 }

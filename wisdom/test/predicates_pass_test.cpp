@@ -61,6 +61,7 @@ TEST_F(PassTest, ShortPassConditionsAfterADroppedBall) {
   team_.Referee(RefereeCommandKind::kDropBall);
   EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));  // not started yet
   team_.Referee(RefereeCommandKind::kStart);
+  team_.Advance(0.5);  // held since the first evaluation, for short_pass_hold
   EXPECT_TRUE(attacker_.Eval("ShortPassConditionsOK"));
   EXPECT_TRUE(attacker_.Eval("DynamicPassConditionsOK"));  // the attacker's pass
   EXPECT_FALSE(supporter_.Eval("ShortPassConditionsOK"));  // no ball
@@ -71,6 +72,32 @@ TEST_F(PassTest, ShortPassConditionsAfterADroppedBall) {
   team_.Referee(RefereeCommandKind::kStop);
   team_.Referee(RefereeCommandKind::kStart);
   EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));  // last was no dropped ball
+}
+
+// A robot that runs into the ball and pushes it on holds it for a moment: no
+// short pass is asked for on that touch, only once the ball has been held
+// for short_pass_hold (thesis Test02, docs/thesis-tests.md).
+TEST_F(PassTest, AShortPassIsAskedForOnlyOnceTheBallIsHeld) {
+  attacker_.world.mutable_own()->has_ball = false;
+  team_.ShareWorldInfo();
+  team_.Referee(RefereeCommandKind::kDropBall);
+  team_.Referee(RefereeCommandKind::kStart);
+  EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));
+  team_.Advance(0.1);
+  attacker_.world.mutable_own()->has_ball = true;  // the touch
+  EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));
+  team_.Advance(0.3);
+  EXPECT_TRUE(attacker_.Eval("HasBall"));
+  EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));
+  attacker_.world.mutable_own()->has_ball = false;  // pushed on
+  team_.Advance(0.1);
+  EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));
+  attacker_.world.mutable_own()->has_ball = true;  // caught again: held from now
+  EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));
+  team_.Advance(0.3);
+  EXPECT_FALSE(attacker_.Eval("ShortPassConditionsOK"));
+  team_.Advance(0.25);
+  EXPECT_TRUE(attacker_.Eval("ShortPassConditionsOK"));
 }
 
 TEST_F(PassTest, LongPassConditions) {

@@ -29,6 +29,12 @@ struct PredicateThresholds {
   /// HasBall stays true this long after the ball handler stops reporting the
   /// ball: the sensor drops out for a frame or two while dribbling.
   Duration has_ball_release = Seconds(0.15);
+  /// ShortPassConditionsOK: the ball held this long first. A robot that runs
+  /// into the ball and pushes it on "holds" it for up to 0.4 s (the body's
+  /// possession filter, then has_ball_release); a pass asked for on that
+  /// touch is committed to a ball already rolling away (thesis Test02, seed
+  /// 43 of docs/thesis-tests.md).
+  Duration short_pass_hold = Seconds(0.5);
 
   //---- ranking (ClosestToBall, SecondClosestToBall, AmIDefender) --------------
   /// A robot overtakes another in the ball ranking only when it is this much

@@ -16,6 +16,10 @@ bool BallPositionKnown(const WorldModel& world, PredicateMemory* memory);
 /// The ball handler holds the ball; released has_ball_release after the
 /// sensor drops it.
 bool HasBall(const WorldModel& world, PredicateMemory* memory);
+/// HasBall, and the ball handler has reported the ball without a break for
+/// at least @p hold (since this robot's HasBall first saw it; HasBall is
+/// evaluated every tick the role's nets run).
+bool HeldBallFor(const WorldModel& world, PredicateMemory* memory, Duration hold);
 /// The team's ball is within close_to_ball_on (leaves beyond close_to_ball_off).
 bool CloseToBall(const WorldModel& world, PredicateMemory* memory);
 /// The kicker is operational.

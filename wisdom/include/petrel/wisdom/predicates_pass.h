@@ -11,7 +11,8 @@ namespace petrel::wisdom::predicates {
 /// Idle, and a teammate's request for a short or long pass is pending.
 bool DynamicPassRequest(const WorldModel& world, PredicateMemory* memory);
 /// Table 16, pre-conditions to request: the game runs, last was a dropped ball
-/// (and no short pass completed since), and this robot has the ball.
+/// (and no short pass completed since), and this robot has held the ball for
+/// PredicateThresholds::short_pass_hold (a touch is not possession).
 bool ShortPassConditionsOK(const WorldModel& world, PredicateMemory* memory);
 /// Table 17, pre-conditions to request: WeWantLongPass, the game runs, a
 /// teammate holds the ball, this robot is between long_pass_min_distance and
