@@ -128,8 +128,14 @@ bool OpponentHasBall(const WorldModel& world, PredicateMemory* memory) {
     nearest = std::min(nearest, Distance(o.position, ball->position));
   }
   const PredicateThresholds& t = world.thresholds();
-  return BelowWithHysteresis(nearest, t.opponent_at_ball_on, t.opponent_at_ball_off,
-                             &memory->opponent_at_ball);
+  const bool at_ball = BelowWithHysteresis(nearest, t.opponent_at_ball_on, t.opponent_at_ball_off,
+                                           &memory->opponent_at_ball);
+  if (!at_ball || ball->velocity.norm() > t.opponent_ball_max_speed) return false;
+  double ours = Distance(world.own().pose.position(), ball->position);
+  for (const TeammateRecord* r : world.ActiveTeammates()) {
+    ours = std::min(ours, Distance(r->info.pose.position(), ball->position));
+  }
+  return nearest < ours;
 }
 
 bool StopDynamicPass(const WorldModel& world, PredicateMemory* memory) {

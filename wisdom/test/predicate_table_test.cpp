@@ -101,11 +101,12 @@ TEST(PredicateTableTest, EveryPredicateOfTheThesisIsThere) {
   EXPECT_EQ(FindPredicate(""), nullptr);
 }
 
-// A robot alone on the field, the game stopped: exactly these hold.
+// A robot alone on the field, the game stopped: exactly these hold (a lone
+// field robot supports: it looks for the ball, roles.h).
 TEST(PredicateTableTest, AFreshWorld) {
   TestTeam team(std::vector<WorldModelConfig>{TestConfig(2)});
   Robot& dut = team.robot(2);
-  const std::set<std::string> kTrue = {"IsRunning",        "AmIDefender",    "ShouldIDefend",
+  const std::set<std::string> kTrue = {"IsRunning",        "AmIDefender",    "ShouldISupport",
                                        "OnlyRobotRunning", "GameIsStopped",  "StopFoulCommitment",
                                        "KickerOn",         "StopDynamicPass"};
   for (const PredicateInfo& p : AllPredicates()) {

@@ -320,5 +320,30 @@ TEST_F(PassTest, StopDynamicPassWhenAnOpponentTookTheBall) {
   EXPECT_FALSE(attacker_.Eval("OpponentHasBall"));
 }
 
+// The long pass of Test03 (docs/thesis-tests.md) rolls past an opponent to
+// the receiver: not the opponent's ball while it rolls, nor once it lies
+// nearer to one of ours than to the opponent.
+TEST_F(PassTest, APassRollingPastAnOpponentIsNotTheOpponentsBall) {
+  team_.Referee(RefereeCommandKind::kStart);
+  EstablishDynamicPass(&team_, &supporter_, &attacker_, RelationalBehavior::kLongPass);
+  attacker_.world.mutable_own()->has_ball = false;
+  attacker_.See({2.5, 1.2});
+  attacker_.world.mutable_own()->ball.velocity = {2.0, 1.0};  // kicked to the supporter
+  attacker_.world.mutable_own()->obstacles = {OpponentAt({2.5, 0.8})};
+  team_.Advance(0.5);
+  team_.ShareWorldInfo();
+  EXPECT_FALSE(attacker_.Eval("OpponentHasBall"));
+  EXPECT_FALSE(attacker_.Eval("StopDynamicPass"));
+  // Stopped by the supporter's feet, 0.4 m from it and 0.45 m from the opponent.
+  attacker_.See({3.6, 1.85});
+  attacker_.world.mutable_own()->obstacles = {OpponentAt({3.45, 1.43})};
+  team_.Advance(0.1);
+  team_.ShareWorldInfo();
+  EXPECT_FALSE(attacker_.Eval("OpponentHasBall"));
+  // The same ball nearer the opponent than any of us: lost.
+  attacker_.world.mutable_own()->obstacles = {OpponentAt({3.3, 1.85})};
+  EXPECT_TRUE(attacker_.Eval("OpponentHasBall"));
+}
+
 }  // namespace
 }  // namespace petrel::wisdom

@@ -71,6 +71,9 @@ struct PredicateThresholds {
   /// holds the ball has its centre hold_distance (0.355 m) from the ball's.
   double opponent_at_ball_on = 0.45;
   double opponent_at_ball_off = 0.60;
+  /// ... and the ball slower than this: a pass rolling past an opponent is
+  /// not the opponent's (thesis Test03, docs/thesis-tests.md).
+  double opponent_ball_max_speed = 1.0;
   /// Robot centre to ball centre behind the ball at the dribble and take-foul
   /// positions (robot radius + ball radius + a few cm).
   double dribble_distance = 0.40;
@@ -99,8 +102,10 @@ struct PredicateThresholds {
   double goal_post_margin_on = 0.25;
   double goal_post_margin_off = 0.05;
   /// A segment is clear when no opponent obstacle comes closer than its radius
-  /// plus this (ball radius plus a safety margin).
-  double lane_clearance = 0.20;
+  /// plus this: the ball's radius (0.11 m) and the kick's and the estimates'
+  /// errors. 0.20 let passes through a 1 m gap between two opponents, which
+  /// the ball grazed (thesis Test03, docs/thesis-tests.md).
+  double lane_clearance = 0.35;
   /// An obstacle this close to a fresh teammate's position is that teammate.
   double teammate_obstacle_radius = 0.50;
   /// Long pass: the supporter is between these distances from the attacker.

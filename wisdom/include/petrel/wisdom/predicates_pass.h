@@ -41,7 +41,9 @@ bool DynamicPassEnded(const WorldModel& world, PredicateMemory* memory);
 /// Committed for longer than dynamic_pass_time.
 bool DynamicPassTimeOver(const WorldModel& world, PredicateMemory* memory);
 /// An opponent is at the ball (its centre within opponent_at_ball_on of the
-/// team's ball, hysteresis) and no robot of ours holds it: the ball was lost.
+/// team's ball, hysteresis), nearer to it than every robot of ours, the ball
+/// is not rolling (below opponent_ball_max_speed: a pass rolling past an
+/// opponent is nobody's) and no robot of ours holds it: the ball was lost.
 bool OpponentHasBall(const WorldModel& world, PredicateMemory* memory);
 /// The dynamic pass must be interrupted: no attempt, GameIsStopped, a set
 /// piece announced or the referee changed the situation, the time is over,
