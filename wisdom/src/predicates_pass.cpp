@@ -40,16 +40,22 @@ bool ShortPassConditionsOK(const WorldModel& world, PredicateMemory* memory) {
 
 bool LongPassConditionsOK(const WorldModel& world, PredicateMemory* memory) {
   const bool has_ball = HasBall(world, memory);
-  if (!WeWantLongPass(world, memory) || !GameIsStarted(world, memory) || has_ball) return false;
-  const TeammateRecord* attacker = internal::TeammateWithBall(world);
-  if (attacker == nullptr) return false;
   const PredicateThresholds& t = world.thresholds();
-  const Vec2 me = world.own().pose.position();
-  const Vec2 them = attacker->info.pose.position();
-  const double d = Distance(me, them);
-  return d >= t.long_pass_min_distance && d <= t.long_pass_max_distance &&
-         internal::SegmentClear(world, them, me) &&
-         internal::SegmentClear(world, me, world.field().opponent_goal());
+  if (!WeWantLongPass(world, memory) || !GameIsStarted(world, memory) || has_ball) {
+    memory->long_pass_ok = false;
+    return false;
+  }
+  bool geometry = false;
+  if (const TeammateRecord* attacker = internal::TeammateWithBall(world)) {
+    const Vec2 me = world.own().pose.position();
+    const Vec2 them = attacker->info.pose.position();
+    const double d = Distance(me, them);
+    geometry = d >= t.long_pass_min_distance && d <= t.long_pass_max_distance &&
+               internal::SegmentClear(world, them, me) &&
+               internal::SegmentClear(world, me, world.field().opponent_goal());
+  }
+  return HoldTrue(geometry, world.now(), t.long_pass_release, &memory->long_pass_ok_last_true,
+                  &memory->long_pass_ok);
 }
 
 bool DynamicPassConditionsOK(const WorldModel& world, PredicateMemory* memory) {

@@ -112,16 +112,29 @@ TEST_F(PassTest, LongPassConditions) {
   // The attacker itself shows up as an obstacle: that does not block the lane.
   supporter_.world.mutable_own()->obstacles = {OpponentAt({0.05, 0.0})};
   EXPECT_TRUE(supporter_.Eval("LongPassConditionsOK"));
-  supporter_.world.mutable_own()->obstacles = {OpponentAt({2.0, 1.0})};  // between them
-  EXPECT_FALSE(supporter_.Eval("LongPassConditionsOK"));
-  supporter_.world.mutable_own()->obstacles = {OpponentAt({6.5, 1.0})};  // towards the goal
-  EXPECT_FALSE(supporter_.Eval("LongPassConditionsOK"));
-  supporter_.world.mutable_own()->obstacles.clear();
+  // A lane blocked for less than long_pass_release (an estimate's flicker) is
+  // not: the conditions hold; blocked for longer, they fail.
+  const auto blocked_for_good = [&](Vec2 opponent) {
+    supporter_.world.mutable_own()->obstacles = {OpponentAt(opponent)};
+    team_.Advance(0.1);
+    const bool flicker = supporter_.Eval("LongPassConditionsOK");
+    team_.Advance(0.25);
+    const bool held = supporter_.Eval("LongPassConditionsOK");
+    supporter_.world.mutable_own()->obstacles.clear();
+    team_.Advance(0.05);
+    const bool back = supporter_.Eval("LongPassConditionsOK");
+    return flicker && !held && back;
+  };
+  EXPECT_TRUE(blocked_for_good({2.0, 1.0}));  // between them
+  EXPECT_TRUE(blocked_for_good({6.5, 1.0}));  // towards the goal
 
   supporter_.Place({1.5, 0.5, 0.0});  // too close for a pass
+  team_.Advance(0.35);
+  team_.ShareWorldInfo();  // the attacker's WorldInfo fresh
   EXPECT_FALSE(supporter_.Eval("LongPassConditionsOK"));
   supporter_.Place({4.0, 2.0, 0.0});
-  team_.Referee(RefereeCommandKind::kStop);
+  EXPECT_TRUE(supporter_.Eval("LongPassConditionsOK"));
+  team_.Referee(RefereeCommandKind::kStop);  // at once, no hold
   EXPECT_FALSE(supporter_.Eval("LongPassConditionsOK"));
 }
 

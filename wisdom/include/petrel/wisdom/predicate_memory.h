@@ -66,6 +66,8 @@ struct PredicateMemory {
   bool see_ball = false;
   bool has_ball = false;
   Time has_ball_last_true{0};
+  bool long_pass_ok = false;  ///< LongPassConditionsOK, held (long_pass_release)
+  Time long_pass_ok_last_true{0};
   bool has_ball_raw = false;  ///< own().has_ball at the last HasBall evaluation
   Time has_ball_since{0};     ///< ... true since then
   bool close_to_ball = false;

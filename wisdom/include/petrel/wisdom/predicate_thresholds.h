@@ -108,6 +108,11 @@ struct PredicateThresholds {
   double lane_clearance = 0.35;
   /// An obstacle this close to a fresh teammate's position is that teammate.
   double teammate_obstacle_radius = 0.50;
+  /// LongPassConditionsOK stays true this long after its geometry (distance,
+  /// lanes) last held: the lanes flicker with the estimates of opponents near
+  /// them, and a requester whose conditions fail for a tick stops its attempt
+  /// (thesis Test03: bursts of REQUEST, ACCEPT, STOPPED, docs/thesis-tests.md).
+  Duration long_pass_release = Seconds(0.3);
   /// Long pass: the supporter is between these distances from the attacker.
   double long_pass_min_distance = 2.0;
   double long_pass_max_distance = 8.0;

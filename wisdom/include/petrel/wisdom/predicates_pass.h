@@ -17,7 +17,8 @@ bool ShortPassConditionsOK(const WorldModel& world, PredicateMemory* memory);
 /// Table 17, pre-conditions to request: WeWantLongPass, the game runs, a
 /// teammate holds the ball, this robot is between long_pass_min_distance and
 /// long_pass_max_distance from it, with no opponent obstacle between them nor
-/// towards the opponent goal.
+/// towards the opponent goal; the geometry held within long_pass_release
+/// (lanes flicker with the opponents' estimates).
 bool LongPassConditionsOK(const WorldModel& world, PredicateMemory* memory);
 /// The conditions of the pass this robot would initiate: the short pass for
 /// the Attacker, the long pass for a Supporter (fixed roles).
