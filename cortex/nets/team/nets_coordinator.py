@@ -290,8 +290,8 @@ def find_foul_position():
                   "(docs/thesis-tests.md). Their kick-off, goal kick and penalty are not: the "
                   "start positions keep the rule distances from a ball whose spot is known.",
                   "One priority per type orders the choice (they exclude each other); the "
-                  "exits (found 10, START 9, STOP 8) come before it, so a ball known at once "
-                  "ends the macro without a search."])
+                  "exits (found, START, STOP: the three priorities above the searches') come "
+                  "before it, so a ball known at once ends the macro without a search."])
     stop = net.place(A("BehaviorStop"), 1)
     searches = [("OurKickOff", A("BehaviorMove2Midfield")),
                 ("OurCornerKick", A("BehaviorFindBallInCorner")),
@@ -308,10 +308,12 @@ def find_foul_position():
     for _, b in searches:
         if b not in places:
             places.append(b)
+    # The exits come before every search (above its priorities).
+    top = len(searches)
     for p in places:
-        net.t([p], ["GOAL_REACHED"], ["BallPositionKnown"], priority=10)
-        net.t([p], ["GOAL_NOT_REACHED"], ["!BallPositionKnown", "GameIsStarted"], priority=9)
-        net.t([p], ["GOAL_NOT_REACHED"], ["!BallPositionKnown", "GameIsStopped"], priority=8)
+        net.t([p], ["GOAL_REACHED"], ["BallPositionKnown"], priority=top + 3)
+        net.t([p], ["GOAL_NOT_REACHED"], ["!BallPositionKnown", "GameIsStarted"], priority=top + 2)
+        net.t([p], ["GOAL_NOT_REACHED"], ["!BallPositionKnown", "GameIsStopped"], priority=top + 1)
     return net
 
 
