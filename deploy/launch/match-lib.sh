@@ -9,7 +9,9 @@
 #   match_wait_referee                     its exit (a second after END_GAME, with its summary)
 #   match_start_bridges BIN LOGS HOST:PORT ROBOTS CYAN_LAUNCHER MAGENTA_LAUNCHER [options]
 #                                          the teams' bridges to the box
+#   match_opponent_nets ROOT OPPONENT      magenta's nets (ours or baseline): match_magenta_nets
 #   match_start_robots BIN PER_TEAM LOGS [petrel-robot options]
+#                                          (magenta with --nets match_magenta_nets, if set)
 #   match_wait_ready LOGS COUNT            until COUNT robots follow the world's clock
 #   match_wait_robots                      every robot's exit; 1 if one failed
 #   match_end WORLD_PID LOGS               the robots', then the referee's exit, the world stopped
@@ -127,6 +129,21 @@ match_stop_all() {
   for p in "${match_pids[@]}"; do kill "$p" 2>/dev/null || true; done
 }
 
+# The nets magenta plays with: OPPONENT ours (the team's, petrel-robot's
+# default) or baseline (ROOT/cortex/nets/baseline, docs/baseline.md). Sets
+# match_magenta_nets (empty for ours); returns 2 with a sentence for anything else.
+match_magenta_nets=
+match_opponent_nets() {  # ROOT OPPONENT
+  case "$2" in
+    ours) match_magenta_nets= ;;
+    baseline) match_magenta_nets="$1/cortex/nets/baseline" ;;
+    *)
+      echo "match: opponent '$2' is neither ours nor baseline" >&2
+      return 2
+      ;;
+  esac
+}
+
 # Starts one petrel-robot --sim per robot simworld places (--print-start-poses),
 # each at its start pose, logging to LOGS/TEAM-ROBOT.jsonl (stdout) and .log.
 # match_world_args: the world's options that place the robots (default
@@ -148,11 +165,14 @@ match_start_robots() {  # BIN PER_TEAM LOGS [more petrel-robot options]
   [ ${#formation[@]} -gt 0 ] || formation=("${world[@]}")
   while read -r team robot pose placed; do
     [[ " $match_playing_teams " == *" $team "* ]] || continue
-    local where=()
+    local where=() nets=()
     [ "$placed" = "$pose" ] || where=(--placed-at "$placed")
+    # magenta on match_magenta_nets when set (match_opponent_nets).
+    [ "$team" != magenta ] || [ -z "$match_magenta_nets" ] || nets=(--nets "$match_magenta_nets")
     "$match_robot_launcher" "$team" "$robot" "$bin/petrel-robot" --sim --team "$team" \
       --robot "$robot" --start-pose "$pose" "${where[@]}" --team-size "$per_team" \
-      --goalkeeper 0 --report 5 "$@" > "$logs/$team-$robot.jsonl" 2> "$logs/$team-$robot.log" &
+      --goalkeeper 0 --report 5 "${nets[@]}" "$@" > "$logs/$team-$robot.jsonl" \
+      2> "$logs/$team-$robot.log" &
     match_pids+=("$!")
     match_robots+=("$!")
     match_robot_names+=("$team-$robot")

@@ -7,7 +7,10 @@ the game to its end, did not hear its whole team, never left RoleStop, or whose
 team actions failed; or nobody ever had the ball; or (--min-commitments N) a
 team established fewer than N commitments. Writes LOG_DIR/report.json: the
 run's real-time factor, the CPU of simworld and the robots, their ticks per
-sim second, and ok.
+sim second, ok, the score (refereed matches), and per team its commitments
+made (passes tried: both ends count one), passes completed (a receiver got the
+ball: the robots' passes_received), kicks and seconds with the ball
+(deploy/launch/match_series.py adds them up).
 Usage: match_report.py LOG_DIR PER_TEAM [--min-commitments N]"""
 import argparse
 import json
@@ -37,6 +40,7 @@ world = lines(logs / "simworld.jsonl")
 summary = [e for e in world if e.get("event") == "summary"]
 referee_log = logs / "referee.jsonl"
 refereed = referee_log.exists()
+numbers = {"score": None, "teams": {}}
 if refereed:
     calls = lines(referee_log)
     ref = [e for e in calls if e.get("event") == "summary"]
@@ -46,6 +50,8 @@ if refereed:
     else:
         r = ref[-1]
         ref_ok = r["finished"]
+        if not str(r.get("refereed", "")).startswith("script "):
+            numbers["score"] = r["score"]
         if str(r.get("refereed", "")).startswith("script "):
             print(f"match: refereed by petrel-referee playing the {r['refereed']}: no score "
                   "kept, set pieces as the script gives them")
@@ -77,6 +83,8 @@ if not summary:
 for team in ("cyan", "magenta"):
     had_ball = False
     passes = 0
+    received = kicks = 0
+    ball_s = 0.0
     for robot in range(per_team):
         path = logs / f"{team}-{robot}.jsonl"
         s = [e for e in lines(path) if e.get("event") == "summary"]
@@ -105,6 +113,9 @@ for team in ("cyan", "magenta"):
             cpu.append((s["cpu_s"] / s["wall_s"], s["periodic_ticks"] / clock_s,
                         s["cpu_ms_per_tick"], clock_s / s["wall_s"]))
         passes += s["commitments"]
+        received += s.get("passes_received", 0)
+        kicks += s["kicks"]
+        ball_s += s["has_ball_s"]
         print(f"  {team:7s} {robot}: " +
               ", ".join(f"{k[4:]} {v:.0f} s" for k, v in roles.items()) +
               f"; mostly {', '.join(k for k, _ in top)}; ball {s['has_ball_s']:.1f} s, "
@@ -112,7 +123,9 @@ for team in ("cyan", "magenta"):
               (f"  WRONG: {'; '.join(problems)}" if problems else ""))
     # Both ends of a commitment count it: the taker and the receiver.
     made = passes // 2
-    print(f"  {team}: {made} commitments made" +
+    numbers["teams"][team] = {"commitments": made, "passes_completed": received,
+                              "kicks": kicks, "has_ball_s": round(ball_s, 1)}
+    print(f"  {team}: {made} commitments made, {received} passes completed" +
           ("" if had_ball else ", never had the ball") +
           (f"  WRONG: fewer than {args.min_commitments}" if made < args.min_commitments else ""))
     ok &= made >= args.min_commitments
@@ -156,5 +169,6 @@ if not anyone_had_ball:
 ok &= anyone_had_ball
 print("match: " + ("every robot played the game to its end" if ok else "FAILED"))
 report["ok"] = bool(ok)
+report.update(numbers)
 (logs / "report.json").write_text(json.dumps(report) + "\n")
 sys.exit(0 if ok else 1)

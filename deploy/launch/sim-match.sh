@@ -22,6 +22,10 @@
 # --lockstep, docs/sim.md), so robots keep 50 ticks per sim second at any pace;
 # PETREL_LOCKSTEP_SLACK (default 0.02: the world steps the next period while
 # the robots tick) how far the world may run ahead of them.
+# PETREL_OPPONENT (default ours): magenta's nets, ours (cortex/nets/team) or
+# baseline (cortex/nets/baseline: every field player runs to the ball and
+# shoots, docs/baseline.md). PETREL_REFEREE_ARGS: more petrel-referee options
+# (e.g. --first-kickoff magenta).
 # PETREL_RECORD=FILE.mcap records the whole match (petrel-record, every topic;
 # docs/recording.md) and says how to watch it afterwards. PETREL_LOGS=DIR keeps
 # the logs there (default: a new temporary folder).
@@ -49,9 +53,11 @@ pacing=(--rtf "${PETREL_RTF:-0}")
 [ "${PETREL_LOCKSTEP:-1}" = 0 ] || pacing+=(--lockstep --lockstep-slack "${PETREL_LOCKSTEP_SLACK:-0.02}")
 
 match_game "$game" || exit 2
+opponent=${PETREL_OPPONENT:-ours}
+match_opponent_nets "$here" "$opponent" || exit 2
 game_s=$match_game_s
 referee=$match_game_what
-echo "match: cyan vs magenta, $per_team robots each, about ${game_s} s, $referee, domain $domain (logs in $logs)"
+echo "match: cyan vs magenta ($opponent), $per_team robots each, about ${game_s} s, $referee, domain $domain (logs in $logs)"
 recorder=
 if [ -n "${PETREL_RECORD:-}" ]; then
   # Before the world: the recording holds the match from its first sample.
@@ -70,7 +76,7 @@ match_pids+=("$world")
 # The referee box listens at once (any free port); it kicks off when the
 # world is up and the bridge has connected.
 match_start_referee match_run_here "$bin" "$logs" --domain "$domain" \
-  --transport "$PETREL_TRANSPORT" --listen 0 --bind 127.0.0.1 || exit 1
+  --transport "$PETREL_TRANSPORT" --listen 0 --bind 127.0.0.1 ${PETREL_REFEREE_ARGS:-} || exit 1
 
 match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 

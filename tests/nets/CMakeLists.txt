@@ -8,8 +8,12 @@
 # - team_net_reach_<net>: `pnet reach --open-predicates` of every net, its verdict checked
 #   by check_reach.py;
 # - team_nets_figures: every net has its SVG in docs/figures/nets.
+# The baseline opponent's nets (cortex/nets/baseline, docs/baseline.md):
+# baseline_nets_generated, baseline_nets_check and baseline_net_reach_<net>
+# likewise; team_nets_test covers them too.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(team_nets ${PROJECT_SOURCE_DIR}/cortex/nets/team)
+set(baseline_nets ${PROJECT_SOURCE_DIR}/cortex/nets/baseline)
 
 add_test(NAME team_nets_generated
          COMMAND ${Python3_EXECUTABLE} ${team_nets}/generate.py --check --root ${PROJECT_SOURCE_DIR})
@@ -78,4 +82,22 @@ foreach(net_path IN LISTS team_net_files)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reach.py
                    $<TARGET_FILE:pnet> ${net_path})
   set_tests_properties(team_net_reach_${net} PROPERTIES LABELS unit)
+endforeach()
+
+# The baseline opponent's nets: generated, accepted by `pnet check`, and each
+# net's reachability verdict.
+add_test(NAME baseline_nets_generated
+         COMMAND ${Python3_EXECUTABLE} ${baseline_nets}/generate.py --check
+                 --root ${PROJECT_SOURCE_DIR})
+set_tests_properties(baseline_nets_generated PROPERTIES LABELS unit)
+add_test(NAME baseline_nets_check
+         COMMAND $<TARGET_FILE:pnet> check ${baseline_nets}/robot.yaml ${baseline_nets}/keeper.yaml)
+set_tests_properties(baseline_nets_check PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "warning")
+file(GLOB baseline_net_files ${baseline_nets}/*.pnml)
+foreach(net_path IN LISTS baseline_net_files)
+  get_filename_component(net ${net_path} NAME_WE)
+  add_test(NAME baseline_net_reach_${net}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reach.py
+                   $<TARGET_FILE:pnet> ${net_path})
+  set_tests_properties(baseline_net_reach_${net} PROPERTIES LABELS unit)
 endforeach()

@@ -1,5 +1,6 @@
-// Verifies the team's nets (cortex/nets/team, docs/nets.md): reachability with
-// open predicates, no tick that can cycle, and the vocabulary against the real
+// Verifies the team's nets (cortex/nets/team, docs/nets.md) and the baseline
+// opponent's (cortex/nets/baseline, docs/baseline.md): reachability with open
+// predicates, no tick that can cycle, and the vocabulary against the real
 // registries (wisdom's predicate table, atlas's actions and the team's).
 #include <gtest/gtest.h>
 
@@ -37,6 +38,7 @@ using cortex::TransitionId;
 using cortex::TransitionKind;
 
 const fs::path kNets = fs::path(PETREL_SOURCE_DIR) / "cortex" / "nets" / "team";
+const fs::path kBaselineNets = fs::path(PETREL_SOURCE_DIR) / "cortex" / "nets" / "baseline";
 
 // The exceptions to "no deadlock" (docs/nets.md, "Exceptions to the
 // reachability checks"): net -> the place every deadlock marks, and why.
@@ -63,9 +65,9 @@ const std::map<std::string, DeadlockException>& Exceptions() {
   return kTable;
 }
 
-std::vector<fs::path> NetFiles() {
+std::vector<fs::path> NetFiles(const fs::path& dir = kNets) {
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(kNets)) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() == ".pnml") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
@@ -108,8 +110,19 @@ TEST(TeamNetsTest, TheDirectoryHoldsEveryNet) {
   }
 }
 
+// The team's nets and the baseline's.
+std::vector<fs::path> AllNetFiles() {
+  std::vector<fs::path> files = NetFiles();
+  for (const fs::path& f : NetFiles(kBaselineNets)) files.push_back(f);
+  return files;
+}
+
+TEST(TeamNetsTest, TheBaselineDirectoryHoldsItsSixNets) {
+  EXPECT_EQ(NetFiles(kBaselineNets).size(), 6u);
+}
+
 TEST(TeamNetsTest, EveryNetIsSafeDeadlockFreeAndMarksEveryPlaceWithOpenPredicates) {
-  for (const fs::path& file : NetFiles()) {
+  for (const fs::path& file : AllNetFiles()) {
     const cortex::PnmlDocument doc = cortex::ReadPnmlFile(file.string());
     const std::string name = file.stem().string();
     EXPECT_TRUE(doc.warnings.empty()) << name << ": " << doc.warnings.front().message;
@@ -299,7 +312,7 @@ class TickCycleChecker {
 };
 
 TEST(TeamNetsTest, NoTickCanCycleWhateverThePredicatesSay) {
-  for (const fs::path& file : NetFiles()) {
+  for (const fs::path& file : AllNetFiles()) {
     const cortex::PnmlDocument doc = cortex::ReadPnmlFile(file.string());
     TickCycleChecker dut(doc.net);
     EXPECT_EQ(dut.Check(), "") << file.stem().string();
@@ -344,11 +357,12 @@ struct RealRegistries {
 
 TEST(TeamNetsTest, BothManifestsLoadWithTheRealRegistriesAndNoWarning) {
   RealRegistries registries;
-  for (const char* manifest : {"robot.yaml", "keeper.yaml"}) {
-    SCOPED_TRACE(manifest);
+  for (const fs::path& manifest : {kNets / "robot.yaml", kNets / "keeper.yaml",
+                                   kBaselineNets / "robot.yaml", kBaselineNets / "keeper.yaml"}) {
+    SCOPED_TRACE(manifest.string());
     const cortex::Hierarchy h = cortex::HierarchyLoader::LoadManifest(
-        cortex::ReadHierarchyManifest((kNets / manifest).string()),
-        &registries.vocabulary.predicates, &registries.vocabulary.actions);
+        cortex::ReadHierarchyManifest(manifest.string()), &registries.vocabulary.predicates,
+        &registries.vocabulary.actions);
     EXPECT_TRUE(h.warnings().empty()) << h.warnings().front().message;
     // Every action is atlas's or the team's, never both.
     const std::vector<std::string>& atlas_names = atlas::PrimitiveActionNames();
@@ -359,6 +373,20 @@ TEST(TeamNetsTest, BothManifestsLoadWithTheRealRegistriesAndNoWarning) {
       const bool is_team = std::find(team_names.begin(), team_names.end(), a) != team_names.end();
       EXPECT_NE(is_atlas, is_team) << a;
     }
+  }
+}
+
+// The baseline plays without the team's commitments: its field player uses
+// none of the team's actions but SendStopped (RoleStop, shared with the team).
+TEST(TeamNetsTest, TheBaselineFieldPlayerMakesNoCommitment) {
+  const cortex::Hierarchy h = cortex::HierarchyLoader::LoadManifest(
+      cortex::ReadHierarchyManifest((kBaselineNets / "robot.yaml").string()), nullptr, nullptr);
+  for (const std::string& team : robot::TeamActionNames()) {
+    const bool used = std::find(h.actions().begin(), h.actions().end(), team) != h.actions().end();
+    EXPECT_EQ(used, team == "SendStopped") << team;
+  }
+  for (const char* a : {"CatchBall", "Dribble2Goal", "TurnAroundBallToOppGoal", "Kick"}) {
+    EXPECT_NE(std::find(h.actions().begin(), h.actions().end(), a), h.actions().end()) << a;
   }
 }
 

@@ -14,6 +14,10 @@ petrel_set_warnings(petrel_scenario_support)
 petrel_add_test(team_scenarios_test SOURCES team_scenarios_test.cpp
                 DEPS petrel_scenario_support LABELS scenario TIMEOUT 600)
 
+# The baseline opponent's nets (cortex/nets/baseline) on the same robots.
+petrel_add_test(baseline_scenarios_test SOURCES baseline_scenarios_test.cpp
+                DEPS petrel_scenario_support LABELS scenario TIMEOUT 300)
+
 # One whole robot on a kinematic body (the Robot's own tests).
 petrel_add_test(robot_test SOURCES robot_test.cpp
                 DEPS petrel_scenario_support LABELS unit)

@@ -14,6 +14,12 @@ std::string FieldPlayerManifest() {
 std::string KeeperManifest() {
   return std::string(PETREL_SOURCE_DIR) + "/cortex/nets/team/keeper.yaml";
 }
+std::string BaselineFieldPlayerManifest() {
+  return std::string(PETREL_SOURCE_DIR) + "/cortex/nets/baseline/robot.yaml";
+}
+std::string BaselineKeeperManifest() {
+  return std::string(PETREL_SOURCE_DIR) + "/cortex/nets/baseline/keeper.yaml";
+}
 
 struct ScenarioMatch::Robot {
   int number = 0;
@@ -57,7 +63,7 @@ ScenarioMatch::ScenarioMatch(MatchConfig config)
     for (const RobotSpec& o : config_.robots) c.start_positions[o.robot] = o.start;
     setup.body = BodyOf(config_.world);
     setup.world_info_period = config_.world_info_period;
-    setup.manifest = s.keeper ? KeeperManifest() : FieldPlayerManifest();
+    setup.manifest = s.keeper ? config_.keeper_manifest : config_.field_manifest;
     const Body& body = world_.AddRobot(s.robot, s.pose, s.start);
     auto r = std::make_unique<Robot>();
     r->number = s.robot;

@@ -29,6 +29,9 @@ namespace petrel::scenarios {
 /// The field player's and the keeper's manifests in the source tree.
 std::string FieldPlayerManifest();
 std::string KeeperManifest();
+/// The baseline opponent's (cortex/nets/baseline, docs/baseline.md).
+std::string BaselineFieldPlayerManifest();
+std::string BaselineKeeperManifest();
 
 struct RobotSpec {
   int robot = 0;
@@ -46,6 +49,9 @@ struct MatchConfig {
   /// The team strategy switch WeWantLongPass (thesis 3.3), in every robot's
   /// configuration (WorldModelConfig::we_want_long_pass).
   bool we_want_long_pass = false;
+  /// The nets every field player and the keeper run (default: the team's).
+  std::string field_manifest = FieldPlayerManifest();
+  std::string keeper_manifest = KeeperManifest();
   double dt = 0.025;  ///< [s] control tick (40 Hz)
   /// Each robot's WorldInfo at least this often (RobotSetup::world_info_period).
   wisdom::Duration world_info_period = robot::RobotSetup{}.world_info_period;

@@ -138,6 +138,7 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
               {"action_starts", r.body_actions},
               {"kicks", robot.body().kicks()},
               {"commitments", r.commitments},
+              {"passes_received", r.passes_received},
               {"has_ball_s", r.has_ball_s},
               {"action_failures", robot.action_failures()},
               {"body_failures", robot.body_failures().size()},

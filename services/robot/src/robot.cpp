@@ -1,6 +1,7 @@
 #include "petrel/robot/robot.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -301,6 +302,22 @@ class Robot::Impl {
     rec.has_ball_s += published_.has_ball ? dt : 0.0;
     const bool committed = world_.commitment().committed();
     rec.commitments += committed && !was_committed_;
+    // A receiver's pass: open from its commitment until kPassReceiveGrace after
+    // it; counted at the ball's arrival (the ball held at the start does not count).
+    const bool receiver =
+        committed && world_.commitment().role() == wisdom::CommitmentRole::kAccepter;
+    if (receiver && !was_committed_) {
+      receive_open_ = !published_.has_ball;
+      receive_until_.reset();
+    }
+    if (receive_open_ && !committed && was_committed_) {
+      receive_until_ = r.now + wisdom::Seconds(kPassReceiveGrace);
+    }
+    if (receive_open_ && receive_until_ && r.now > *receive_until_) receive_open_ = false;
+    if (receive_open_ && published_.has_ball) {
+      ++rec.passes_received;
+      receive_open_ = false;
+    }
     was_committed_ = committed;
   }
 
@@ -335,6 +352,8 @@ class Robot::Impl {
   wisdom::Time last_now_{0};
   std::string last_commander_;
   bool was_committed_ = false;
+  bool receive_open_ = false;                  // a receiver's pass may still arrive
+  std::optional<wisdom::Time> receive_until_;  // ... until then (unset: still committed)
   wisdom::WorldInfo published_;
   wisdom::Duration world_info_period_;
   wisdom::Time published_at_{0};

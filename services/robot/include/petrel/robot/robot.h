@@ -109,6 +109,10 @@ struct TickReport {
   bool joining = false;         ///< listening for its team before deciding (RobotSetup::join_wait)
 };
 
+/// How long after its commitment ended a receiver may still get the ball for
+/// RobotRecord::passes_received to count the pass (a kicked ball rolls ~2-4 s).
+inline constexpr double kPassReceiveGrace = 5.0;
+
 /// What the robot did since it was made, for its summary.
 struct RobotRecord {
   std::uint64_t ticks = 0;
@@ -119,6 +123,11 @@ struct RobotRecord {
   std::set<int> teammates_heard;
   int referee_commands = 0;
   int commitments = 0;  ///< attempts that reached Committed
+  /// Commitments in which this robot was the receiver (the accepter, R2:
+  /// every pass's receiver) and got the ball while committed or within
+  /// kPassReceiveGrace after: passes completed (a static pass's receiver only
+  /// goes for the ball once the taker announced the kick and the commitment ends).
+  int passes_received = 0;
   double has_ball_s = 0.0;
   std::uint64_t world_infos_sent = 0;
   std::uint64_t net_states_sent = 0;
