@@ -178,8 +178,11 @@ TEST(StaticPass, TheCommitmentSucceedsAndTheTakerPassesToTheReceiver) {
   EXPECT_LT(ready, kick);
   EXPECT_GE(kick, 6.0) << "kicked before START";
   EXPECT_GT(FirstAction(m, kTaker, "SendFoulTaken"), kick);
-  // The ball reached the receiver.
+  // The ball reached the receiver, and it counted the pass completed (the
+  // match series' passes_completed); the taker held the ball but received none.
   EXPECT_LT(m.ClosestBallApproach(kReceiver, Seconds(kick), Seconds(kick + 4.0)), 0.5);
+  EXPECT_EQ(m.robot(kReceiver).record().passes_received, 1) << m.Trace(kReceiver);
+  EXPECT_EQ(m.robot(kTaker).record().passes_received, 0);
 
   // Both ended the commitment (EndCommitment: STOPPED) and went back to play.
   EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kStopped, kReceiver), 1);
