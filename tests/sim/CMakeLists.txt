@@ -30,6 +30,13 @@ add_test(NAME sim_match_lockstep
 set_tests_properties(sim_match_lockstep PROPERTIES LABELS multiprocess TIMEOUT 300
                      RUN_SERIAL TRUE)
 
+# A short series against the baseline opponent (deploy/launch/match_series.py,
+# docs/baseline.md): two 3 v 3 matches, domain 143.
+add_test(NAME sim_match_series_baseline
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/sim/match_series_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(sim_match_series_baseline PROPERTIES LABELS multiprocess TIMEOUT 300
+                     RUN_SERIAL TRUE)
+
 # petrel-robot's real mode on a robot file: the board emulator's ptys, a video
 # rendered by the sim's camera model, the referee box over DDS (domain 141).
 petrel_add_test(real_robot_mode_test SOURCES real_robot_mode_test.cpp

@@ -3,7 +3,7 @@
 /// DDS domain ids of the tests. Every test that opens a participant uses its own
 /// domain, so tests running in parallel (ctest -j) never hear each other.
 /// Ranges: 1-59 comms and services tests, 60-99 robot/team scenario tests,
-/// 100-142 simulator and atlas tests (141: the real robot mode), 150-159 the
+/// 100-143 simulator and atlas tests (141: the real robot mode), 150-159 the
 /// robot benchmarks. Fast DDS allows 0..232.
 
 namespace petrel::testing::domains {
@@ -43,7 +43,8 @@ inline constexpr int kRefboxOptions = 54;     ///< bad options
 inline constexpr int kSecurityOutsider = 55;  ///< security_test: an unauthenticated participant
 inline constexpr int kSecurityReferee = 56;   ///< security_test: a robot forging a referee STOP
 inline constexpr int kSecurityMatch = 57;     ///< security_test: a secured simulated match
-// 135: tests/sim sim_match_processes; 138: sim_match_lockstep (both sim-match.sh).
+// 135: tests/sim sim_match_processes; 138: sim_match_lockstep (both sim-match.sh);
+// 143: sim_match_series_baseline (deploy/launch/match_series.py).
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
 // 137: tests/deploy (the multi-host match, in network namespaces of its own).
 // 139, 140, 142: tests/deploy thesis_test01, 02, 03 (deploy/launch/thesis-test.sh).
