@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A short series against the baseline opponent (deploy/launch/match_series.py,
-# docs/baseline.md): two matches of 3 v 3, halves of 8 s, on domain 143, as
-# fast as the machine allows. Passes when both ran to their end and were
+# docs/baseline.md): two matches of 3 v 3, halves of 20 s (in 8 s halves a
+# kick-off released by the timer could leave nobody on the ball), on domain
+# 143, as fast as the machine allows. Passes when both ran to their end and were
 # counted (one result each), magenta's field players played the baseline's
 # nets (BehaviorBaselineStrike) and the baseline, which does not pass, made no
 # commitment.
@@ -9,7 +10,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 logs=$(mktemp -d -t petrel-series.XXXXXX)
-out=$(python3 "$here/deploy/launch/match_series.py" --matches 2 --half-s 8 --per-team 3 \
+out=$(python3 "$here/deploy/launch/match_series.py" --matches 2 --half-s 20 --per-team 3 \
   --opponent baseline --build "$1" --domain 143 --logs "$logs") || {
   echo "$out"
   exit 1
