@@ -17,6 +17,11 @@ petrel_add_library(comms
 if(PETREL_BUILD_TESTS)
   petrel_add_test(comms_fault_injection_test SOURCES test/fault_injection_test.cpp
                   DEPS petrel::comms LABELS unit)
+  # conversions.h is private to comms: the test includes comms/src and the
+  # generated types.
+  petrel_add_test(comms_conversions_test SOURCES test/conversions_test.cpp
+                  DEPS petrel::comms petrel_idl fastrtps fastcdr petrel_test_support LABELS unit)
+  target_include_directories(comms_conversions_test PRIVATE src)
   petrel_add_test(comms_participant_test SOURCES test/participant_test.cpp
                   DEPS petrel::comms petrel_test_support LABELS dds TIMEOUT 120)
 endif()

@@ -1,5 +1,8 @@
 #include "conversions.h"
 
+#include <array>
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include "petrel/comms/errors.h"
@@ -52,7 +55,102 @@ wisdom::Pose2D FromIdl(const idl::Pose2D& p) {
   return {p.x(), p.y(), p.theta()};
 }
 
+// Checks a received sample field by field and keeps the first flaw. Field
+// names carry "[]" for sequence elements; the indices passed fill them in
+// (only when a flaw is written: the good path does not format strings).
+class Checker {
+ public:
+  explicit Checker(const ReceiveLimits& limits) : limits_(limits) {}
+
+  bool Finite(double v, const char* field, std::size_t i = 0, std::size_t k = 0) {
+    if (std::isfinite(v)) return true;
+    return Fail(field, i, k, Text(v), "a finite number");
+  }
+  bool Finite(const idl::Vector2& v, const char* field, std::size_t i = 0) {
+    return Finite(v.x(), field, i) && Finite(v.y(), field, i);
+  }
+  bool Finite(const idl::Pose2D& p, const char* field, std::size_t i = 0) {
+    return Finite(p.x(), field, i) && Finite(p.y(), field, i) && Finite(p.theta(), field, i);
+  }
+  template <std::size_t N>
+  bool Finite(const std::array<double, N>& a, const char* field) {
+    for (double v : a) {
+      if (!Finite(v, field)) return false;
+    }
+    return true;
+  }
+  bool InRange(double v, double lo, double hi, const char* field) {
+    if (v >= lo && v <= hi) return true;
+    return Fail(field, 0, 0, Text(v), "in [" + Text(lo) + ", " + Text(hi) + "]");
+  }
+  // An enum's value is 0..last (fastddsgen enums are 32-bit on the wire).
+  template <typename Enum>
+  bool InEnum(Enum v, Enum last, const char* field, std::size_t i = 0) {
+    const auto raw = static_cast<std::uint32_t>(v);
+    if (raw <= static_cast<std::uint32_t>(last)) return true;
+    return Fail(field, i, 0, std::to_string(raw),
+                "0.." + std::to_string(static_cast<std::uint32_t>(last)));
+  }
+  bool Bound(std::size_t size, std::size_t bound, const char* field, std::size_t i = 0) {
+    if (size <= bound) return true;
+    return Fail(field, i, 0, std::to_string(size) + " elements",
+                "at most " + std::to_string(bound));
+  }
+  // A robot number of any team (-1 allowed when @p none_ok).
+  bool Robot(int robot, const char* field, bool none_ok = false, std::size_t i = 0) {
+    if (robot <= kMaxRobot && robot >= (none_ok ? -1 : 0)) return true;
+    return Fail(field, i, 0, std::to_string(robot), none_ok ? "-1..255" : "0..255");
+  }
+  // A robot number of @p team: within the receiver's team when it is that team.
+  bool TeamRobot(const std::string& team, int robot, const char* field, bool broadcast_ok = false) {
+    if (broadcast_ok && robot == wisdom::kBroadcast) return true;
+    if (!Robot(robot, field)) return false;
+    if (limits_.team_size <= 0 || limits_.team.empty() || team != limits_.team) return true;
+    if (robot < limits_.team_size) return true;
+    return Fail(field, 0, 0, std::to_string(robot),
+                "a robot of team " + limits_.team + ", 0.." +
+                    std::to_string(limits_.team_size - 1) +
+                    (broadcast_ok ? " or " + std::to_string(wisdom::kBroadcast) : ""));
+  }
+  bool Stamp(std::int64_t stamp_ns, const char* field) {
+    if (stamp_ns <= limits_.latest_stamp.count()) return true;
+    return Fail(field, 0, 0, std::to_string(stamp_ns),
+                "at most " + std::to_string(limits_.latest_stamp.count()) +
+                    " (the receiver's clock plus the lead it allows)");
+  }
+  bool Fail(const char* field, std::size_t i, std::size_t k, std::string value,
+            std::string expected) {
+    if (!flaw_) flaw_ = Flaw{Name(field, i, k), std::move(value), std::move(expected)};
+    return false;
+  }
+  std::optional<Flaw> Result() { return std::move(flaw_); }
+
+ private:
+  static std::string Text(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  }
+  static std::string Name(const char* field, std::size_t i, std::size_t k) {
+    std::string name = field;
+    for (std::size_t index : {i, k}) {
+      const auto at = name.find("[]");
+      if (at == std::string::npos) break;
+      name.replace(at, 2, "[" + std::to_string(index) + "]");
+    }
+    return name;
+  }
+
+  const ReceiveLimits& limits_;
+  std::optional<Flaw> flaw_;
+};
+
 }  // namespace
+
+std::optional<Flaw>& LastWireFlaw() {
+  thread_local std::optional<Flaw> flaw;
+  return flaw;
+}
 
 //-------------------------------- team topics --------------------------------
 
@@ -100,8 +198,33 @@ void ToIdl(const wisdom::WorldInfo& in, idl::WorldInfo* out) {
   }
 }
 
-void FromIdl(const idl::WorldInfo& in, wisdom::WorldInfo* out) {
+std::optional<Flaw> FromIdl(const idl::WorldInfo& in, const ReceiveLimits& limits,
+                            wisdom::WorldInfo* out) {
+  Checker c(limits);
   out->team = in.team().to_string();
+  if (!c.TeamRobot(out->team, in.robot(), "WorldInfo.robot") ||
+      !c.Stamp(in.stamp_ns(), "WorldInfo.stamp_ns") || !c.Finite(in.pose(), "WorldInfo.pose") ||
+      !c.Finite(in.pose_covariance(), "WorldInfo.pose_covariance") ||
+      !c.Finite(in.velocity(), "WorldInfo.velocity") ||
+      !c.Finite(in.angular_velocity(), "WorldInfo.angular_velocity") ||
+      !c.Finite(in.target_pose(), "WorldInfo.target_pose") ||
+      !c.Finite(in.battery_level(), "WorldInfo.battery_level") ||
+      !c.Finite(in.ball().position(), "WorldInfo.ball.position") ||
+      !c.Finite(in.ball().velocity(), "WorldInfo.ball.velocity") ||
+      !c.Finite(in.ball().confidence(), "WorldInfo.ball.confidence") ||
+      !c.Bound(in.obstacles().size(), wisdom::kMaxObstacles, "WorldInfo.obstacles") ||
+      !c.Bound(in.custom_flags().size(), wisdom::kMaxCustomFlags, "WorldInfo.custom_flags")) {
+    return c.Result();
+  }
+  for (std::size_t i = 0; i < in.obstacles().size(); ++i) {
+    const idl::Obstacle& o = in.obstacles()[i];
+    if (!c.Finite(o.position(), "WorldInfo.obstacles[].position", i) ||
+        !c.Finite(o.velocity(), "WorldInfo.obstacles[].velocity", i) ||
+        !c.Finite(o.radius(), "WorldInfo.obstacles[].radius", i) ||
+        !c.Finite(o.confidence(), "WorldInfo.obstacles[].confidence", i)) {
+      return c.Result();
+    }
+  }
   out->robot = in.robot();
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
@@ -133,6 +256,7 @@ void FromIdl(const idl::WorldInfo& in, wisdom::WorldInfo* out) {
   for (std::size_t i = 0; i < in.custom_flags().size(); ++i) {
     out->custom_flags[i] = in.custom_flags()[i].to_string();
   }
+  return std::nullopt;
 }
 
 void ToIdl(const wisdom::CommitmentMessage& in, idl::CommitmentMessage* out) {
@@ -148,8 +272,19 @@ void ToIdl(const wisdom::CommitmentMessage& in, idl::CommitmentMessage* out) {
   out->stamp_ns(in.stamp.count());
 }
 
-void FromIdl(const idl::CommitmentMessage& in, wisdom::CommitmentMessage* out) {
+std::optional<Flaw> FromIdl(const idl::CommitmentMessage& in, const ReceiveLimits& limits,
+                            wisdom::CommitmentMessage* out) {
+  Checker c(limits);
   out->team = in.team().to_string();
+  if (!c.TeamRobot(out->team, in.sender(), "CommitmentMessage.sender") ||
+      !c.TeamRobot(out->team, in.addressee(), "CommitmentMessage.addressee", true) ||
+      !c.TeamRobot(out->team, in.requester(), "CommitmentMessage.requester") ||
+      !c.InEnum(in.kind(), idl::COMMITMENT_STOPPED, "CommitmentMessage.kind") ||
+      !c.InEnum(in.relational_behavior(), idl::RELATIONAL_CUSTOM,
+                "CommitmentMessage.relational_behavior") ||
+      !c.Stamp(in.stamp_ns(), "CommitmentMessage.stamp_ns")) {
+    return c.Result();
+  }
   out->sender = in.sender();
   out->addressee = in.addressee();
   out->kind = static_cast<wisdom::CommitmentKind>(in.kind());
@@ -159,6 +294,7 @@ void FromIdl(const idl::CommitmentMessage& in, wisdom::CommitmentMessage* out) {
   out->requester = in.requester();
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
+  return std::nullopt;
 }
 
 static_assert(static_cast<int>(idl::COMMITMENT_STOPPED) ==
@@ -185,12 +321,21 @@ void ToIdl(const wisdom::RefereeCommand& in, idl::RefereeCommand* out) {
   out->stamp_ns(in.stamp.count());
 }
 
-void FromIdl(const idl::RefereeCommand& in, wisdom::RefereeCommand* out) {
+std::optional<Flaw> FromIdl(const idl::RefereeCommand& in, const ReceiveLimits& limits,
+                            wisdom::RefereeCommand* out) {
+  Checker c(limits);
+  // The command's robot may be of either team: only its range is checked.
+  if (!c.InEnum(in.command(), idl::REFEREE_IS_ALIVE, "RefereeCommand.command") ||
+      !c.Robot(in.robot(), "RefereeCommand.robot", true) ||
+      !c.Stamp(in.stamp_ns(), "RefereeCommand.stamp_ns")) {
+    return c.Result();
+  }
   out->command = static_cast<wisdom::RefereeCommandKind>(in.command());
   out->target_team = in.target_team().to_string();
   out->robot = in.robot();
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
+  return std::nullopt;
 }
 
 static_assert(static_cast<int>(idl::REFEREE_IS_ALIVE) + 1 == wisdom::kNumRefereeCommands);
@@ -226,8 +371,23 @@ void ToIdl(const wisdom::NetStateMessage& in, idl::NetState* out) {
   }
 }
 
-void FromIdl(const idl::NetState& in, wisdom::NetStateMessage* out) {
+std::optional<Flaw> FromIdl(const idl::NetState& in, const ReceiveLimits& limits,
+                            wisdom::NetStateMessage* out) {
+  Checker c(limits);
   out->team = in.team().to_string();
+  if (!c.TeamRobot(out->team, in.robot(), "NetState.robot") ||
+      !c.Stamp(in.stamp_ns(), "NetState.stamp_ns") ||
+      !c.Bound(in.nets().size(), wisdom::kMaxNetStateNets, "NetState.nets")) {
+    return c.Result();
+  }
+  for (std::size_t i = 0; i < in.nets().size(); ++i) {
+    if (!c.Bound(in.nets()[i].marked().size(), wisdom::kMaxMarkedPlaces, "NetState.nets[].marked",
+                 i) ||
+        !c.Bound(in.nets()[i].fired().size(), wisdom::kMaxFiredTransitions, "NetState.nets[].fired",
+                 i)) {
+      return c.Result();
+    }
+  }
   out->robot = in.robot();
   out->sequence_number = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
@@ -248,6 +408,7 @@ void FromIdl(const idl::NetState& in, wisdom::NetStateMessage* out) {
     for (std::size_t k = 0; k < net.fired().size(); ++k) o.fired[k] = net.fired()[k].to_string();
     o.fired_dropped = net.fired_dropped();
   }
+  return std::nullopt;
 }
 
 //-------------------------------- devices --------------------------------
@@ -257,10 +418,17 @@ void ToIdl(const wisdom::WheelVelocityCommand& in, idl::WheelVelocityCommand* ou
   out->stamp_ns(in.stamp.count());
   out->wheel_rad_s(in.wheel_rad_s);
 }
-void FromIdl(const idl::WheelVelocityCommand& in, wisdom::WheelVelocityCommand* out) {
+std::optional<Flaw> FromIdl(const idl::WheelVelocityCommand& in, const ReceiveLimits& limits,
+                            wisdom::WheelVelocityCommand* out) {
+  Checker c(limits);
+  if (!c.Stamp(in.stamp_ns(), "WheelVelocityCommand.stamp_ns") ||
+      !c.Finite(in.wheel_rad_s(), "WheelVelocityCommand.wheel_rad_s")) {
+    return c.Result();
+  }
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->wheel_rad_s = in.wheel_rad_s();
+  return std::nullopt;
 }
 
 void ToIdl(const wisdom::KickerCommand& in, idl::KickerCommand* out) {
@@ -273,11 +441,19 @@ void ToIdl(const wisdom::KickerCommand& in, idl::KickerCommand* out) {
   out->strength(in.strength);
   out->lob_angle_rad(in.lob_angle_rad);
 }
-void FromIdl(const idl::KickerCommand& in, wisdom::KickerCommand* out) {
+std::optional<Flaw> FromIdl(const idl::KickerCommand& in, const ReceiveLimits& limits,
+                            wisdom::KickerCommand* out) {
+  Checker c(limits);
+  if (!c.Stamp(in.stamp_ns(), "KickerCommand.stamp_ns") ||
+      !c.InRange(in.strength(), 0.0, 1.0, "KickerCommand.strength") ||
+      !c.Finite(in.lob_angle_rad(), "KickerCommand.lob_angle_rad")) {
+    return c.Result();
+  }
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->strength = in.strength();
   out->lob_angle_rad = in.lob_angle_rad();
+  return std::nullopt;
 }
 
 void ToIdl(const wisdom::BallHandlerCommand& in, idl::BallHandlerCommand* out) {
@@ -286,11 +462,18 @@ void ToIdl(const wisdom::BallHandlerCommand& in, idl::BallHandlerCommand* out) {
   out->engaged(in.engaged);
   out->drum_rad_s(in.drum_rad_s);
 }
-void FromIdl(const idl::BallHandlerCommand& in, wisdom::BallHandlerCommand* out) {
+std::optional<Flaw> FromIdl(const idl::BallHandlerCommand& in, const ReceiveLimits& limits,
+                            wisdom::BallHandlerCommand* out) {
+  Checker c(limits);
+  if (!c.Stamp(in.stamp_ns(), "BallHandlerCommand.stamp_ns") ||
+      !c.Finite(in.drum_rad_s(), "BallHandlerCommand.drum_rad_s")) {
+    return c.Result();
+  }
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->engaged = in.engaged();
   out->drum_rad_s = in.drum_rad_s();
+  return std::nullopt;
 }
 
 void ToIdl(const wisdom::OdometryReading& in, idl::OdometryReading* out) {
@@ -300,12 +483,20 @@ void ToIdl(const wisdom::OdometryReading& in, idl::OdometryReading* out) {
   out->gyro_rad_s(in.gyro_rad_s);
   out->battery_percent(in.battery_percent);
 }
-void FromIdl(const idl::OdometryReading& in, wisdom::OdometryReading* out) {
+std::optional<Flaw> FromIdl(const idl::OdometryReading& in, const ReceiveLimits& limits,
+                            wisdom::OdometryReading* out) {
+  Checker c(limits);
+  if (!c.Stamp(in.stamp_ns(), "OdometryReading.stamp_ns") ||
+      !c.Finite(in.gyro_rad_s(), "OdometryReading.gyro_rad_s") ||
+      !c.Finite(in.battery_percent(), "OdometryReading.battery_percent")) {
+    return c.Result();
+  }
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->ticks = in.ticks();
   out->gyro_rad_s = in.gyro_rad_s();
   out->battery_percent = in.battery_percent();
+  return std::nullopt;
 }
 
 namespace {
@@ -340,13 +531,30 @@ void ToIdl(const wisdom::CameraFrame& in, idl::CameraFrame* out) {
   PutString(in.encoding, &out->encoding(), "CameraFrame.encoding");
   out->data(in.data);
 }
-void FromIdl(const idl::CameraFrame& in, wisdom::CameraFrame* out) {
+std::optional<Flaw> FromIdl(const idl::CameraFrame& in, const ReceiveLimits& limits,
+                            wisdom::CameraFrame* out) {
+  Checker c(limits);
+  if (!c.Stamp(in.stamp_ns(), "CameraFrame.stamp_ns")) return c.Result();
+  out->encoding = in.encoding().to_string();
+  const int channels = ChannelsOf(out->encoding);
+  if (channels == 0) {
+    c.Fail("CameraFrame.encoding", 0, 0, "'" + out->encoding + "'", "rgb8, bgr8 or mono8");
+    return c.Result();
+  }
+  const std::size_t expected =
+      static_cast<std::size_t>(in.width()) * static_cast<std::size_t>(in.height()) * channels;
+  if (in.data().size() != expected) {
+    c.Fail("CameraFrame.data", 0, 0, std::to_string(in.data().size()) + " bytes",
+           std::to_string(expected) + " for a " + std::to_string(in.width()) + "x" +
+               std::to_string(in.height()) + " " + out->encoding + " frame");
+    return c.Result();
+  }
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->width = in.width();
   out->height = in.height();
-  out->encoding = in.encoding().to_string();
   out->data = in.data();
+  return std::nullopt;
 }
 
 void ToIdl(const wisdom::CameraDetections& in, idl::CameraDetections* out) {
@@ -362,7 +570,22 @@ void ToIdl(const wisdom::CameraDetections& in, idl::CameraDetections* out) {
     d.confidence(in.detections[i].confidence);
   }
 }
-void FromIdl(const idl::CameraDetections& in, wisdom::CameraDetections* out) {
+std::optional<Flaw> FromIdl(const idl::CameraDetections& in, const ReceiveLimits& limits,
+                            wisdom::CameraDetections* out) {
+  Checker c(limits);
+  if (!c.Stamp(in.stamp_ns(), "CameraDetections.stamp_ns") ||
+      !c.Bound(in.detections().size(), wisdom::kMaxDetections, "CameraDetections.detections")) {
+    return c.Result();
+  }
+  for (std::size_t i = 0; i < in.detections().size(); ++i) {
+    const idl::Detection& d = in.detections()[i];
+    if (!c.InEnum(d.kind(), idl::DETECTION_LINE_POINT, "CameraDetections.detections[].kind", i) ||
+        !c.Finite(d.range_m(), "CameraDetections.detections[].range_m", i) ||
+        !c.Finite(d.bearing_rad(), "CameraDetections.detections[].bearing_rad", i) ||
+        !c.Finite(d.confidence(), "CameraDetections.detections[].confidence", i)) {
+      return c.Result();
+    }
+  }
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->detections.resize(in.detections().size());
@@ -371,6 +594,7 @@ void FromIdl(const idl::CameraDetections& in, wisdom::CameraDetections* out) {
     out->detections[i] = {static_cast<wisdom::DetectionKind>(d.kind()), d.range_m(),
                           d.bearing_rad(), d.confidence()};
   }
+  return std::nullopt;
 }
 static_assert(static_cast<int>(idl::DETECTION_LINE_POINT) ==
               static_cast<int>(wisdom::DetectionKind::kLinePoint));
@@ -383,20 +607,32 @@ void ToIdl(const SimClockTick& in, idl::SimClock* out) {
   out->real_time_factor(in.real_time_factor);
   out->paused(in.paused);
 }
-void FromIdl(const idl::SimClock& in, SimClockTick* out) {
+std::optional<Flaw> FromIdl(const idl::SimClock& in, const ReceiveLimits& limits,
+                            SimClockTick* out) {
+  // The simulator's clock is the receivers' clock: its time is not checked
+  // against them.
+  Checker c(limits);
+  if (std::isnan(in.real_time_factor())) {
+    c.Fail("SimClock.real_time_factor", 0, 0, "nan", "a number");
+    return c.Result();
+  }
   out->step = in.step();
   out->sim_time = wisdom::Time(in.sim_time_ns());
   out->real_time_factor = in.real_time_factor();
   out->paused = in.paused();
+  return std::nullopt;
 }
 
 void ToIdl(const SimTickDone& in, idl::SimTickDone* out) {
   out->sim_time_ns(in.sim_time.count());
   out->ticks(in.ticks);
 }
-void FromIdl(const idl::SimTickDone& in, SimTickDone* out) {
+std::optional<Flaw> FromIdl(const idl::SimTickDone& in, const ReceiveLimits& /*limits*/,
+                            SimTickDone* out) {
+  // Sim time a robot is done with, checked by the world's lockstep gate.
   out->sim_time = wisdom::Time(in.sim_time_ns());
   out->ticks = in.ticks();
+  return std::nullopt;
 }
 
 void ToIdl(const BallPlacement& in, idl::BallPlacement* out) {
@@ -404,10 +640,17 @@ void ToIdl(const BallPlacement& in, idl::BallPlacement* out) {
   out->stamp_ns(in.stamp.count());
   out->position(ToIdl(in.position));
 }
-void FromIdl(const idl::BallPlacement& in, BallPlacement* out) {
+std::optional<Flaw> FromIdl(const idl::BallPlacement& in, const ReceiveLimits& limits,
+                            BallPlacement* out) {
+  Checker c(limits);
+  if (!c.Stamp(in.stamp_ns(), "BallPlacement.stamp_ns") ||
+      !c.Finite(in.position(), "BallPlacement.position")) {
+    return c.Result();
+  }
   out->sequence_number = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   out->position = FromIdl(in.position());
+  return std::nullopt;
 }
 
 void ToIdl(const GroundTruth& in, idl::GroundTruth* out) {
@@ -433,7 +676,24 @@ void ToIdl(const GroundTruth& in, idl::GroundTruth* out) {
   }
   ball.held_by_robot(static_cast<std::int16_t>(in.ball.held_by_robot));
 }
-void FromIdl(const idl::GroundTruth& in, GroundTruth* out) {
+std::optional<Flaw> FromIdl(const idl::GroundTruth& in, const ReceiveLimits& limits,
+                            GroundTruth* out) {
+  Checker c(limits);
+  if (!c.Bound(in.robots().size(), kMaxTruthBodies, "GroundTruth.robots") ||
+      !c.Finite(in.ball().position(), "GroundTruth.ball.position") ||
+      !c.Finite(in.ball().velocity(), "GroundTruth.ball.velocity") ||
+      !c.Robot(in.ball().held_by_robot(), "GroundTruth.ball.held_by_robot", true)) {
+    return c.Result();
+  }
+  for (std::size_t i = 0; i < in.robots().size(); ++i) {
+    const idl::BodyTruth& b = in.robots()[i];
+    if (!c.Robot(b.robot(), "GroundTruth.robots[].robot", false, i) ||
+        !c.Finite(b.pose(), "GroundTruth.robots[].pose", i) ||
+        !c.Finite(b.velocity(), "GroundTruth.robots[].velocity", i) ||
+        !c.Finite(b.angular_velocity(), "GroundTruth.robots[].angular_velocity", i)) {
+      return c.Result();
+    }
+  }
   out->step = in.step();
   out->sim_time = wisdom::Time(in.sim_time_ns());
   out->robots.resize(in.robots().size());
@@ -446,6 +706,7 @@ void FromIdl(const idl::GroundTruth& in, GroundTruth* out) {
   out->ball.velocity = in.ball().velocity();
   out->ball.held_by_team = in.ball().held_by_team().to_string();
   out->ball.held_by_robot = in.ball().held_by_robot();
+  return std::nullopt;
 }
 
 }  // namespace petrel::comms::internal

@@ -4,6 +4,9 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <iostream>
+#include <map>
+#include <set>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -46,6 +49,59 @@ class MatchCounter {
   mutable std::condition_variable cv_;
   int count_ = 0;
 };
+
+// How often the count of a writer's further dropped samples is said.
+constexpr std::chrono::seconds kRejectionReportPeriod(10);
+// Writers whose drops are told apart; beyond, drops are only counted.
+constexpr std::size_t kMaxRejectingWriters = 256;
+
+// Says a dropped sample once per writer and field, then how many more that
+// writer had at most every kRejectionReportPeriod (real time: a log's pace, not
+// logic). Not thread-safe: the reader's mutex guards it.
+class RejectionLog {
+ public:
+  void Note(const std::string& topic, const eprosima::fastrtps::rtps::GUID_t& guid,
+            const internal::Flaw& flaw, std::uint64_t total, std::vector<std::string>* lines) {
+    const auto now = std::chrono::steady_clock::now();
+    auto it = writers_.find(guid);
+    if (it == writers_.end()) {
+      if (writers_.size() >= kMaxRejectingWriters) return;
+      it = writers_.emplace(guid, Writer{}).first;
+    }
+    Writer& w = it->second;
+    const std::string what = flaw.field + " is " + flaw.value + ", expected " + flaw.expected;
+    if (w.said.insert(flaw.field).second) {
+      lines->push_back(topic + ": dropped a sample from writer " + internal::GuidText(guid) + ": " +
+                       what + " (said once per writer and field; more are counted)");
+      w.last_line = now;
+      return;
+    }
+    ++w.unsaid;
+    if (now - w.last_line < kRejectionReportPeriod) return;
+    lines->push_back(topic + ": dropped " + std::to_string(w.unsaid) +
+                     " more samples from writer " + internal::GuidText(guid) +
+                     " since it was last said (" + std::to_string(total) +
+                     " on this reader in all); the latest: " + what);
+    w.unsaid = 0;
+    w.last_line = now;
+  }
+
+ private:
+  struct Writer {
+    std::set<std::string> said;  // fields already said
+    std::uint64_t unsaid = 0;    // drops since the last line
+    std::chrono::steady_clock::time_point last_line;
+  };
+  std::map<eprosima::fastrtps::rtps::GUID_t, Writer> writers_;
+};
+
+void Log(const ParticipantConfig& config, const std::string& line) {
+  if (config.log) {
+    config.log(line);
+  } else {
+    std::cerr << config.name << ": " << line << std::endl;
+  }
+}
 
 }  // namespace
 
@@ -153,27 +209,39 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
   ReaderStats stats;
   Wire wire;
   T scratch;  // the listener's sample
+  T sample;   // the queue's next sample, checked before it is queued
+  RejectionLog rejections;
 
   void on_data_available(dds::DataReader* r) override {
     dds::SampleInfo info;
+    std::vector<std::string> lines;
     std::unique_lock<std::mutex> lock(mutex);
-    while (r->take_next_sample(&wire, &info) == ReturnCode_t::RETCODE_OK) {
+    const internal::ReceiveLimits limits = Limits();
+    for (;;) {
+      internal::LastWireFlaw().reset();
+      if (r->take_next_sample(&wire, &info) != ReturnCode_t::RETCODE_OK) break;
       if (!info.valid_data) continue;
       ++stats.received;
       if (loss && loss->Drop()) {
         ++stats.dropped;
         continue;
       }
+      // Converted into a reused object: no allocation once its strings and
+      // vectors have grown to the sizes the topic uses.
+      T& out = listener ? scratch : sample;
+      std::optional<internal::Flaw> flaw = std::move(internal::LastWireFlaw());
+      if (!flaw) flaw = internal::FromIdl(wire, limits, &out);
+      if (flaw) {
+        ++stats.rejected;
+        rejections.Note(topic_name, info.sample_identity.writer_guid(), *flaw, stats.rejected,
+                        &lines);
+        continue;
+      }
       if (listener) {
-        // Converted into a reused object: no allocation once its strings and
-        // vectors have grown to the sizes the topic uses.
-        internal::FromIdl(wire, &scratch);
         ++stats.delivered;
         listener(scratch);
         continue;
       }
-      T sample;
-      internal::FromIdl(wire, &sample);
       if (queue.size() >= kQueueCapacity) {
         queue.pop_front();
         ++stats.overflowed;
@@ -182,6 +250,7 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
     }
     Wakeup* ring = wakeup;
     lock.unlock();
+    for (const std::string& line : lines) Log(core->config(), line);
     // Wakes WaitForData and WaitForReceived alike.
     cv.notify_all();
     if (ring != nullptr) ring->Notify();
@@ -196,6 +265,17 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
                                     const dds::RequestedDeadlineMissedStatus&) override {
     std::lock_guard<std::mutex> lock(mutex);
     ++stats.deadline_missed;
+  }
+
+  internal::ReceiveLimits Limits() const {
+    const ParticipantConfig& config = core->config();
+    internal::ReceiveLimits limits;
+    limits.team = config.team;
+    limits.team_size = config.team_size;
+    if (config.max_stamp_lead.count() > 0) {
+      limits.latest_stamp = core->clock().Now() + config.max_stamp_lead;
+    }
+    return limits;
   }
 
   // @pre mutex is held.
@@ -315,6 +395,12 @@ ReaderStats Reader<T>::stats() const {
 }
 
 template <typename T>
+std::uint64_t Reader<T>::rejected() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->stats.rejected;
+}
+
+template <typename T>
 const std::string& Reader<T>::topic_name() const {
   return impl_->topic_name;
 }
@@ -325,7 +411,7 @@ namespace {
 
 template <typename T>
 dds::TypeSupport MakeType() {
-  return dds::TypeSupport(new typename internal::WireType<T>::PubSubType());
+  return dds::TypeSupport(new typename internal::WireType<T>::Checked());
 }
 
 }  // namespace

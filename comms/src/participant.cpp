@@ -184,6 +184,13 @@ ParticipantCore::ParticipantCore(const ParticipantConfig& config,
   if (config_.robot < 0 || config_.robot > 255) {
     throw CommsError("robot number " + std::to_string(config_.robot) + " is outside 0..255");
   }
+  if (config_.team_size < 0 || config_.team_size > 256) {
+    throw CommsError("team size " + std::to_string(config_.team_size) +
+                     " is outside 0..256 (0: unknown)");
+  }
+  if (config_.max_stamp_lead.count() < 0) {
+    throw CommsError("max_stamp_lead must not be negative (0: stamps are not checked)");
+  }
   if (config_.name.empty()) {
     config_.name = "petrel/" + config_.team + "/" + std::to_string(config_.robot);
   }
@@ -277,6 +284,12 @@ dds::Topic* ParticipantCore::TopicFor(TopicId id, dds::TypeSupport type) {
   }
   topics_.emplace(id, topic);
   return topic;
+}
+
+std::string GuidText(const rtps::GUID_t& guid) {
+  std::ostringstream out;
+  out << guid;
+  return out.str();
 }
 
 }  // namespace internal

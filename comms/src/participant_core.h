@@ -70,6 +70,9 @@ struct DiscoveryServerAddress {
 };
 std::vector<DiscoveryServerAddress> ParseDiscoveryServers(const std::string& list);
 
+// A GUID as Fast DDS prints it, "prefix|entity" in hex.
+std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& guid);
+
 }  // namespace petrel::comms::internal
 
 namespace petrel::comms {

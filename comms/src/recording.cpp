@@ -173,12 +173,6 @@ std::vector<std::string> SplitPartition(const std::string& joined) {
   return out;
 }
 
-std::string GuidText(const rtps::GUID_t& guid) {
-  std::ostringstream out;
-  out << guid;
-  return out.str();
-}
-
 std::int64_t Nanos(const rtps::Time_t& t) {
   return t.to_ns();
 }
@@ -214,22 +208,20 @@ const TopicSchema& SchemaOf(TopicId id) {
 template <typename T>
 T DecodeCdr(const std::uint8_t* data, std::size_t size) {
   using Wire = internal::WireType<T>;
-  typename Wire::PubSubType type;
+  typename Wire::Checked type;
   rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);
   typename Wire::Type wire;
-  bool ok = false;
-  try {
-    ok = size >= 4 && type.deserialize(&payload, &wire);
-  } catch (const std::exception&) {
-    ok = false;  // Fast CDR throws on a buffer that ends early
-  }
-  if (!ok) {
-    throw CommsError(std::to_string(size) + " bytes are not a CDR sample of " + type.getName());
-  }
+  type.deserialize(&payload, &wire);  // never throws: a flaw is in LastWireFlaw()
   T out;
-  internal::FromIdl(wire, &out);
+  std::optional<internal::Flaw> flaw = std::move(internal::LastWireFlaw());
+  // No receiver: the team size and stamps are not checked.
+  if (!flaw) flaw = internal::FromIdl(wire, internal::ReceiveLimits{}, &out);
+  if (flaw) {
+    throw CommsError(std::to_string(size) + " bytes are not a good sample of " + type.getName() +
+                     ": " + flaw->field + " is " + flaw->value + ", expected " + flaw->expected);
+  }
   return out;
 }
 
@@ -294,7 +286,7 @@ class DomainTap::Impl final : public dds::DomainParticipantListener {
       if (!p.writer.partition.empty()) p.writer.partition += ",";
       p.writer.partition += name;
     }
-    p.writer.guid = GuidText(data.guid());
+    p.writer.guid = internal::GuidText(data.guid());
     p.writer.reliable = data.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
     p.writer.transient_local = data.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
     p.guid = data.guid();

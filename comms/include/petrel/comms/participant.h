@@ -5,6 +5,7 @@
 /// creates typed writers and readers of the plain C++ message types; no DDS
 /// type appears in this interface.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -81,6 +82,18 @@ struct ParticipantConfig {
   /// Clock for delay injection; nullptr means the steady clock. Nullable.
   const wisdom::Clock* clock = nullptr;
   SecurityConfig security;  ///< DDS Security; off by default
+  /// Robots in the team (numbers 0..team_size-1): a received sample of this
+  /// participant's team naming a robot beyond it is dropped (docs/comms.md,
+  /// "Checked samples"). 0: unknown; robot numbers are checked against 0..255.
+  int team_size = 0;
+  /// A received sample stamped more than this ahead of the participant's clock
+  /// is dropped. Zero: stamps are not checked, the default, since the steady
+  /// clocks of two hosts count from their own boots; a simulated robot, whose
+  /// every clock is the world's, sets it.
+  wisdom::Duration max_stamp_lead{0};
+  /// Where the participant's diagnostics go (a dropped sample), one line per
+  /// call, from Fast DDS's threads. Empty: std::cerr.
+  std::function<void(const std::string& line)> log;
 };
 
 /// Where an endpoint's partition points. Defaults to the participant's own team

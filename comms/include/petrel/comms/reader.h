@@ -21,6 +21,10 @@ struct ReaderStats {
   std::uint64_t delivered = 0;        ///< handed to the application (Take or listener)
   std::uint64_t overflowed = 0;       ///< discarded because the queue was full (oldest first)
   std::uint64_t deadline_missed = 0;  ///< DDS deadline misses (topics with a deadline)
+  /// Of the received, dropped because they failed the checks on arrival (an
+  /// enum out of range, a string or sequence over its bound, a robot outside
+  /// the team, a non-finite number, a stamp far ahead; docs/comms.md).
+  std::uint64_t rejected = 0;
 };
 
 /// Receives samples of T. Created by Participant::CreateReader.
@@ -64,6 +68,8 @@ class Reader {
   /// Blocks until at least @p count writers are matched or @p timeout passes.
   bool WaitForWriters(int count, std::chrono::milliseconds timeout) const;
   ReaderStats stats() const;
+  /// Samples dropped by the checks on arrival (stats().rejected).
+  std::uint64_t rejected() const;
   /// The DDS topic name.
   const std::string& topic_name() const;
 
