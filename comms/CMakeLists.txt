@@ -22,6 +22,10 @@ if(PETREL_BUILD_TESTS)
   petrel_add_test(comms_conversions_test SOURCES test/conversions_test.cpp
                   DEPS petrel::comms petrel_idl fastrtps fastcdr petrel_test_support LABELS unit)
   target_include_directories(comms_conversions_test PRIVATE src)
+  petrel_add_test(comms_rejected_samples_test SOURCES test/rejected_samples_test.cpp
+                  DEPS petrel::comms petrel_idl fastrtps fastcdr petrel_test_support LABELS dds
+                  TIMEOUT 120)
+  target_include_directories(comms_rejected_samples_test PRIVATE src)
   petrel_add_test(comms_participant_test SOURCES test/participant_test.cpp
                   DEPS petrel::comms petrel_test_support LABELS dds TIMEOUT 120)
 endif()

@@ -43,6 +43,7 @@ inline constexpr int kRefboxOptions = 54;     ///< bad options
 inline constexpr int kSecurityOutsider = 55;  ///< security_test: an unauthenticated participant
 inline constexpr int kSecurityReferee = 56;   ///< security_test: a robot forging a referee STOP
 inline constexpr int kSecurityMatch = 57;     ///< security_test: a secured simulated match
+inline constexpr int kRejectedSamples = 58;   ///< rejected_samples_test: a raw writer's bad ones
 // 135: tests/sim sim_match_processes; 138: sim_match_lockstep (both sim-match.sh).
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).
 // 137: tests/deploy (the multi-host match, in network namespaces of its own).
