@@ -272,8 +272,11 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
     internal::ReceiveLimits limits;
     limits.team = config.team;
     limits.team_size = config.team_size;
-    if (config.max_stamp_lead.count() > 0) {
-      limits.latest_stamp = core->clock().Now() + config.max_stamp_lead;
+    // A clock at zero has not started (a simulated robot before the world's
+    // first tick): there is nothing yet to be ahead of.
+    const wisdom::Time now = core->clock().Now();
+    if (config.max_stamp_lead.count() > 0 && now.count() != 0) {
+      limits.latest_stamp = now + config.max_stamp_lead;
     }
     return limits;
   }

@@ -77,6 +77,10 @@ bool TeamBus::HasUrgent() const {
   return commitment_in_->Pending() > 0 || referee_in_->Pending() > 0;
 }
 
+std::uint64_t TeamBus::rejected() const {
+  return world_info_in_->rejected() + commitment_in_->rejected() + referee_in_->rejected();
+}
+
 void TeamBus::SetWakeup(Wakeup* wakeup) {
   commitment_in_->SetWakeup(wakeup);
   referee_in_->SetWakeup(wakeup);

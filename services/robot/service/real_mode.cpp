@@ -34,7 +34,9 @@ int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
   atlas::Vision vision(std::make_shared<atlas::PanoramicCameraModel>(f.camera.model));
   atlas::VisionDetectionSource detections(camera, vision);
 
-  comms::TeamBus bus(ToParticipantConfig(f.bus, "petrel-robot/" + who));
+  comms::ParticipantConfig bus_config = ToParticipantConfig(f.bus, "petrel-robot/" + who);
+  bus_config.team_size = f.team_size;
+  comms::TeamBus bus(bus_config);
   comms::Wakeup wakeup;
   bus.SetWakeup(&wakeup);
 

@@ -149,6 +149,7 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
               {"action_conflicts", robot.conflicts()},
               {"world_infos_sent", r.world_infos_sent},
               {"world_info_refused", bus.world_info_writer().refused()},
+              {"samples_rejected", bus.rejected()},
               {"control_ticks", ticks},
               {"periodic_ticks", periodic},
               {"clock_s", clock_s},

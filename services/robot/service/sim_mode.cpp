@@ -61,6 +61,10 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   wisdom::ManualClock sim_clock;
   comms::ParticipantConfig bus_config = ToParticipantConfig(o.bus, "petrel-robot/" + who);
   bus_config.clock = &sim_clock;
+  // Every process of a simulated match stamps with the world's clock, so a
+  // stamp far ahead of it is wrong (docs/comms.md, "Checked samples").
+  bus_config.max_stamp_lead = wisdom::Seconds(10);
+  bus_config.team_size = o.team_size;
   comms::TeamBus bus(bus_config);
   atlas::DdsDevices devices(bus.participant(), atlas::DeviceAddress{});
   atlas::SimClockFollower clock(bus.participant(), &sim_clock);

@@ -89,7 +89,8 @@ struct ParticipantConfig {
   /// A received sample stamped more than this ahead of the participant's clock
   /// is dropped. Zero: stamps are not checked, the default, since the steady
   /// clocks of two hosts count from their own boots; a simulated robot, whose
-  /// every clock is the world's, sets it.
+  /// every clock is the world's, sets it. Not checked while the clock reads 0
+  /// (a simulated robot's clock before the world's first tick).
   wisdom::Duration max_stamp_lead{0};
   /// Where the participant's diagnostics go (a dropped sample), one line per
   /// call, from Fast DDS's threads. Empty: std::cerr.

@@ -47,6 +47,9 @@ class TeamBus final : public wisdom::TeamChannel {
   /// A commitment message or a referee command is due and not taken yet.
   bool HasUrgent() const;
 
+  /// Samples the bus's readers dropped on arrival (Reader::rejected(), summed).
+  std::uint64_t rejected() const;
+
   Participant& participant() { return *participant_; }
   Reader<wisdom::WorldInfo>& world_info_reader() { return *world_info_in_; }
   Reader<wisdom::CommitmentMessage>& commitment_reader() { return *commitment_in_; }
