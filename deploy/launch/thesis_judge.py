@@ -227,7 +227,7 @@ def judge(run_dir):
     try:
         with open(os.path.join(run_dir, "simworld.jsonl")) as f:
             for line in f:
-                if line.startswith("{"):  # its log lines share the stream
+                if line.startswith("{"):  # stdout: JSON lines only (logs go to simworld.log)
                     d = json.loads(line)
                     if d.get("event") == "summary":
                         # While the robots ran: in lockstep the world runs on

@@ -1,6 +1,8 @@
 // petrel-bus: look at and talk on the team bus from a shell. Listens to topics
 // as JSON lines, publishes samples written in JSON, relays every topic from one
 // domain to another, and checks XML profile files.
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <condition_variable>
@@ -15,6 +17,7 @@
 
 #include "petrel/comms/participant.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
 
@@ -86,8 +89,8 @@ int Listen(const BusOptions& bus, const ListenOptions& options, ShutdownSignal* 
     if (shutdown->Requested()) break;
     if (options.timeout_s > 0 && std::chrono::steady_clock::now() - start >
                                      std::chrono::duration<double>(options.timeout_s)) {
-      std::cerr << "petrel-bus listen: timeout after " << options.timeout_s << " s with "
-                << received << " of " << options.count << " samples\n";
+      spdlog::error("listen: timeout after {} s with {} of {} samples", options.timeout_s, received,
+                    options.count);
       return 1;
     }
   }
@@ -123,8 +126,8 @@ int Publish(const BusOptions& bus, const PublishOptions& options, ShutdownSignal
     auto writer = participant->CreateWriter<T>(options.endpoint);
     if (options.wait_readers > 0 &&
         !writer->WaitForReaders(options.wait_readers, std::chrono::seconds(20))) {
-      std::cerr << "petrel-bus publish: only " << writer->matched_readers() << " of "
-                << options.wait_readers << " readers matched on " << info.name << "\n";
+      spdlog::error("publish: only {} of {} readers matched on {}", writer->matched_readers(),
+                    options.wait_readers, info.name);
       return 1;
     }
     printer.Print(json{{"event", "matched"}, {"readers", writer->matched_readers()}});
@@ -178,7 +181,9 @@ int Relay(const BusOptions& bus, int to_domain, const std::vector<std::string>& 
 int main(int argc, char** argv) {
   using namespace petrel;
   services::ShutdownSignal shutdown;
+  services::InitLogging("petrel-bus");
   CLI::App app{"petrel-bus: listen to, publish on and relay the Petrel team bus"};
+  services::AddLogOptions(&app);
   app.require_subcommand(1);
   services::BusOptions bus;
   services::AddBusOptions(&app, &bus);
@@ -243,7 +248,7 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const std::exception& e) {
-    std::cerr << "petrel-bus: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
   return 0;

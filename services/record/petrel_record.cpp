@@ -1,6 +1,7 @@
 // petrel-record: every Petrel topic on a domain into an MCAP file, or what a
 // recording holds (--info). docs/recording.md.
 #include <fnmatch.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "petrel/comms/recording.h"
 #include "petrel/mcap/reader.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
 #include "recording_writer.h"
@@ -74,11 +76,11 @@ comms::WriterFilter Selection(const RecordOptions& o) {
   };
 }
 
-std::string Progress(double elapsed_s, const RecordingWriter& writer) {
+std::string ProgressText(double elapsed_s, const RecordingWriter& writer) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(1);
-  out << "petrel-record: " << elapsed_s << " s, " << writer.messages() << " samples, "
+  out << elapsed_s << " s, " << writer.messages() << " samples, "
       << static_cast<double>(writer.bytes_written()) / (1024.0 * 1024.0) << " MiB";
   for (const auto& [topic, count] : writer.per_topic()) out << "; " << topic << " " << count;
   return out.str();
@@ -139,12 +141,10 @@ int Record(const services::BusOptions& bus, const RecordOptions& o,
   comms::DomainTap::Callbacks callbacks;
   callbacks.on_writer = [&](const comms::WriterInfo& w) {
     writer.AddWriter(w);
-    std::cerr << "petrel-record: recording " << ChannelTopic(w) << " from " << w.guid << "\n";
+    spdlog::info("recording {} from {}", ChannelTopic(w), w.guid);
   };
   callbacks.on_sample = [&](const comms::WireSample& s) { writer.Write(s); };
-  callbacks.on_notice = [](const std::string& text) {
-    std::cerr << "petrel-record: " << text << "\n";
-  };
+  callbacks.on_notice = [](const std::string& text) { spdlog::warn("{}", text); };
   auto tap = comms::DomainTap::Create(services::ToParticipantConfig(bus, "petrel-record"), filter,
                                       std::move(callbacks));
   std::cout << json{{"event", "ready"}, {"out", o.out}}.dump() << std::endl;
@@ -164,14 +164,14 @@ int Record(const services::BusOptions& bus, const RecordOptions& o,
       next_flush = now + std::chrono::milliseconds(o.flush_ms);
     }
     if (o.progress_s > 0 && now >= next_progress) {
-      std::cerr << Progress(elapsed, writer) << "\n";
+      spdlog::info("{}", ProgressText(elapsed, writer));
       next_progress = now + std::chrono::duration<double>(o.progress_s);
     }
   }
   tap.reset();  // no sample after this
   writer.Close();
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  std::cerr << Progress(elapsed, writer) << "\n";
+  spdlog::info("{}", ProgressText(elapsed, writer));
   json per_topic = writer.per_topic();
   std::cout << json{{"event", "closed"},
                     {"out", o.out},
@@ -189,12 +189,14 @@ int Record(const services::BusOptions& bus, const RecordOptions& o,
 
 int main(int argc, char** argv) {
   petrel::services::ShutdownSignal shutdown;  // before any DDS thread
+  petrel::services::InitLogging("petrel-record");
   CLI::App app{
       "petrel-record: records every Petrel topic on a DDS domain (both teams, the referee, the "
       "devices, the simulator) into an MCAP file: CDR as received, OMG IDL schemas, chunked, "
       "indexed. SIGINT closes the file. docs/recording.md"};
   petrel::services::BusOptions bus;
   petrel::services::AddBusOptions(&app, &bus, "tools");
+  petrel::services::AddLogOptions(&app);
   petrel::record::RecordOptions o;
   app.add_option("--out,-o", o.out, "the MCAP file to write");
   app.add_option("--info", o.info, "print what a recording holds (like `mcap info`) and exit");
@@ -216,7 +218,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(10, 600000));
   app.add_option("--duration", o.duration_s, "stop after this many seconds (0: at SIGINT)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--progress", o.progress_s, "seconds between progress lines on stderr (0: none)")
+  app.add_option("--progress", o.progress_s,
+                 "seconds between progress lines in the log (stderr, info; 0: none)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   try {
@@ -225,7 +228,7 @@ int main(int argc, char** argv) {
     if (o.out.empty()) throw std::invalid_argument("--out FILE.mcap is required (or --info FILE)");
     return petrel::record::Record(bus, o, &shutdown);
   } catch (const std::exception& e) {
-    std::cerr << "petrel-record: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

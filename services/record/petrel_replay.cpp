@@ -2,6 +2,8 @@
 // fast as possible, with the original timing and source timestamps.
 // docs/recording.md.
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -15,6 +17,7 @@
 #include "petrel/comms/recording.h"
 #include "petrel/mcap/reader.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/shutdown_signal.h"
 #include "recording_writer.h"
 
@@ -46,8 +49,8 @@ int Replay(const services::BusOptions& bus, const ReplayOptions& o,
            services::ShutdownSignal* shutdown) {
   const std::unique_ptr<mcap::Reader> reader = mcap::Reader::Open(o.file);
   if (reader->truncated()) {
-    std::cerr << "petrel-replay: " << o.file
-              << " has no summary (cut off while recording): replaying its complete chunks\n";
+    spdlog::warn("{} has no summary (cut off while recording): replaying its complete chunks",
+                 o.file);
   }
   auto publisher =
       comms::WirePublisher::Create(services::ToParticipantConfig(bus, "petrel-replay"));
@@ -76,6 +79,17 @@ int Replay(const services::BusOptions& bus, const ReplayOptions& o,
     }
   }
   std::cout << json{{"event", "ready"}, {"channels", writers.size()}}.dump() << std::endl;
+  // The summary counts each channel's messages: percent and time left of the
+  // replay (a cut-off file has no counts: the count alone).
+  std::uint64_t total = 0;
+  if (!reader->truncated()) {
+    const mcap::Reader::Info info = reader->info();
+    for (const std::uint16_t c : channels) {
+      const auto it = info.per_channel.find(c);
+      if (it != info.per_channel.end()) total += it->second;
+    }
+  }
+  services::Progress progress("samples sent", total);
 
   using Clock = std::chrono::steady_clock;
   const Clock::time_point wall_start = Clock::now();
@@ -108,6 +122,7 @@ int Replay(const services::BusOptions& bus, const ReplayOptions& o,
         publisher->Write(writers.at(m.channel_id), m.data.data(), m.data.size(),
                          static_cast<std::int64_t>(m.publish_time));
         ++sent;
+        progress.Update(sent);
         return true;
       },
       0, UINT64_MAX, &channels);
@@ -129,12 +144,14 @@ int Replay(const services::BusOptions& bus, const ReplayOptions& o,
 
 int main(int argc, char** argv) {
   petrel::services::ShutdownSignal shutdown;  // before any DDS thread
+  petrel::services::InitLogging("petrel-replay");
   CLI::App app{
       "petrel-replay: publishes a petrel-record recording on a DDS domain again, with its "
       "original timing (or N times faster, or as fast as possible) and source timestamps. "
       "docs/recording.md"};
   petrel::services::BusOptions bus;
   petrel::services::AddBusOptions(&app, &bus, "replay");
+  petrel::services::AddLogOptions(&app);
   petrel::record::ReplayOptions o;
   app.add_option("file", o.file, "the MCAP recording")->required();
   app.add_option("--rate", o.rate, "speed: 1 the original timing, 10 ten times faster")
@@ -153,7 +170,7 @@ int main(int argc, char** argv) {
   try {
     return petrel::record::Replay(bus, o, &shutdown);
   } catch (const std::exception& e) {
-    std::cerr << "petrel-replay: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <netdb.h>
 #include <poll.h>
+#include <spdlog/spdlog.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -20,6 +21,7 @@
 #include "petrel/refbox/protocol.h"
 #include "petrel/refbox/worldstate.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
 #include "referee_script.h"
@@ -249,8 +251,8 @@ class Session {
            {"uplinks", uplinks_},
            {"uplinks_dropped", uplink_dropped_}});
     if (bad_frames_ > kMaxReports) {
-      std::cerr << "petrel-refbox: " << bad_frames_ - kMaxReports
-                << " more bad frames on that connection were not reported one by one\n";
+      spdlog::warn("{} more bad frames on that connection were not reported one by one",
+                   bad_frames_ - kMaxReports);
     }
   }
 
@@ -281,12 +283,10 @@ class Session {
   void Report(const std::string& what, const std::string& frame) {
     if (++bad_frames_ > kMaxReports) return;
     if (bad_frames_ == kMaxReports) {
-      std::cerr << "petrel-refbox: " << kMaxReports
-                << " bad frames on this connection; counting further ones quietly\n";
+      spdlog::warn("{} bad frames on this connection; counting further ones quietly", kMaxReports);
     }
     const std::string excerpt = refbox::Excerpt(frame);
-    std::cerr << "petrel-refbox: ignoring a frame from the box: " << what
-              << (frame.empty() ? "" : ": " + excerpt) << "\n";
+    spdlog::warn("ignoring a frame from the box: {}{}", what, frame.empty() ? "" : ": " + excerpt);
     Event({{"event", "bad-frame"}, {"error", what}, {"frame", excerpt}});
   }
 
@@ -338,9 +338,10 @@ int Bridge(const BridgeOptions& o, ShutdownSignal* shutdown) {
     }
     if (fd < 0) {
       if (!in_outage) {
-        std::cerr << "petrel-refbox: cannot reach the referee box at " << o.text << " (" << why
-                  << "); retrying every " << kFirstRetry.count() / 1e3 << " s, backing off to "
-                  << kMaxRetry.count() / 1e3 << " s, quietly until it answers\n";
+        spdlog::warn(
+            "cannot reach the referee box at {} ({}); retrying every {} s, backing off to {} s, "
+            "quietly until it answers",
+            o.text, why, kFirstRetry.count() / 1e3, kMaxRetry.count() / 1e3);
         Event({{"event", "unreachable"}, {"box", o.text}, {"error", why}});
         in_outage = true;
       }
@@ -361,8 +362,7 @@ int Bridge(const BridgeOptions& o, ShutdownSignal* shutdown) {
       in_outage = false;
     }
     if (!in_outage) {
-      std::cerr << "petrel-refbox: lost the referee box at " << o.text << " (" << session.why()
-                << "); reconnecting\n";
+      spdlog::warn("lost the referee box at {} ({}); reconnecting", o.text, session.why());
       Event({{"event", "disconnected"}, {"box", o.text}, {"error", session.why()}});
       in_outage = true;
     }
@@ -378,7 +378,9 @@ int Bridge(const BridgeOptions& o, ShutdownSignal* shutdown) {
 int main(int argc, char** argv) {
   using namespace petrel;
   services::ShutdownSignal shutdown;
+  services::InitLogging("petrel-refbox");
   CLI::App app{"petrel-refbox: the referee's commands on the team bus"};
+  services::AddLogOptions(&app);
   services::BusOptions bus;
   bus.team = "refbox";
   services::AddBusOptions(&app, &bus, "referee");
@@ -420,7 +422,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (script_file.empty() && bridge.empty() && one_command.empty()) {
-    std::cerr << "petrel-refbox: error: give --script, --bridge or --command\n";
+    spdlog::error("give --script, --bridge or --command");
     return 2;
   }
   try {
@@ -454,9 +456,8 @@ int main(int argc, char** argv) {
     if (!no_relay) out.emplace(participant.get());
     if (wait_for > 0 &&
         !out->WaitForReaders(wait_for, std::chrono::milliseconds(static_cast<int>(wait_s * 1e3)))) {
-      std::cerr << "petrel-refbox: error: fewer than " << wait_for
-                << " robots listen to the referee after " << wait_s << " s (domain " << bus.domain
-                << ")\n";
+      spdlog::error("fewer than {} robots listen to the referee after {} s (domain {})", wait_for,
+                    wait_s, bus.domain);
       return 3;
     }
     if (!bridge.empty()) {
@@ -473,7 +474,7 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const std::exception& e) {
-    std::cerr << "petrel-refbox: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
   return 0;

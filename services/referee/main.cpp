@@ -4,6 +4,8 @@
 // ball on each set piece's spot (BallPlacement), and speaks the MSL RefBox
 // protocol as a TCP server, so the teams' bridges (petrel-refbox --bridge)
 // connect to it exactly as they would to the box at a tournament.
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
@@ -14,6 +16,7 @@
 #include "petrel/referee/auto_referee.h"
 #include "petrel/referee/refbox_server.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/shutdown_signal.h"
 #include "referee_script.h"
 
@@ -80,18 +83,17 @@ class Match {
           script_start_ = SimSeconds(*latest);
           if (script_.empty()) Perform(ref_->Begin(script_start_), *latest);
         } else if (now > wait_until) {
-          std::cerr << "petrel-referee: error: after " << o_.wait_s << " s "
-                    << (world ? ""
+          spdlog::error("after {} s {}{}{}", o_.wait_s,
+                        world ? ""
                               : "no simulator (no ground truth, or nobody reads "
                                 "BallPlacement) on domain " +
-                                    std::to_string(o_.bus.domain))
-                    << (!world && !clients ? " and " : "")
-                    << (clients
+                                    std::to_string(o_.bus.domain),
+                        !world && !clients ? " and " : "",
+                        clients
                             ? ""
                             : std::to_string(server_->clients()) + " of " +
                                   std::to_string(o_.wait_clients) + " bridges connected to port " +
-                                  std::to_string(server_->port()))
-                    << "\n";
+                                  std::to_string(server_->port()));
           return 3;
         }
       }
@@ -108,8 +110,8 @@ class Match {
         if (now - *over_at > Seconds(o_.linger_s)) break;  // the last frames are out
       }
       if (begun && !Over() && now - last_truth > Seconds(o_.world_timeout_s)) {
-        std::cerr << "petrel-referee: error: no ground truth for " << o_.world_timeout_s
-                  << " s: the simulator is gone; the match ends unfinished\n";
+        spdlog::error("no ground truth for {} s: the simulator is gone; the match ends unfinished",
+                      o_.world_timeout_s);
         Summary(false);
         return 1;
       }
@@ -241,9 +243,11 @@ class Match {
 int main(int argc, char** argv) {
   using namespace petrel;
   services::ShutdownSignal shutdown;  // first: before any DDS thread
+  services::InitLogging("petrel-referee");
   CLI::App app{
       "petrel-referee: the automatic referee of a simulated match, an MSL RefBox (TCP) that the "
       "teams' bridges connect to"};
+  services::AddLogOptions(&app);
   Options o;
   o.bus.team = "referee";
   services::AddBusOptions(&app, &o.bus, "referee");
@@ -321,7 +325,7 @@ int main(int argc, char** argv) {
               << std::endl;
     return match.Run(&shutdown);
   } catch (const std::exception& e) {
-    std::cerr << "petrel-referee: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
 }

@@ -6,12 +6,14 @@
 //   --sim                the robot in the simulated world: simworld's device
 //                        topics and its clock (service/sim_mode.h)
 // Both report as JSON lines and end with the game (END_GAME / GAMEOVER).
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
-#include <iostream>
 #include <sstream>
 
 #include "petrel/cortex/diagnostic.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/shutdown_signal.h"
 #include "service/real_mode.h"
 #include "service/robot_file.h"
@@ -36,9 +38,11 @@ petrel::wisdom::Pose2D ParsePose(const std::string& option, const std::string& t
 int main(int argc, char** argv) {
   using namespace petrel;
   services::ShutdownSignal shutdown;
+  services::InitLogging("petrel-robot");  // the modes name the robot once they know it
   CLI::App app{
       "petrel-robot: one robot of a team. --config FILE.yaml runs a real robot (serial boards, "
       "camera); --sim runs it in the simulated world (simworld)."};
+  services::AddLogOptions(&app);
   std::string config;
   app.add_option("--config", config,
                  "the robot's configuration file (deploy/robots/*.yaml, docs/deploy.md): a real "
@@ -86,14 +90,16 @@ int main(int argc, char** argv) {
 
   try {
     if (sim && !config.empty()) {
-      std::cerr << "petrel-robot: --sim and --config exclude each other: a robot runs in the "
-                   "simulated world or on its own devices\n";
+      spdlog::error(
+          "--sim and --config exclude each other: a robot runs in the simulated world or on its "
+          "own devices");
       return 2;
     }
     if (!sim && config.empty()) {
-      std::cerr << "petrel-robot: say what to run: --config FILE.yaml for a real robot (its "
-                   "team, number, bus and devices; examples in deploy/robots/), or --sim for a "
-                   "robot in the simulated world (with simworld running). See --help.\n";
+      spdlog::error(
+          "say what to run: --config FILE.yaml for a real robot (its team, number, bus and "
+          "devices; examples in deploy/robots/), or --sim for a robot in the simulated world "
+          "(with simworld running). See --help.");
       return 2;
     }
     if (sim) {
@@ -111,10 +117,10 @@ int main(int argc, char** argv) {
     real.run_s = run_s;
     return services::RunRealMode(real, &shutdown);
   } catch (const cortex::LoadError& e) {
-    std::cerr << "petrel-robot: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "petrel-robot: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
 }

@@ -4,7 +4,7 @@
 add_library(petrel_simworld_server STATIC world_server.cpp team_frame.cpp start_poses.cpp)
 target_include_directories(petrel_simworld_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(petrel_simworld_server PUBLIC cxx_std_17)
-target_link_libraries(petrel_simworld_server PUBLIC petrel::sim petrel::comms)
+target_link_libraries(petrel_simworld_server PUBLIC petrel::sim petrel::comms PRIVATE spdlog::spdlog)
 petrel_set_warnings(petrel_simworld_server)
 
 # The sim's spec as atlas needs it (no DDS).

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/vision.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/shutdown_signal.h"
 #include "sim_to_atlas.h"
 #include "start_poses.h"
@@ -118,7 +120,9 @@ int Bench(WorldServerConfig config, double seconds, int robots) {
 
 int main(int argc, char** argv) {
   petrel::services::ShutdownSignal shutdown;  // first: blocks SIGINT/SIGTERM for every thread
+  petrel::services::InitLogging("simworld");
   CLI::App app{"simworld: the simulated MSL world (MuJoCo) serving robots' device topics"};
+  petrel::services::AddLogOptions(&app);
   bool bench = false;
   int robots = 10;
   int per_team = -1;
@@ -192,9 +196,8 @@ int main(int argc, char** argv) {
     if (!ball_at.empty()) {
       const double half_x = config.spec.field.length / 2.0, half_y = config.spec.field.width / 2.0;
       if (std::abs(ball_at[0]) > half_x || std::abs(ball_at[1]) > half_y) {
-        std::cerr << "simworld: --ball " << ball_at[0] << "," << ball_at[1]
-                  << " is off the field (expected |x| <= " << half_x << ", |y| <= " << half_y
-                  << ")\n";
+        spdlog::error("--ball {},{} is off the field (expected |x| <= {}, |y| <= {})", ball_at[0],
+                      ball_at[1], half_x, half_y);
         return 2;
       }
       config.spec.ball_start = {ball_at[0], ball_at[1]};
@@ -204,7 +207,7 @@ int main(int argc, char** argv) {
       try {
         petrel::simworld::ApplyStartPoses(start_poses, &config.spec);
       } catch (const std::runtime_error& e) {
-        std::cerr << "simworld: --start-poses " << e.what() << "\n";
+        spdlog::error("--start-poses {}", e.what());
         return 2;
       }
     }
@@ -225,7 +228,7 @@ int main(int argc, char** argv) {
         petrel::services::ToSecurityConfig(security, identity, "simulator");
     if (const std::string w = petrel::services::SecurityTransportWarning(config.participant);
         !w.empty()) {
-      spdlog::warn("simworld: {}", w);
+      spdlog::warn("{}", w);
     }
     if (bench) return Bench(config, seconds > 0 ? seconds : 20.0, robots);
     if (print_start_poses) {
@@ -244,23 +247,25 @@ int main(int argc, char** argv) {
     }
 
     WorldServer world(config);
-    spdlog::info("simworld: {} robots, dt {} s, camera {}, domain {}, rtf {}{}",
-                 world.model().num_robots(), dt, camera, domain, rtf, lockstep ? ", lockstep" : "");
+    spdlog::info("{} robots, dt {} s, camera {}, domain {}, rtf {}{}", world.model().num_robots(),
+                 dt, camera, domain, rtf, lockstep ? ", lockstep" : "");
     const auto started = std::chrono::steady_clock::now();
     // The ball moves by physics and by the referee's BallPlacement only
     // (petrel-referee puts it on each set piece's spot). Run in slices, for
-    // the signal and the log line every 5 s.
+    // the signal and the progress line (every 5 s of wall time, and every
+    // tenth of --seconds when it is given: sim time done, the time left).
     const double slice = 0.25;
-    double next_log = 5.0;
+    petrel::services::Progress progress(
+        "sim ms", seconds > 0.0 ? static_cast<std::uint64_t>(std::llround(1e3 * seconds)) : 0);
     for (double done = 0.0; seconds <= 0.0 || done < seconds - 1e-9; done += slice) {
       world.Run(seconds > 0.0 ? std::min(slice, seconds - done) : slice, rtf);
       if (shutdown.Requested()) break;  // SIGINT / SIGTERM: end cleanly, with the summary
-      if (world.time() + 1e-9 >= next_log) {
-        const auto& st = world.stats();
-        spdlog::info("t = {:.1f} s, step {:.1f} us, {} frames", world.time(),
-                     1e6 * st.physics_s / static_cast<double>(st.steps), st.frames);
-        next_log += 5.0;
-      }
+      const auto& st = world.stats();
+      char detail[64];
+      std::snprintf(detail, sizeof detail, "step %.1f us, %llu frames",
+                    st.steps ? 1e6 * st.physics_s / static_cast<double>(st.steps) : 0.0,
+                    static_cast<unsigned long long>(st.frames));
+      progress.Update(static_cast<std::uint64_t>(std::llround(1e3 * world.time())), detail);
     }
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -288,7 +293,7 @@ int main(int argc, char** argv) {
               << std::endl;
     return 0;
   } catch (const std::exception& e) {
-    spdlog::error("simworld: {}", e.what());
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

@@ -1,5 +1,7 @@
 #include "world_server.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -122,11 +124,10 @@ void WorldServer::TakeCommands() {
         std::abs(p.position.x) > f.half_length() + f.run_off ||
         std::abs(p.position.y) > f.half_width() + f.run_off) {
       if (stats_.placements_refused++ == 0) {
-        std::fprintf(stderr,
-                     "simworld: refusing a BallPlacement at (%g, %g): off the floor (expected "
-                     "|x| <= %g, |y| <= %g); later ones are only counted\n",
-                     p.position.x, p.position.y, f.half_length() + f.run_off,
-                     f.half_width() + f.run_off);
+        spdlog::warn(
+            "refusing a BallPlacement at ({:g}, {:g}): off the floor (expected |x| <= {:g}, "
+            "|y| <= {:g}); later ones are only counted",
+            p.position.x, p.position.y, f.half_length() + f.run_off, f.half_width() + f.run_off);
       }
       continue;
     }
@@ -295,8 +296,8 @@ bool WorldServer::RobotsDone(wisdom::Time tick) {
       r.skipped = true;
       ++stats_.gate_skipped;
       const sim::RobotHandle& h = model_->robot(static_cast<int>(i));
-      std::fprintf(stderr, "simworld: lockstep goes on without robot %s/%d at t = %.3f s: %s\n",
-                   h.team.c_str(), h.number, wisdom::ToSeconds(tick), why);
+      spdlog::warn("lockstep goes on without robot {}/{} at t = {:.3f} s: {}", h.team, h.number,
+                   wisdom::ToSeconds(tick), why);
     }
   }
   if (gone == gated && stats_.robots_gone_t_s < 0) {

@@ -4,6 +4,7 @@
 // nets with their marking, from the bus (--domain) or a recording (--mcap).
 //   petrel-view --port P [--host 127.0.0.1] (--domain N [--transport ...] | --mcap FILE)
 //               [--nets DIR] [--web DIR] [--rate HZ]
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,7 @@
 #include "live_feed.h"
 #include "net_drawings.h"
 #include "petrel/services/bus_options.h"
+#include "petrel/services/log.h"
 #include "petrel/services/message_json.h"
 #include "petrel/services/shutdown_signal.h"
 #include "petrel/wisdom/field_geometry.h"
@@ -79,7 +81,9 @@ std::string ResolveWebDir(const std::string& option) {
 int main(int argc, char** argv) {
   using namespace petrel;
   services::ShutdownSignal shutdown;
+  services::InitLogging("petrel-view");
   CLI::App app{"petrel-view: a live view of a match in the browser"};
+  services::AddLogOptions(&app);
   services::BusOptions bus;
   services::AddBusOptions(&app, &bus, "tools");
   view::ViewServerOptions server_options;
@@ -131,7 +135,7 @@ int main(int argc, char** argv) {
     server.Stop();
     feed->Stop();
   } catch (const std::exception& e) {
-    std::cerr << "petrel-view: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 0;

@@ -1,5 +1,7 @@
 #include "net_drawings.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -33,8 +35,7 @@ NetDrawings::NetDrawings(const std::string& dir) {
       by_name_.emplace(file.stem().string(), index);
       entries_.push_back({std::move(doc.net), file.string()});
     } catch (const std::exception& e) {
-      std::cerr << "petrel-view: warning: net " << file.string() << " left out: " << e.what()
-                << "\n";
+      spdlog::warn("net {} left out: {}", file.string(), e.what());
     }
   }
 }
@@ -69,7 +70,7 @@ void NetDrawings::DrawAll(const std::atomic<bool>& stop) {
     try {
       Svg(entry.net.name());
     } catch (const std::exception& e) {
-      std::cerr << "petrel-view: warning: drawing " << entry.file << ": " << e.what() << "\n";
+      spdlog::warn("drawing {}: {}", entry.file, e.what());
     }
   }
 }

@@ -1,5 +1,7 @@
 #include "view_server.h"
 
+#include <spdlog/spdlog.h>
+
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
@@ -110,7 +112,7 @@ Response Handle(const Context& context, const Request& req) {
         }
       }
     } catch (const std::exception& e) {
-      std::cerr << "petrel-view: drawing net " << name << ": " << e.what() << "\n";
+      spdlog::error("drawing net {}: {}", name, e.what());
       return MakeResponse(req, http::status::internal_server_error, "text/plain",
                           std::string("cannot draw net ") + name + ": " + e.what() + "\n");
     }
@@ -208,8 +210,8 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
       const std::string what = std::string("bad message: ") + e.what();
       if (!logged_bad_message_) {
         logged_bad_message_ = true;
-        std::cerr << "petrel-view: client :" << peer_ << ": " << what
-                  << " (later bad messages of this client are not logged)\n";
+        spdlog::warn("client :{}: {} (later bad messages of this client are not logged)", peer_,
+                     what);
       }
       Queue(ControlMessage("error", {{"message", what}}));
     }
@@ -222,8 +224,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
     queue_.erase(writing ? std::next(queue_.begin()) : queue_.begin(), queue_.end());
     subscription_.reset();
     if (dropped_ > 0) {
-      std::cerr << "petrel-view: client :" << peer_ << ": " << dropped_
-                << " messages dropped (it read too slowly)\n";
+      spdlog::warn("client :{}: {} messages dropped (it read too slowly)", peer_, dropped_);
       dropped_ = 0;
     }
   }

@@ -9,7 +9,7 @@ target_link_libraries(petrel_board_emulator_core PUBLIC petrel::atlas nlohmann_j
 petrel_set_warnings(petrel_board_emulator_core)
 
 petrel_add_executable(petrel-board-emulator SOURCES main.cpp
-  DEPS petrel_board_emulator_core CLI11::CLI11)
+  DEPS petrel_board_emulator_core petrel_services_log CLI11::CLI11)
 
 if(PETREL_BUILD_TESTS)
   petrel_add_test(board_emulator_unit_test SOURCES test/boards_test.cpp

@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <stdlib.h>
 #include <sys/signalfd.h>
 #include <sys/stat.h>
@@ -31,6 +32,7 @@
 #include <vector>
 
 #include "boards.h"
+#include "petrel/services/log.h"
 
 namespace petrel::board_emulator {
 namespace {
@@ -368,6 +370,7 @@ Options ParseOptions(int argc, char** argv, bool* help_only) {
   CLI::App app{
       "petrel-board-emulator: a robot's motor and kicker boards on two pseudo-terminals "
       "(docs/serial-protocol.md); JSON lines on stdout"};
+  petrel::services::AddLogOptions(&app);
   Options o;
   std::string odometry_hz = "100", recharge_ms = "2000", version = "1", pose = "0,0,0", run_for,
               battery;
@@ -433,13 +436,14 @@ int main(int argc, char** argv) {
   sigaddset(&stop, SIGTERM);
   sigprocmask(SIG_BLOCK, &stop, nullptr);
   signal(SIGPIPE, SIG_IGN);  // a reader of stdout that went away is no reason to crash
+  petrel::services::InitLogging("petrel-board-emulator");
   Options options;
   try {
     bool help_only = false;
     options = ParseOptions(argc, argv, &help_only);
     if (help_only) return 0;
   } catch (const UsageError& e) {
-    std::cerr << "petrel-board-emulator: " << e.what() << " (see --help)\n";
+    spdlog::error("{} (see --help)", e.what());
     return 2;
   }
   try {
@@ -447,7 +451,7 @@ int main(int argc, char** argv) {
     if (signal_fd < 0) throw std::runtime_error(SystemError("signalfd"));
     return Run(options, signal_fd);
   } catch (const std::exception& e) {
-    std::cerr << "petrel-board-emulator: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

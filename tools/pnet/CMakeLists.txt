@@ -11,7 +11,9 @@ petrel_add_executable(pnet
     gspn_options.cpp
     solve_command.cpp
     sensitivity_command.cpp
-  DEPS petrel::cortex petrel::cortex_analysis petrel_graphviz CLI11::CLI11 nlohmann_json::nlohmann_json)
+    progress.cpp
+  DEPS petrel::cortex petrel::cortex_analysis petrel_graphviz petrel_services_log CLI11::CLI11
+       nlohmann_json::nlohmann_json)
 
 if(PETREL_BUILD_TESTS)
   petrel_add_test(pnet_test SOURCES test/pnet_test.cpp DEPS nlohmann_json::nlohmann_json

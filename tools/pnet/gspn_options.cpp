@@ -1,5 +1,6 @@
 #include "gspn_options.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "petrel/cortex/diagnostic.h"
 #include "petrel/cortex/rate_expression.h"
+#include "progress.h"
 
 namespace petrel::pnet {
 
@@ -22,7 +24,7 @@ void AddCommonOptions(CLI::App* app, GspnCliOptions* o) {
                   "TRANSITION.rate=VALUE (a number or a rate expression) or "
                   "TRANSITION.weight=VALUE; repeatable");
   app->add_flag("--json", o->json, "print the results as one JSON object");
-  app->add_flag("--quiet", o->quiet, "no progress on stderr");
+  app->add_flag("--quiet", o->quiet, "no progress lines in the log (stderr)");
   app->add_option("--method", o->method, "steady state: auto, direct, gauss-seidel or sor")
       ->check(CLI::IsMember({"auto", "direct", "gauss-seidel", "sor"}));
   app->add_option("--tolerance", o->tolerance,
@@ -89,33 +91,11 @@ cortex::GspnAnalysisRequest MakeRequest(const GspnCliOptions& o) {
   r.steady_options.omega = o.method == "sor" && o.omega == 1.0 ? 1.2 : o.omega;
   r.steady_options.max_iterations = o.max_iterations;
   r.transient_options.epsilon = o.epsilon;
-  // Progress on stderr for long runs: after two seconds, every second.
+  // Progress in the log for long runs (progress.h); --quiet: none.
   if (!o.quiet) {
-    const auto start = std::chrono::steady_clock::now();
-    auto late = [start] {
-      return std::chrono::steady_clock::now() - start > std::chrono::seconds(2);
-    };
-    r.space.progress = [late](const cortex::StateSpaceProgress& p) {
-      if (!late()) return;
-      std::fprintf(
-          stderr,
-          "pnet: %.1f s: %llu tangible markings (%llu expanded), %llu vanishing, %llu edges\n",
-          p.seconds, static_cast<unsigned long long>(p.tangible),
-          static_cast<unsigned long long>(p.expanded), static_cast<unsigned long long>(p.vanishing),
-          static_cast<unsigned long long>(p.edges));
-    };
-    auto solver = [late](const cortex::SolverProgress& p) {
-      if (!late()) return;
-      if (p.iterations > 0) {
-        std::fprintf(stderr, "pnet: %s: %.1f s: product %lld of %lld\n", p.phase, p.seconds,
-                     p.iteration, p.iterations);
-      } else {
-        std::fprintf(stderr, "pnet: %s: %.1f s: sweep %lld, largest relative change %.3g\n",
-                     p.phase, p.seconds, p.iteration, p.change);
-      }
-    };
-    r.steady_options.progress = solver;
-    r.transient_options.progress = solver;
+    r.space.progress = StateSpaceReporter();
+    r.steady_options.progress = SolverReporter(r.steady_options.tolerance);
+    r.transient_options.progress = SolverReporter(r.steady_options.tolerance);
   }
   return r;
 }
@@ -133,10 +113,10 @@ int RunReportingErrors(const char* command, const std::function<int()>& body) {
     for (const cortex::Diagnostic& d : e.diagnostics()) std::cerr << d.ToString() << "\n";
     return 1;
   } catch (const cortex::MeasureError& e) {
-    std::cerr << "pnet " << command << ": error: --measure: " << e.what() << "\n";
+    spdlog::error("{}: --measure: {}", command, e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "pnet " << command << ": error: " << e.what() << "\n";
+    spdlog::error("{}: {}", command, e.what());
     return 1;
   }
 }

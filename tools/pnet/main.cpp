@@ -1,5 +1,7 @@
 // pnet: the Petri net tool of Petrel. See docs/cortex.md ("The pnet tool").
 
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -7,11 +9,17 @@
 #include "commands.h"
 #include "gspn_commands.h"
 #include "petrel/cortex/diagnostic.h"
+#include "petrel/services/log.h"
 
 int main(int argc, char** argv) {
   using namespace petrel::pnet;
+  petrel::services::InitLogging("pnet");
   CLI::App app{"pnet: check, explore, draw and run Petri nets (PNML, ISO or PIPE2)"};
   app.require_subcommand(1);
+  // --log-level before or after the subcommand: subcommands made after this
+  // hand options they do not know to the main app.
+  app.fallthrough();
+  petrel::services::AddLogOptions(&app);
   CheckOptions check;
   ReachOptions reach;
   RenderOptions render;
@@ -36,7 +44,7 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "pnet: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
   return 2;

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "petrel/cortex/pnml.h"
 #include "petrel/cortex/reachability.h"
+#include "progress.h"
 
 namespace petrel::pnet {
 namespace {
@@ -35,7 +36,8 @@ void AddReachCommand(CLI::App* app, ReachOptions* options) {
   cmd->add_flag("--open-predicates", options->open_predicates,
                 "Let every predicate pair flip at any moment (verifies a behaviour net alone)");
   cmd->add_flag("--progress", options->progress,
-                "Report progress on stderr (the default when stderr is a terminal)");
+                "Report progress in the log (stderr, info; after 5 s, every 5 s): the default "
+                "when stderr is a terminal");
   cmd->add_flag("--no-liveness", options->no_liveness, "Skip the liveness pass");
   cmd->add_option("--deadlock-examples", options->deadlock_examples,
                   "How many deadlock markings to print (0: all; default 10)");
@@ -51,20 +53,11 @@ int RunReach(const ReachOptions& options) {
   reach.max_deadlock_examples = options.deadlock_examples == 0
                                     ? std::numeric_limits<std::size_t>::max()
                                     : options.deadlock_examples;
-  const bool tty = isatty(fileno(stderr)) != 0;
-  bool reported = false;
-  if (options.progress || tty) {
-    reach.progress = [tty, &reported](const cortex::ReachabilityProgress& p) {
-      std::fprintf(stderr, "%s[pnet reach] %s: %llu states, %llu done, %.0f states/s, %.1f s%s",
-                   tty ? "\r" : "", p.phase, static_cast<unsigned long long>(p.states),
-                   static_cast<unsigned long long>(p.done),
-                   p.seconds > 0 ? static_cast<double>(p.done) / p.seconds : 0.0, p.seconds,
-                   tty ? "   " : "\n");
-      reported = true;
-    };
+  if (options.progress || isatty(fileno(stderr)) != 0) {
+    reach.progress = ReachabilityReporter();
+    reach.progress_period_ms = 200;
   }
   const cortex::ReachabilityResult r = cortex::ExploreReachability(net, reach);
-  if (reported && tty) std::fprintf(stderr, "\n");
 
   std::vector<std::string> dead;
   for (cortex::TransitionId t : r.dead_transitions) dead.push_back(net.transition(t).name);

@@ -1,5 +1,7 @@
 #include "petrel/services/bus_options.h"
 
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -108,7 +110,7 @@ comms::ParticipantConfig ToParticipantConfig(const BusOptions& options, const st
                                          ? comms::RobotIdentity(options.team, options.robot)
                                          : options.default_identity);
   if (const std::string w = SecurityTransportWarning(config); !w.empty()) {
-    std::cerr << name << ": warning: " << w << "\n";
+    spdlog::warn("participant {}: {}", name, w);
   }
   config.faults.seed = options.fault_seed;
   for (const std::string& spec : options.faults) {

@@ -1,5 +1,7 @@
 #include "real_mode.h"
 
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include "petrel/comms/team_bus.h"
 #include "petrel/comms/wakeup.h"
 #include "petrel/robot/robot.h"
+#include "petrel/services/log.h"
 #include "robot_loop.h"
 
 namespace petrel::services {
@@ -19,6 +22,7 @@ namespace petrel::services {
 int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
   const RobotFile& f = o.file;
   const std::string who = f.team + "/" + std::to_string(f.robot);
+  InitLogging("petrel-robot " + who);
   const wisdom::Clock& clock = wisdom::SteadyClock::Instance();
 
   // The devices first: a robot that cannot reach its boards says so before
@@ -68,12 +72,12 @@ int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
                               {"camera", f.camera.source}}
                    .dump()
             << std::endl;
-  // Each device error is said once, on stderr; past a hundred they are counted.
+  // Each device error is said once, in the log; past a hundred they are counted.
   int reported = 0, unreported = 0;
   auto report = [&](const char* board, std::vector<std::string> errors) {
     for (const std::string& e : errors) {
       if (reported < 100) {
-        std::cerr << "petrel-robot " << who << ": " << board << ": " << e << std::endl;
+        spdlog::error("{}: {}", board, e);
         ++reported;
       } else {
         ++unreported;
@@ -93,7 +97,7 @@ int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
   const int rc = RunRobotLoop(robot, bus, wakeup, time, loop, shutdown, std::cout);
   bus.SetWakeup(nullptr);
   if (unreported > 0) {
-    std::cerr << "petrel-robot " << who << ": " << unreported << " more device errors\n";
+    spdlog::error("{} more device errors", unreported);
   }
   return rc;
 }

@@ -1,11 +1,14 @@
 #include "sim_mode.h"
 
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 
 #include "petrel/atlas/dds_devices.h"
 #include "petrel/comms/team_bus.h"
 #include "petrel/comms/wakeup.h"
 #include "petrel/robot/robot.h"
+#include "petrel/services/log.h"
 #include "robot_loop.h"
 
 namespace petrel::services {
@@ -57,6 +60,7 @@ class SimLoopTime final : public LoopTime {
 
 int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   const std::string who = o.bus.team + "/" + std::to_string(o.bus.robot);
+  InitLogging("petrel-robot " + who);
   // Everything on the world's clock, the bus's injected delays (--fault) too.
   wisdom::ManualClock sim_clock;
   comms::ParticipantConfig bus_config = ToParticipantConfig(o.bus, "petrel-robot/" + who);
@@ -94,13 +98,15 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   if (!clock.reader().WaitForWriters(1, wait) ||
       !devices.odometry.reader().WaitForWriters(1, wait) ||
       !devices.motors.writer().WaitForReaders(1, wait)) {
-    std::cerr << "petrel-robot " << who << ": no simulated world serves this robot on domain "
-              << o.bus.domain << " (start simworld with this team and robot)\n";
+    spdlog::error(
+        "no simulated world serves this robot on domain {} (start simworld with this team and "
+        "robot)",
+        o.bus.domain);
     return 3;
   }
   // The first tick waits for the world's clock.
   if (!clock.reader().WaitForData(milliseconds(5000))) {
-    std::cerr << "petrel-robot " << who << ": the world's clock does not tick\n";
+    spdlog::error("the world's clock does not tick");
     return 3;
   }
   SimLoopTime time(&clock);
