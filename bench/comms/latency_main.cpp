@@ -9,6 +9,7 @@
 //   comms_latency [--round-trips N] [--blocks B] [--security DIR]
 #include <signal.h>
 #include <spawn.h>
+#include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "latency.h"
+#include "petrel/services/log.h"
 #include "petrel/services/shutdown_signal.h"
 
 extern char** environ;
@@ -120,12 +122,12 @@ nlohmann::json Measure(const std::string& self, Payload payload, Wire wire, int 
   const double overhead = rs.median_us > 0 ? 100.0 * (bs.median_us / rs.median_us - 1.0) : 0;
   const char* base = secured ? "bus" : "raw";
   const char* measured = secured ? "secure" : "bus";
-  std::printf(
-      "%-11s %-4s | %s median %7.1f us  p99 %7.1f us | %s median %7.1f us  p99 %7.1f us"
-      " | %s overhead %+5.1f %% | lost %s %d %s %d\n",
+  // The case's row for people, in the log; stdout has the JSON line only.
+  spdlog::info(
+      "{:<11} {:<4} | {} median {:7.1f} us  p99 {:7.1f} us | {} median {:7.1f} us  p99 {:7.1f} us"
+      " | {} overhead {:+5.1f} % | lost {} {} {} {}",
       PayloadName(payload), WireName(wire), base, rs.median_us, rs.p99_us, measured, bs.median_us,
       bs.p99_us, measured, overhead, base, rs.lost, measured, bs.lost);
-  std::fflush(stdout);
   return {{"payload", PayloadName(payload)},
           {"wire", WireName(wire)},
           {"round_trips", rs.n},
@@ -140,7 +142,9 @@ nlohmann::json Measure(const std::string& self, Payload payload, Wire wire, int 
 int main(int argc, char** argv) {
   using namespace petrel::bench;
   petrel::services::ShutdownSignal shutdown;
+  petrel::services::InitLogging("comms_latency");
   CLI::App app{"comms_latency: round trips through the team bus and raw Fast DDS"};
+  petrel::services::AddLogOptions(&app);
   int round_trips = 5000;
   int blocks = 0;  // 0: alternate raw and bus every round trip
   std::string echo, payload_name = "world_info", wire_name = "shm";
@@ -176,10 +180,13 @@ int main(int argc, char** argv) {
   self[n] = '\0';
   nlohmann::json results = nlohmann::json::array();
   int next_domain = kFirstDomain;
+  petrel::services::Progress progress("cases", 4, std::chrono::seconds(5),
+                                      std::chrono::milliseconds(0));
   for (const Wire wire : {Wire::kSharedMemory, Wire::kUdpLoopback}) {
     for (const Payload payload : {Payload::kWorldInfo, Payload::kCommitment}) {
       results.push_back(Measure(self, payload, wire, next_domain, round_trips, blocks, security));
       next_domain += 2;
+      progress.Update(results.size());
     }
   }
   std::cout << nlohmann::json{{"comms_latency", results}}.dump() << std::endl;

@@ -3,7 +3,7 @@
 # suite's short run: 10 s; the documented run: 10 minutes.
 if(PETREL_BUILD_TESTS)
   petrel_add_executable(record_bench SOURCES record_bench.cpp NO_INSTALL
-    DEPS petrel::comms petrel::mcap petrel_test_subprocess CLI11::CLI11
+    DEPS petrel::comms petrel::mcap petrel_test_subprocess petrel_services_log CLI11::CLI11
          nlohmann_json::nlohmann_json)
   set_target_properties(record_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/bench)
   add_dependencies(record_bench petrel-record)

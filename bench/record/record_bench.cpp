@@ -6,6 +6,7 @@
 // the recorder's CPU (from /proc) and the file's bytes per minute.
 // One JSON line (docs/recording.md); exits 1 when a sample is missing.
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -26,6 +27,7 @@
 #include "petrel/comms/participant.h"
 #include "petrel/comms/recording.h"
 #include "petrel/mcap/reader.h"
+#include "petrel/services/log.h"
 #include "petrel/testing/subprocess.h"
 
 namespace petrel {
@@ -257,8 +259,10 @@ int Main(const Options& o) {
 }  // namespace petrel
 
 int main(int argc, char** argv) {
+  petrel::services::InitLogging("record_bench");
   CLI::App app{
       "record_bench: does petrel-record keep every sample of ten robots? (docs/recording.md)"};
+  petrel::services::AddLogOptions(&app);
   petrel::Options o;
   app.add_option("--duration", o.duration_s, "seconds of publishing")->check(CLI::PositiveNumber);
   app.add_option("--robots-per-team", o.robots_per_team, "robots of each of the two teams")
@@ -273,7 +277,7 @@ int main(int argc, char** argv) {
   try {
     return petrel::Main(o);
   } catch (const std::exception& e) {
-    std::cerr << "record_bench: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
 }

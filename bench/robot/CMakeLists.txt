@@ -4,7 +4,8 @@
 # process helper, so it needs the tests' support library.
 if(PETREL_BUILD_TESTS AND PETREL_BUILD_SIM)
   petrel_add_executable(robot_reaction_bench SOURCES reaction_bench.cpp NO_INSTALL
-    DEPS petrel::comms petrel_test_subprocess CLI11::CLI11 nlohmann_json::nlohmann_json)
+    DEPS petrel::comms petrel_test_subprocess petrel_services_log CLI11::CLI11
+         nlohmann_json::nlohmann_json)
   set_target_properties(robot_reaction_bench PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/bench)
   add_dependencies(robot_reaction_bench simworld petrel-robot)
@@ -23,7 +24,8 @@ endif()
 # and are skipped (77) without it.
 if(PETREL_BUILD_TESTS AND PETREL_BUILD_SIM)
   petrel_add_executable(commitment_bench SOURCES commitment_bench.cpp NO_INSTALL
-    DEPS petrel::comms petrel_referee petrel_test_subprocess CLI11::CLI11 nlohmann_json::nlohmann_json)
+    DEPS petrel::comms petrel_referee petrel_test_subprocess petrel_services_log CLI11::CLI11
+         nlohmann_json::nlohmann_json)
   set_target_properties(commitment_bench PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/bench)
   target_compile_definitions(commitment_bench PRIVATE PETREL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

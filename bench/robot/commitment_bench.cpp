@@ -51,6 +51,7 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -67,6 +68,7 @@
 #include "bench_common.h"
 #include "petrel/comms/participant.h"
 #include "petrel/referee/match_rules.h"
+#include "petrel/services/log.h"
 #include "petrel/wisdom/commitment.h"
 #include "petrel/wisdom/roles.h"
 
@@ -147,7 +149,7 @@ class Observations {
     std::lock_guard<std::mutex> lock(mutex_);
     const Clock::time_point now = Clock::now();
     if (verbose_ && behavior_[w.robot] != w.behavior) {
-      std::cerr << "robot " << w.robot << ": " << w.role << " / " << w.behavior << "\n";
+      spdlog::info("robot {}: {} / {}", w.robot, w.role, w.behavior);
     }
     const bool relational = w.behavior == kind_.taker || w.behavior == kind_.receiver;
     behavior_[w.robot] = w.behavior;
@@ -159,8 +161,8 @@ class Observations {
   void OnCommitment(const wisdom::CommitmentMessage& m) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (verbose_) {
-      std::cerr << "robot " << m.sender << ": " << wisdom::CommitmentKindName(m.kind) << " to "
-                << m.addressee << " (attempt " << m.attempt << ")\n";
+      spdlog::info("robot {}: {} to {} (attempt {})", m.sender, wisdom::CommitmentKindName(m.kind),
+                   m.addressee, m.attempt);
     }
     messages_.push_back({Clock::now(), m});
     if (hook_) hook_(m);
@@ -630,6 +632,9 @@ int Run(const BenchOptions& o) {
   };
 
   send(wisdom::RefereeCommandKind::kFirstHalf);
+  // Attempts done of those asked for, with the time left (a crash attempt
+  // goes with the ordinary one after it).
+  services::Progress progress("attempts", static_cast<std::uint64_t>(o.attempts));
   for (int a = 0; a < o.attempts; ++a) {
     if (o.crash) {
       const int c = a + o.crash_first;
@@ -638,9 +643,11 @@ int Run(const BenchOptions& o) {
       attempt([&](Clock::time_point foul_at) { crash(step, kill_requester, foul_at); });
     }
     attempt(nullptr);
+    progress.Update(static_cast<std::uint64_t>(a + 1),
+                    std::to_string(establish_s.size()) + " established");
     if (o.progress > 0 && (a + 1) % o.progress == 0 && a + 1 < o.attempts) {
       // A long run's figures so far (the same keys), so a run cut short still says something.
-      std::cerr << "commitment_bench: progress " << figures(a + 1).dump() << std::endl;
+      spdlog::info("figures so far {}", figures(a + 1).dump());
     }
   }
   send(wisdom::RefereeCommandKind::kStop);
@@ -662,7 +669,7 @@ int Run(const BenchOptions& o) {
   if (static_cast<double>(establish_s.size()) < o.min_established * o.attempts) {
     broken.push_back("established below --min-established");
   }
-  for (const std::string& b : broken) std::cerr << "commitment_bench: " << b << "\n";
+  for (const std::string& b : broken) spdlog::error("{}", b);
   return broken.empty() ? 0 : 1;
 }
 
@@ -670,9 +677,11 @@ int Run(const BenchOptions& o) {
 }  // namespace petrel
 
 int main(int argc, char** argv) {
+  petrel::services::InitLogging("commitment_bench");
   CLI::App app{
       "commitment_bench: commitment attempts between petrel-robot processes over DDS, "
       "with packet loss in network namespaces (docs/measurements-robot.md)"};
+  petrel::services::AddLogOptions(&app);
   petrel::BenchOptions o;
   app.add_option(
          "--kind", o.kind,
@@ -689,7 +698,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-netns", no_netns, "no namespaces, no loss: shared memory on this host");
   app.add_flag("--json", o.json, "one JSON line");
   app.add_option("--progress", o.progress,
-                 "every N attempts, the figures so far as a JSON line on stderr")
+                 "every N attempts, the figures so far (JSON) in the log on stderr")
       ->check(CLI::Range(1, 100000));
   app.add_flag("--crash", o.crash,
                "before every attempt, a crash attempt: SIGKILL R1 or R2 at one of the protocol's "
@@ -700,19 +709,19 @@ int main(int argc, char** argv) {
   app.add_option("--min-established", o.min_established,
                  "exit 1 when fewer attempts than this fraction were established (0-1)")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_flag("--verbose", o.verbose, "print every behaviour change and message on stderr");
+  app.add_flag("--verbose", o.verbose, "log every behaviour change and message (stderr)");
   CLI11_PARSE(app, argc, argv);
   o.netns = !no_netns;
   if (o.netns && geteuid() != 0) {
     // 77: what ctest takes for "skipped" (the suite's short run).
-    std::cerr << "commitment_bench: skipped: the network namespaces need root; run as root, or "
-                 "with --no-netns (no loss)\n";
+    spdlog::warn(
+        "skipped: the network namespaces need root; run as root, or with --no-netns (no loss)");
     return 77;
   }
   try {
     return petrel::Run(o);
   } catch (const std::exception& e) {
-    std::cerr << "commitment_bench: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
 }

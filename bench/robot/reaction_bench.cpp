@@ -18,6 +18,8 @@
 //    waking and deciding, both COMMITTED). The REQUEST -> first ACCEPT round
 //    trip runs inside the window and is reported on its own (accept).
 // Prints one JSON line with --json (docs/measurements-robot.md).
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
@@ -34,6 +36,7 @@
 #include "bench_common.h"
 #include "petrel/comms/participant.h"
 #include "petrel/comms/sim_messages.h"
+#include "petrel/services/log.h"
 #include "petrel/testing/subprocess.h"
 #include "petrel/wisdom/commitment.h"
 
@@ -250,6 +253,7 @@ int Run(const BenchOptions& o) {
   int handshake_failed = 0, stop_unmeasured = 0;
   send(wisdom::RefereeCommandKind::kFirstHalf);
   pause(0.5);
+  services::Progress progress("cycles", static_cast<std::uint64_t>(cycles));
   for (int cycle = 0; cycle <= cycles; ++cycle) {
     const Clock::time_point stop_at = send(wisdom::RefereeCommandKind::kStop);
     pause(1.0);
@@ -283,6 +287,8 @@ int Run(const BenchOptions& o) {
     }
     send(wisdom::RefereeCommandKind::kStart);
     pause(3.0);  // play: the robots drive about
+    progress.Update(static_cast<std::uint64_t>(cycle + 1),
+                    std::to_string(handshake_failed) + " handshakes failed");
   }
   send(wisdom::RefereeCommandKind::kEndGame);
   const double rtf = seen.RealTimeFactor();
@@ -327,9 +333,11 @@ int Run(const BenchOptions& o) {
 }  // namespace petrel
 
 int main(int argc, char** argv) {
+  petrel::services::InitLogging("robot_reaction_bench");
   CLI::App app{
       "robot_reaction_bench: referee STOP to zero wheel speed, and the static pass's "
       "handshake, for five petrel-robot --sim processes over DDS (docs/measurements-robot.md)"};
+  petrel::services::AddLogOptions(&app);
   petrel::BenchOptions o;
   app.add_option("--cycles", o.cycles, "STOP / FREEKICK / START cycles")
       ->check(CLI::Range(1, 10000));
@@ -346,7 +354,7 @@ int main(int argc, char** argv) {
   try {
     return petrel::Run(o);
   } catch (const std::exception& e) {
-    std::cerr << "robot_reaction_bench: error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 2;
   }
 }

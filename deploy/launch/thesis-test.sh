@@ -113,6 +113,14 @@ end_run() {  # RECORDER_PID
 
 passed=0
 runs=0
+series_t0=$(date +%s.%N)
+# "run K of N, ETA ...": the time left at the mean wall time of the runs so far.
+progress() {
+  awk -v a="$series_t0" -v b="$(date +%s.%N)" -v k="$runs" -v n="$seeds" 'BEGIN {
+    left = (b - a) / k * (n - k)
+    eta = left < 60 ? sprintf("%.0fs", left) : sprintf("%dm%02ds", int(left / 60), int(left % 60))
+    printf "run %d of %d%s", k, n, k < n ? ", ETA " eta : "" }'
+}
 for seed in $(seq "$first" $((first + seeds - 1))); do
   dir="$logs/seed-$seed"
   rm -rf "$dir"
@@ -129,9 +137,9 @@ for seed in $(seq "$first" $((first + seeds - 1))); do
   if python3 -c 'import json,sys; sys.exit(0 if json.loads(sys.argv[1])["passed"] else 1)' "$result"; then
     passed=$((passed + 1))
     [ $keep -eq 1 ] || rm -f "$dir/record.mcap" "$dir/record.jsonl"
-    say "  seed $seed: passed $(python3 -c 'import json,sys; r=json.loads(sys.argv[1]); print(r.get("what",""), "(rtf %.2f)" % r.get("real_time_factor",0))' "$result")"
+    say "  $(progress), seed $seed: passed $(python3 -c 'import json,sys; r=json.loads(sys.argv[1]); print(r.get("what",""), "(rtf %.2f)" % r.get("real_time_factor",0))' "$result")"
   else
-    say "  seed $seed: FAILED $(python3 -c 'import json,sys; r=json.loads(sys.argv[1]); print(r.get("what",""), "-", r["reason"])' "$result") (logs in $dir)"
+    say "  $(progress), seed $seed: FAILED $(python3 -c 'import json,sys; r=json.loads(sys.argv[1]); print(r.get("what",""), "-", r["reason"])' "$result") (logs in $dir)"
   fi
 done
 
