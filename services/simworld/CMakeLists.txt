@@ -24,10 +24,10 @@ petrel_add_executable(simworld SOURCES main.cpp
 
 # Localization and ball-tracking error of a robot driving for a minute.
 petrel_add_executable(sim_drive_bench SOURCES drive_bench.cpp NO_INSTALL
-  DEPS petrel_simworld_harness CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPS petrel_simworld_harness petrel_services_log CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # A robot's rendered camera as an MJPG AVI, to stand in for a camera read
 # through OpenCV VideoCapture (atlas::VideoCaptureCamera) in the real mode.
 petrel_add_executable(sim-camera-video SOURCES sim_camera_video.cpp
-  DEPS petrel::sim opencv_core opencv_imgproc opencv_videoio CLI11::CLI11
+  DEPS petrel::sim petrel_services_log opencv_core opencv_imgproc opencv_videoio CLI11::CLI11
        nlohmann_json::nlohmann_json)

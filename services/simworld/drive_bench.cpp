@@ -3,6 +3,8 @@
 // filter with the world's ground truth. Prints one JSON line.
 //
 //   sim_drive_bench --seconds 60 --camera synthetic|rendered [--width 320 --height 240]
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "lockstep_harness.h"
+#include "petrel/services/log.h"
 
 namespace {
 
@@ -42,7 +45,9 @@ struct Errors {
 }  // namespace
 
 int main(int argc, char** argv) {
+  petrel::services::InitLogging("sim_drive_bench");
   CLI::App app{"Localization and ball tracking of a driving robot against ground truth"};
+  petrel::services::AddLogOptions(&app);
   double seconds = 60.0;
   std::string camera = "synthetic";
   int width = 320, height = 240;
@@ -74,7 +79,7 @@ int main(int argc, char** argv) {
   config.spec.robot.camera.height_px = height;
   config.camera = simworld::ParseCameraMode(camera);
   if (config.camera == simworld::CameraMode::kNone) {
-    std::cerr << "sim_drive_bench: needs a camera (synthetic or rendered)\n";
+    spdlog::error("needs a camera (synthetic or rendered)");
     return 2;
   }
   config.camera_period =

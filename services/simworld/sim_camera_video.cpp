@@ -9,6 +9,8 @@
 // (sim::Renderer, EGL surfaceless), converted from the renderer's RGB to the
 // BGR that cv::VideoWriter takes and VideoCaptureCamera returns ("bgr8"), and
 // written as MJPG in an AVI (OpenCV's own writer: no ffmpeg needed).
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cmath>
@@ -24,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "petrel/services/log.h"
 #include "petrel/sim/model.h"
 #include "petrel/sim/renderer.h"
 #include "petrel/sim/simulation.h"
@@ -130,6 +133,7 @@ Options Parse(int argc, char** argv, bool* help_only) {
   CLI::App app{
       "sim-camera-video: render a robot's camera in the simulated world into an MJPG AVI "
       "(for atlas::VideoCaptureCamera); one JSON line on stdout"};
+  petrel::services::AddLogOptions(&app);
   Options o;
   std::string robot = "0,0,0", ball = "1.5,0", fps = "10";
   std::vector<std::string> obstacles;
@@ -257,6 +261,7 @@ int Run(const Options& o) {
 
 int main(int argc, char** argv) {
   using namespace petrel::simworld;
+  petrel::services::InitLogging("sim-camera-video");
   Options options;
   try {
     bool help_only = false;
@@ -264,13 +269,13 @@ int main(int argc, char** argv) {
     if (help_only) return 0;
     SpecOf(options);  // refuse a bad scene before building anything
   } catch (const UsageError& e) {
-    std::cerr << "sim-camera-video: " << e.what() << " (see --help)\n";
+    spdlog::error("{} (see --help)", e.what());
     return 2;
   }
   try {
     return Run(options);
   } catch (const std::exception& e) {
-    std::cerr << "sim-camera-video: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

@@ -19,7 +19,7 @@ class Phases {
     if (!progress_ || phase != phase_ || total != total_) {
       phase_ = phase;
       total_ = total;
-      progress_.emplace("pnet " + phase, total);
+      progress_.emplace(phase, total);
     }
     return *progress_;
   }
