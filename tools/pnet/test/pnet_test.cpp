@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -230,6 +231,27 @@ TEST(PnetConvertTest, RewritesADialectKeepingTheNet) {
 TEST(PnetTest, UsageErrorsExitWithTwo) {
   EXPECT_NE(Pnet("").status, 0);
   EXPECT_NE(Pnet("reach").status, 0);
+}
+
+// The one log format on stderr, and --log-level (or PETREL_LOG_LEVEL) before or
+// after the subcommand; stdout stays empty.
+TEST(PnetTest, LogsErrorsInTheOneFormatAtTheLevelAsked) {
+  const std::string bad =
+      "solve " + std::string(PETREL_SOURCE_DIR) +
+      "/cortex/nets/analysis/kanban/kanban-1.pnml --steady --measure 'x=bogus('";
+  const Result logged = Pnet(bad);
+  EXPECT_EQ(logged.status, 2);
+  EXPECT_EQ(logged.out, "");
+  EXPECT_THAT(logged.err, testing::ContainsRegex("^[0-9]{2}:[0-9]{2}:[0-9]{2}\\.[0-9]{3} pnet: "
+                                                 "error: solve: --measure: 'x=bogus\\('"));
+  EXPECT_EQ(Pnet(bad + " --log-level off").err, "");
+  EXPECT_THAT(Pnet("--log-level error " + bad).err, HasSubstr("pnet: error: solve: --measure:"));
+  setenv("PETREL_LOG_LEVEL", "off", 1);  // the environment, as a launcher sets it
+  const Result quiet = Pnet(bad);
+  unsetenv("PETREL_LOG_LEVEL");
+  EXPECT_EQ(quiet.status, 2);
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_EQ(Pnet("--log-level loud " + bad).status, 105);  // CLI11's validation error
 }
 
 }  // namespace
