@@ -68,9 +68,12 @@ if [ -n "${PETREL_RECORD:-}" ]; then
   for _ in $(seq 1 100); do grep -q '"event":"ready"' "$logs/record.jsonl" 2>/dev/null && break; sleep 0.1; done
 fi
 match_clock_start
+# --seconds only bounds a match whose robots never end it: in lockstep the
+# world's clock runs at several times real time before the box's first
+# command (the bridges wait for every reader), so no tight budget.
 "$bin/simworld" --per-team "$per_team" --camera synthetic "${pacing[@]}" \
   --transport "$PETREL_TRANSPORT" --sensor-hz "$sensor_hz" ${PETREL_SIMWORLD_ARGS:-} \
-  --seconds $((game_s + 60)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
+  --seconds $((game_s + 600)) --domain "$domain" > "$logs/simworld.jsonl" 2> "$logs/simworld.log" &
 world=$!
 match_pids+=("$world")
 # The referee box listens at once (any free port); it kicks off when the

@@ -86,8 +86,11 @@ run_one() {  # SEED DIR
   for _ in $(seq 1 100); do grep -q '"event":"ready"' "$dir/record.out.jsonl" 2>/dev/null && break; sleep 0.1; done
   match_clock_start
   local game_s=$match_game_s
+  # --seconds only bounds a run whose robots never end it: in lockstep the
+  # world's clock runs at several times real time before the box's first
+  # command (the bridge waits for every reader), so no tight budget.
   "$bin/simworld" "${match_world_args[@]}" --seed "$seed" --camera synthetic --rtf "$rtf" "${lockstep[@]}" \
-    --transport shm --sensor-hz 50 --seconds $((game_s + 30)) --domain "$domain" \
+    --transport shm --sensor-hz 50 --seconds $((game_s + 600)) --domain "$domain" \
     > "$dir/simworld.jsonl" 2> "$dir/simworld.log" &
   local world=$!
   match_pids+=("$world")
