@@ -4,6 +4,7 @@
 
 #include "petrel/wisdom/roles.h"
 #include "petrel/wisdom/world_model.h"
+#include "predicate_helpers.h"
 
 namespace petrel::wisdom {
 
@@ -16,8 +17,17 @@ Vec2 FoulPassDirection(const Vec2& ball) {
 std::optional<Pose2D> DribblePosition(const WorldModel& world) {
   const auto ball = world.BallOfTeam();
   if (!ball) return std::nullopt;
-  const Vec2 u = Normalized(world.field().opponent_goal() - ball->position, {1.0, 0.0});
-  const Vec2 p = ball->position - world.thresholds().dribble_distance * u;
+  const PredicateThresholds& t = world.thresholds();
+  Vec2 u = Normalized(world.field().opponent_goal() - ball->position, {1.0, 0.0});
+  // A ball an opponent is at is taken from the side we come from: going round
+  // it to the goal side loses the race to the ball (docs/baseline.md).
+  for (const Obstacle& o : internal::OpponentObstacles(world)) {
+    if (Distance(o.position, ball->position) <= t.contested_ball_distance) {
+      u = Normalized(ball->position - world.own().pose.position(), u);
+      break;
+    }
+  }
+  const Vec2 p = ball->position - t.dribble_distance * u;
   return Pose2D{p.x, p.y, Heading(u)};
 }
 

@@ -23,6 +23,25 @@ class PositionsTest : public ::testing::Test {
   Robot& dut_;
 };
 
+// With an opponent at the ball the robot takes it from where it comes
+// (against the baseline's strikers going round the ball lost the race).
+TEST_F(PositionsTest, AContestedBallIsTakenFromThisRobotsSide) {
+  dut_.Place({2.0, 4.0, 0.0});
+  dut_.See({5.0, 4.0});
+  Obstacle opponent;
+  opponent.position = {5.8, 4.2};
+  opponent.radius = 0.25;
+  opponent.confidence = 1.0;
+  dut_.world.mutable_own()->obstacles = {opponent};
+  const Pose2D p = *DribblePosition(dut_.world);
+  EXPECT_NEAR(p.x, 5.0 - 0.4, kTol);  // before the ball, on our side
+  EXPECT_NEAR(p.y, 4.0, kTol);
+  EXPECT_NEAR(p.theta, 0.0, kTol);                               // facing it
+  dut_.world.mutable_own()->obstacles[0].position = {7.0, 4.2};  // 2 m away: not contested
+  const Vec2 u = Normalized(Vec2{9.0, 0.0} - Vec2{5.0, 4.0}, {1.0, 0.0});
+  EXPECT_NEAR(DribblePosition(dut_.world)->theta, Heading(u), kTol);
+}
+
 TEST_F(PositionsTest, DribblePositionIsBehindTheBallFacingTheGoal) {
   EXPECT_FALSE(DribblePosition(dut_.world).has_value());
   EXPECT_FALSE(dut_.Eval("IsAtDribblePosition"));

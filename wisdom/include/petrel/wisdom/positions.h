@@ -24,7 +24,9 @@ enum class Corner : int { kOppLeft = 0, kOppRight = 1, kOwnLeft = 2, kOwnRight =
 Vec2 FoulPassDirection(const Vec2& ball);
 
 /// Move2DribblePosition: dribble_distance behind the team's ball, facing the
-/// opponent goal (thesis 3.3). nullopt if nobody knows the ball.
+/// opponent goal (thesis 3.3); with an opponent within contested_ball_distance
+/// of the ball, dribble_distance before it on this robot's side, facing it (the
+/// ball is taken from where the robot comes). nullopt if nobody knows the ball.
 std::optional<Pose2D> DribblePosition(const WorldModel& world);
 /// Move2TakeFoulPosition: take_foul_distance from the ball, on the side away
 /// from the receiver, facing the receiver (thesis 3.4.1 BehaviorFoulTaker).

@@ -77,6 +77,9 @@ struct PredicateThresholds {
   /// Robot centre to ball centre behind the ball at the dribble and take-foul
   /// positions (robot radius + ball radius + a few cm).
   double dribble_distance = 0.40;
+  /// DribblePosition: an opponent this close to the ball contests it; the
+  /// robot takes the ball from its own side instead of going round it.
+  double contested_ball_distance = 1.2;
   double take_foul_distance = 0.40;
   /// The receiver's distance from the ball at a static pass (thesis: "the
   /// minimal allowed distance"; the rules set none for teammates).
