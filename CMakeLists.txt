@@ -12,6 +12,7 @@ option(PETREL_BUILD_TESTS "Build the unit, multi-process and scenario tests." ${
 option(PETREL_BUILD_BENCH "Build the benchmarks under bench/." ${PROJECT_IS_TOP_LEVEL})
 option(PETREL_WERROR "Treat compiler warnings as errors (on in CI)." OFF)
 option(PETREL_BUILD_SIM "Build the MuJoCo world (sim/) and the simulator service." ON)
+option(PETREL_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; ASan + UBSan)." OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -48,6 +49,13 @@ if(PETREL_BUILD_TESTS)
 endif()
 if(PETREL_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+endif()
+
+if(PETREL_FUZZ)
+  # A build of its own (tests/fuzz/run.sh): every library instrumented for
+  # libFuzzer, ASan and UBSan; only what the fuzz targets link is configured.
+  include(tests/fuzz/FuzzBuild.cmake)
+  return()
 endif()
 
 # Libraries, in dependency order: each only links the ones above it.

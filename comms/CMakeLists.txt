@@ -26,6 +26,8 @@ if(PETREL_BUILD_TESTS)
                   DEPS petrel::comms petrel_idl fastrtps fastcdr petrel_test_support LABELS dds
                   TIMEOUT 120)
   target_include_directories(comms_rejected_samples_test PRIVATE src)
+  petrel_add_test(comms_decode_cdr_test SOURCES test/decode_cdr_test.cpp
+                  DEPS petrel::comms LABELS unit)
   petrel_add_test(comms_participant_test SOURCES test/participant_test.cpp
                   DEPS petrel::comms petrel_test_support LABELS dds TIMEOUT 120)
 endif()

@@ -35,6 +35,15 @@ add_test(NAME find_package_consumer
 set_tests_properties(find_package_consumer PROPERTIES FIXTURES_REQUIRED petrel_installed
                      LABELS unit TIMEOUT 600)
 
+# A short fuzz run of every input (tests/fuzz, docs/hardening.md): the fuzz
+# build (clang, ASan + UBSan) in <build>/fuzz-build, 3 s per target. Its first
+# run builds the instrumented libraries (minutes; ccache makes later ones
+# quick). run.sh exits 77, a skip saying why, without clang or libFuzzer.
+add_test(NAME fuzz_short
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_BINARY_DIR}/fuzz-build 3)
+set_tests_properties(fuzz_short PROPERTIES LABELS fuzz TIMEOUT 1800 SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK sim_match)
+
 # Code stays formatted with the repository's .clang-format.
 find_program(CLANG_FORMAT_EXECUTABLE clang-format)
 if(CLANG_FORMAT_EXECUTABLE)

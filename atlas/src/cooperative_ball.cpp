@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace petrel::atlas {
 namespace {
@@ -32,9 +33,13 @@ wisdom::BallEstimate CooperativeBall::Fuse(const wisdom::BallEstimate& own, doub
   std::vector<Candidate> c;
   auto add = [&](const wisdom::BallEstimate& b, wisdom::Time stamp, double pose_sigma) {
     if (b.confidence <= 0.0) return;
-    const double age = wisdom::ToSeconds(b.age) + std::max(0.0, wisdom::ToSeconds(now - stamp));
+    // Stamps come from the bus: one too far from now for 64 bits of
+    // nanoseconds is from no sensible time (and must not overflow).
+    std::int64_t since_ns = 0;
+    if (__builtin_sub_overflow(now.count(), stamp.count(), &since_ns)) return;
+    const double extra = std::max(0.0, wisdom::ToSeconds(wisdom::Duration(since_ns)));
+    const double age = wisdom::ToSeconds(b.age) + extra;
     if (age > params_.max_age) return;
-    const double extra = std::max(0.0, wisdom::ToSeconds(now - stamp));
     Candidate k;
     k.position = b.position + extra * b.velocity;
     k.velocity = b.velocity;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
 
 #include "petrel/atlas/ball_filter.h"
@@ -277,6 +279,32 @@ TEST(CooperativeBallTest, UsesTeammatesWhenBlindAndIgnoresOutliers) {
   // Too old reports are dropped.
   mate.stamp = Seconds(5.0);
   EXPECT_EQ(dut.Fuse(none, 0.05, CooperativeBall::ReportsOf({mate}), Seconds(10.0)).confidence,
+            0.0);
+}
+
+// Found by tests/fuzz (fuzz_worldstate): a stamp from the bus so far from now
+// that now - stamp overflowed 64 bits (undefined behaviour). Such a report is
+// from no sensible time: left out, the sensible one still used.
+TEST(CooperativeBallTest, AStampTooFarFromNowIsLeftOutWithoutOverflow) {
+  const CooperativeBall dut;
+  wisdom::WorldInfo far;
+  far.robot = 1;
+  far.stamp = wisdom::Time(std::numeric_limits<std::int64_t>::min());
+  far.ball.confidence = 0.9;
+  far.ball.position = {5.0, 5.0};
+  wisdom::WorldInfo near = far;
+  near.robot = 2;
+  near.stamp = wisdom::Time(8875082196097901100);
+  near.ball.position = {1.0, 2.0};
+  const wisdom::Time now(8875082196097901100);
+  const auto fused =
+      dut.Fuse(wisdom::BallEstimate{}, 0.05, CooperativeBall::ReportsOf({far, near}), now);
+  EXPECT_GT(fused.confidence, 0.5);
+  EXPECT_NEAR(fused.position.x, 1.0, 1e-9);
+  far.stamp = wisdom::Time(std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(dut.Fuse(wisdom::BallEstimate{}, 0.05, CooperativeBall::ReportsOf({far}),
+                     wisdom::Time(std::numeric_limits<std::int64_t>::min()))
+                .confidence,
             0.0);
 }
 

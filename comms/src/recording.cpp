@@ -209,6 +209,10 @@ template <typename T>
 T DecodeCdr(const std::uint8_t* data, std::size_t size) {
   using Wire = internal::WireType<T>;
   typename Wire::Checked type;
+  if (size < 4) {  // not even the encapsulation header (and memcpy wants a buffer)
+    throw CommsError(std::to_string(size) + " bytes are not a CDR sample of " + type.getName() +
+                     " (expected a 4-byte encapsulation header and the sample)");
+  }
   rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);

@@ -16,8 +16,12 @@ std::string Resolve(const std::string& base, const std::string& path) {
   return base.back() == '/' ? base + path : base + "/" + path;
 }
 
+// 1-based; a node without a place in the text (an empty document) is line 1.
+int Line(const YAML::Mark& mark) {
+  return mark.line < 0 ? 1 : mark.line + 1;
+}
 int Line(const YAML::Node& node) {
-  return node.Mark().line + 1;
+  return Line(node.Mark());
 }
 
 }  // namespace
@@ -31,7 +35,7 @@ HierarchyManifest ParseHierarchyManifest(std::string_view text, const std::strin
   try {
     doc = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
-    throw LoadError({MakeError(file, e.mark.line + 1, "malformed YAML: " + e.msg,
+    throw LoadError({MakeError(file, Line(e.mark), "malformed YAML: " + e.msg,
                                "a YAML mapping with root and nets")});
   }
   if (!doc.IsMap()) {
@@ -40,6 +44,11 @@ HierarchyManifest ParseHierarchyManifest(std::string_view text, const std::strin
   }
   const std::set<std::string> known = {"root", "level", "nets", "files"};
   for (const auto& entry : doc) {
+    if (!entry.first.IsScalar()) {
+      errors.push_back(MakeError(file, Line(entry.first), "a key is not a string",
+                                 "root, level, nets or files"));
+      continue;
+    }
     const std::string key = entry.first.as<std::string>();
     if (known.count(key) == 0) {
       errors.push_back(MakeError(file, Line(entry.first), "unknown key '" + key + "'",
@@ -99,7 +108,7 @@ HierarchyManifest ParseHierarchyManifest(std::string_view text, const std::strin
       }
     }
   } catch (const YAML::Exception& e) {
-    errors.push_back(MakeError(file, e.mark.line + 1, "bad value: " + e.msg, "a string"));
+    errors.push_back(MakeError(file, Line(e.mark), "bad value: " + e.msg, "a string"));
   }
   if (!errors.empty()) throw LoadError(std::move(errors));
   return out;

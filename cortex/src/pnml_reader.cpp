@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -301,7 +302,8 @@ PnmlDocument ReadPnmlString(std::string_view text, const std::string& file_name,
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     std::string what = doc.ErrorName();
     if (const char* detail = doc.ErrorStr()) what = detail;
-    diagnostics.Error(doc.ErrorLineNum(), "malformed XML: " + what, "well-formed XML");
+    // tinyxml2 gives line 0 for an empty document: the problem is at its start.
+    diagnostics.Error(std::max(1, doc.ErrorLineNum()), "malformed XML: " + what, "well-formed XML");
     throw LoadError(std::move(diagnostics.list()));
   }
   const tinyxml2::XMLElement* root = doc.RootElement();

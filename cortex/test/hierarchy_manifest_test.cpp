@@ -54,6 +54,23 @@ TEST(HierarchyManifestTest, ReportsProblemsWithLines) {
   EXPECT_THROW(ReadHierarchyManifest("/nonexistent.yaml"), LoadError);
 }
 
+// Found by tests/fuzz (fuzz_hierarchy_manifest): an empty manifest was
+// reported at line 0, and a key that is not a string escaped as yaml-cpp's
+// exception instead of a LoadError.
+TEST(HierarchyManifestTest, FuzzFindingsAreLoadErrorsWithALine) {
+  const auto errors = [](const std::string& text) {
+    try {
+      ParseHierarchyManifest(text, "r.yaml", "/d");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_THAT(errors(""), HasSubstr("r.yaml:1: error: the manifest is not a mapping"));
+  EXPECT_THAT(errors("root: T\n[a, b]: c\n"), HasSubstr("r.yaml:2: error: a key is not a string"));
+  EXPECT_THAT(errors("{x: 1}: 2\nroot: T\n"), HasSubstr("r.yaml:1: error: a key is not a string"));
+}
+
 TEST(LevelTest, NamesRoundTrip) {
   for (Level level :
        {Level::kTeamOrganizer, Level::kBehaviorCoordinator, Level::kBehaviorExecutor}) {

@@ -201,6 +201,12 @@ TEST(PnmlReaderTest, ReportsMalformedXmlWithItsLine) {
   EXPECT_EQ(ErrorsOf("<petri/>"), "bad.pnml:1: error: root element is <petri> (expected <pnml>)");
 }
 
+// Found by tests/fuzz (fuzz_pnml_*): tinyxml2 gives an empty document line 0.
+TEST(PnmlReaderTest, AnEmptyDocumentIsReportedAtLineOne) {
+  EXPECT_THAT(ErrorsOf(""), HasSubstr("bad.pnml:1: error: malformed XML"));
+  EXPECT_THAT(ErrorsOf("  \n"), HasSubstr("bad.pnml:1: error: malformed XML"));
+}
+
 TEST(PnmlReaderTest, ReportsDanglingAndDuplicateIds) {
   EXPECT_EQ(ErrorsOf(Iso("<place id=\"a\"/>\n<transition id=\"t\"/>\n"
                          "<arc id=\"x\" source=\"a\" target=\"nowhere\"/>")),

@@ -102,7 +102,7 @@ wisdom::RefereeCommand ParseRefBoxFrame(const std::string& frame, const TeamAddr
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(frame);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e400
     throw std::invalid_argument("not JSON (" + std::string(e.what()) +
                                 "); expected an object with a \"command\"");
   }

@@ -30,8 +30,8 @@ std::vector<ScriptedCommand> ParseRefereeScript(const std::string& text, const s
     if (!(words >> at)) continue;  // blank or comment
     char* end = nullptr;
     const double t = std::strtod(at.c_str(), &end);
-    if (*end != '\0' || t < 0) {
-      Fail(file, number, "time '" + at + "' is not a number of seconds >= 0");
+    if (*end != '\0' || !std::isfinite(t) || t < 0) {
+      Fail(file, number, "time '" + at + "' is not a finite number of seconds >= 0");
     }
     if (t < last) {
       Fail(file, number,

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "referee_script.h"
+
 namespace petrel::refbox {
 namespace {
 
@@ -140,6 +142,30 @@ TEST(ParseRefBoxFrameTest, BadFramesSayWhatWasExpected) {
   throws(R"({"command":"KICKOFF","targetTeam":")" + std::string(32, 'a') + R"("})",
          "is 32 characters and no --team-address maps it");
   throws(R"({"command":"KICKOFF","targetTeam":7})", "targetTeam is a JSON number");
+}
+
+// Found by tests/fuzz (fuzz_refbox_frame): a number JSON cannot hold escaped
+// as nlohmann's out_of_range, not the invalid_argument of the contract.
+TEST(ParseRefBoxFrameTest, ANumberTooLargeForJsonIsNotJson) {
+  const TeamAddresses teams;
+  EXPECT_THAT([&] { (void)ParseRefBoxFrame("431e3033333333333333331666666", teams); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("not JSON")));
+  EXPECT_THAT([&] { (void)ParseRefBoxFrame(R"({"command":"STOP","robotID":1e400})", teams); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("not JSON")));
+}
+
+// Found by tests/fuzz (fuzz_referee_script): a time past the largest double
+// (11e308) read as infinity and was accepted.
+TEST(RefereeScriptTest, ATimeThatIsNotFiniteIsRefused) {
+  for (const char* text :
+       {"11e308 FREEKICK m\n", "inf STOP\n", "nan STOP\n", "0 STOP\n1e999 START\n"}) {
+    EXPECT_THAT([&] { (void)services::ParseRefereeScript(text, "g.txt"); },
+                ThrowsMessage<std::invalid_argument>(HasSubstr("error: time '")))
+        << text;
+  }
+  EXPECT_THAT([] { (void)services::ParseRefereeScript("0 STOP\n1e999 START\n", "g.txt"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "g.txt:2: error: time '1e999' is not a finite number of seconds >= 0")));
 }
 
 TEST(FormatRefBoxFrameTest, RoundTripsEveryCommand) {

@@ -18,8 +18,12 @@ namespace {
 using cortex::Diagnostic;
 using cortex::MakeError;
 
+// 1-based; a node without a place in the text (an empty document) is line 1.
+int Line(const YAML::Mark& mark) {
+  return mark.line < 0 ? 1 : mark.line + 1;
+}
 int Line(const YAML::Node& node) {
-  return node.Mark().line + 1;
+  return Line(node.Mark());
 }
 
 std::string Resolve(const std::string& base, const std::string& path) {
@@ -188,7 +192,7 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
   try {
     doc = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
-    throw cortex::LoadError({MakeError(file, e.mark.line + 1, "malformed YAML: " + e.msg,
+    throw cortex::LoadError({MakeError(file, Line(e.mark), "malformed YAML: " + e.msg,
                                        "a robot file (docs/deploy.md)")});
   }
   MapReader top(doc, "the robot file", file, &errors, 1);

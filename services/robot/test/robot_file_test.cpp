@@ -114,6 +114,14 @@ TEST(RobotFileTest, NamesWhatIsMissingAndMalformedYaml) {
                   HasSubstr("/nonexistent/robot.yaml: error: cannot read the robot file")));
 }
 
+// Found by tests/fuzz (fuzz_robot_file): an empty file was reported at line 0.
+TEST(RobotFileTest, AnEmptyFileIsReportedAtLineOne) {
+  EXPECT_THAT([] { (void)ParseRobotFile("", "f.yaml", ""); },
+              ThrowsMessage<cortex::LoadError>(HasSubstr("f.yaml:1: error:")));
+  EXPECT_THAT([] { (void)ParseRobotFile("[a]: b\n", "f.yaml", ""); },
+              ThrowsMessage<cortex::LoadError>(HasSubstr("f.yaml:1: error:")));
+}
+
 // Every example file of deploy/robots is a valid robot file.
 TEST(RobotFileTest, TheDeployedExamplesRead) {
   int files = 0;
