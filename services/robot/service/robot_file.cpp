@@ -51,6 +51,10 @@ class MapReader {
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
     for (const auto& entry : node_) {
+      if (!entry.first.IsScalar()) {
+        Error(Line(entry.first), "a key in " + where_ + " is not a string", list);
+        continue;
+      }
       const std::string key = entry.first.as<std::string>();
       if (known.count(key) == 0) {
         Error(Line(entry.first), "unknown key '" + key + "' in " + where_, list);

@@ -114,12 +114,14 @@ TEST(RobotFileTest, NamesWhatIsMissingAndMalformedYaml) {
                   HasSubstr("/nonexistent/robot.yaml: error: cannot read the robot file")));
 }
 
-// Found by tests/fuzz (fuzz_robot_file): an empty file was reported at line 0.
+// Found by tests/fuzz (fuzz_robot_file): an empty file was reported at line 0;
+// a key that is not a string (as the manifest's fuzzing found) escaped as
+// yaml-cpp's exception.
 TEST(RobotFileTest, AnEmptyFileIsReportedAtLineOne) {
   EXPECT_THAT([] { (void)ParseRobotFile("", "f.yaml", ""); },
               ThrowsMessage<cortex::LoadError>(HasSubstr("f.yaml:1: error:")));
   EXPECT_THAT([] { (void)ParseRobotFile("[a]: b\n", "f.yaml", ""); },
-              ThrowsMessage<cortex::LoadError>(HasSubstr("f.yaml:1: error:")));
+              ThrowsMessage<cortex::LoadError>(HasSubstr("f.yaml:1: error: a key in")));
 }
 
 // Every example file of deploy/robots is a valid robot file.
