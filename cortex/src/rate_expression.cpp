@@ -92,6 +92,17 @@ class RateExpressionParser {
   }
 
   void Factor() {
+    // Each level of nesting is a few frames of recursion: bounded, so that
+    // a rate from a file cannot overflow the stack (found by tests/fuzz).
+    struct Nesting {
+      explicit Nesting(int* n) : n_(n) { ++*n_; }
+      ~Nesting() { --*n_; }
+      int* n_;
+    } nesting(&nesting_);
+    if (nesting_ > kMaxNesting) {
+      Fail("nested deeper than " + std::to_string(kMaxNesting) + " levels",
+           "a shallower expression");
+    }
     SkipSpace();
     if (pos_ >= text_.size()) Fail("unexpected end", "a number, #(place), min, max or (");
     const char c = text_[pos_];
@@ -166,6 +177,8 @@ class RateExpressionParser {
   RateExpression* out_;
   std::size_t pos_ = 0;
   int depth_ = 0;
+  static constexpr int kMaxNesting = 200;  // of '(', '-', min( and max(
+  int nesting_ = 0;
 };
 
 RateExpression RateExpression::Constant(double value) {

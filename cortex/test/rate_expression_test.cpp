@@ -74,5 +74,22 @@ TEST(RateExpressionTest, DeepExpressionsEvaluate) {
   EXPECT_EQ(Eval(text, 0, 0), 40.0);
 }
 
+// Found by tests/fuzz (fuzz_expressions): 4046 '(' overflowed the stack of
+// the recursive descent. Nesting is bounded; 150 levels still evaluate.
+TEST(RateExpressionTest, NestingIsBoundedInsteadOfOverflowingTheStack) {
+  for (const char open : {'(', '-'}) {
+    const std::string text = std::string(4046, open) + "1";
+    try {
+      RateExpression::Parse(text, Resolve);
+      ADD_FAILURE() << "accepted " << open;
+    } catch (const RateExpressionError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("nested deeper than 200 levels"));
+      EXPECT_EQ(e.column(), 201);
+    }
+  }
+  EXPECT_EQ(Eval(std::string(150, '(') + "2" + std::string(150, ')'), 0, 0), 2.0);
+  EXPECT_EQ(Eval(std::string(150, '-') + "2", 0, 0), 2.0);
+}
+
 }  // namespace
 }  // namespace petrel::cortex
