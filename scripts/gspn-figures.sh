@@ -102,7 +102,7 @@ set datafile missing "NaN"
 set key bottom right
 set grid
 set yrange [0:1]
-set xlabel "time since the commitment [s]"
+set xlabel "time since the REQUEST [s]"
 set ylabel "P(the receiver has had the ball by t)"
 set title "Case 2, $pass pass: model vs measured ($n passes caught)"
 plot "$out/case2-$pass-measured.csv" using 1:2 with lines lw 2 lc rgb "blue" title "model, guessed rates", \

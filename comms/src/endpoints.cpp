@@ -195,6 +195,11 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
   dds::Subscriber* subscriber = nullptr;
   dds::DataReader* reader = nullptr;
   std::string topic_name;
+  /// The topic's writers share this participant's clock (the team's topics:
+  /// a simulated team all on the world's): its stamps are checked against it.
+  /// The referee's commands are stamped by the bridge's own clock, the
+  /// devices' and the simulator's by the world: not checked.
+  bool stamps_on_our_clock = false;
   wisdom::Duration delay{0};
   std::unique_ptr<LossDecider> loss;
   MatchCounter matched;
@@ -275,7 +280,7 @@ struct Reader<T>::Impl : public dds::DataReaderListener {
     // A clock at zero has not started (a simulated robot before the world's
     // first tick): there is nothing yet to be ahead of.
     const wisdom::Time now = core->clock().Now();
-    if (config.max_stamp_lead.count() > 0 && now.count() != 0) {
+    if (stamps_on_our_clock && config.max_stamp_lead.count() > 0 && now.count() != 0) {
       limits.latest_stamp = now + config.max_stamp_lead;
     }
     return limits;
@@ -451,6 +456,7 @@ std::unique_ptr<Reader<T>> Participant::CreateReader(const EndpointOptions& opti
   auto impl = std::make_unique<typename Reader<T>::Impl>();
   impl->core = impl_->core;
   impl->topic_name = info.name;
+  impl->stamps_on_our_clock = info.scope == TopicScope::kTeam;
   const TopicFault fault = core.config().faults.For(info.short_name, info.name);
   impl->delay = fault.delay;
   if (fault.drop_fraction > 0.0) {

@@ -147,6 +147,12 @@ TEST(RejectedSamplesTest, TeamBusDropsCountsAndSaysBadSamplesOnceAndGoesOn) {
   bad_r.command(static_cast<idl::RefereeCommandKind>(40));
   send(referee_in, referee, testing::CdrOf<wisdom::RefereeCommand>(bad_r));
   send(referee_in, referee, testing::CdrOf<wisdom::RefereeCommand>(r));
+  // The referee's bridge stamps with its own steady clock, not the team's:
+  // a command stamped far ahead of the robot's clock is taken.
+  idl::RefereeCommand later = r;
+  later.stamp_ns(wisdom::Seconds(39044).count());
+  later.sequence(r.sequence() + 1);
+  send(referee_in, referee, testing::CdrOf<wisdom::RefereeCommand>(later));
 
   EXPECT_EQ(world_in.rejected(), 9u);
   EXPECT_EQ(commitment_in.rejected(), 4u);
@@ -165,7 +171,8 @@ TEST(RejectedSamplesTest, TeamBusDropsCountsAndSaysBadSamplesOnceAndGoesOn) {
   EXPECT_EQ(messages[0].sender, 2);
   std::vector<wisdom::RefereeCommand> commands;
   dut.TakeRefereeCommands(&commands);
-  EXPECT_EQ(commands.size(), 1u);
+  ASSERT_FALSE(commands.empty());
+  EXPECT_EQ(commands.back().stamp, wisdom::Seconds(39044));  // the bridge's clock: taken
 
   // One line per writer and kind of flaw, naming the writer and the flaw.
   const std::vector<std::string> said = lines.Get();

@@ -86,11 +86,14 @@ struct ParticipantConfig {
   /// participant's team naming a robot beyond it is dropped (docs/comms.md,
   /// "Checked samples"). 0: unknown; robot numbers are checked against 0..255.
   int team_size = 0;
-  /// A received sample stamped more than this ahead of the participant's clock
-  /// is dropped. Zero: stamps are not checked, the default, since the steady
-  /// clocks of two hosts count from their own boots; a simulated robot, whose
-  /// every clock is the world's, sets it. Not checked while the clock reads 0
-  /// (a simulated robot's clock before the world's first tick).
+  /// A received sample of the team's topics (WorldInfo, commitments, net
+  /// state: their writers share the team's clock) stamped more than this
+  /// ahead of the participant's clock is dropped. Zero: stamps are not
+  /// checked, the default, since the steady clocks of two hosts count from
+  /// their own boots; a simulated robot, whose team is all on the world's
+  /// clock, sets it. The referee's commands (the bridge's clock) are never
+  /// checked. Not checked while the clock reads 0 (a simulated robot's clock
+  /// before the world's first tick).
   wisdom::Duration max_stamp_lead{0};
   /// Where the participant's diagnostics go (a dropped sample), one line per
   /// call, from Fast DDS's threads. Empty: std::cerr.
