@@ -27,7 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "team"))
 
 from nets_executor import _dispatch  # noqa: E402
-from petri import Net, action  # noqa: E402
+from petri import Net, action, write_or_check  # noqa: E402
 
 A = action
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
@@ -136,34 +136,10 @@ def main():
                         help="compare with the files on disk instead of writing them")
     parser.add_argument("--root", default=ROOT, help="repository root (default: %(default)s)")
     args = parser.parse_args()
-    files = outputs()
-    folder = os.path.join(args.root, "cortex", "nets", "baseline")
-    stale = sorted(f for f in os.listdir(folder) if f.endswith(".pnml") and f not in files)
-    if args.check:
-        bad = []
-        for name, text in sorted(files.items()):
-            try:
-                with open(os.path.join(folder, name), encoding="utf-8") as f:
-                    if f.read() != text:
-                        bad.append(name + " differs")
-            except FileNotFoundError:
-                bad.append(name + " is missing")
-        bad += [f + " is not generated" for f in stale]
-        for line in bad:
-            print("baseline generate.py --check: cortex/nets/baseline/" + line, file=sys.stderr)
-        if bad:
-            print("baseline generate.py --check: rerun python3 " + GENERATOR, file=sys.stderr)
-            return 1
-        print("baseline generate.py --check: %d files up to date" % len(files))
-        return 0
-    for f in stale:
-        os.remove(os.path.join(folder, f))
-    for name, text in files.items():
-        with open(os.path.join(folder, name), "w", encoding="utf-8") as f:
-            f.write(text)
-    print("baseline generate.py: wrote %d files" % len(files))
-    return 0
-
+    files = {os.path.join("cortex", "nets", "baseline", name): text
+             for name, text in outputs().items()}
+    return write_or_check(files, args.root, os.path.join("cortex", "nets", "baseline"),
+                          GENERATOR, args.check)
 
 if __name__ == "__main__":
     sys.exit(main())

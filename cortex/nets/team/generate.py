@@ -21,6 +21,7 @@ sys.path.insert(0, HERE)
 import nets_coordinator  # noqa: E402
 import nets_doc  # noqa: E402
 import nets_executor  # noqa: E402
+import petri  # noqa: E402
 
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 
@@ -48,40 +49,8 @@ def main():
                         help="compare with the files on disk instead of writing them")
     parser.add_argument("--root", default=ROOT, help="repository root (default: %(default)s)")
     args = parser.parse_args()
-    files = outputs()
-    team_dir = os.path.join(args.root, "cortex", "nets", "team")
-    stale = sorted(f for f in os.listdir(team_dir)
-                   if f.endswith(".pnml")
-                   and os.path.join("cortex", "nets", "team", f) not in files)
-    if args.check:
-        bad = []
-        for rel, text in sorted(files.items()):
-            path = os.path.join(args.root, rel)
-            try:
-                with open(path, encoding="utf-8") as f:
-                    if f.read() != text:
-                        bad.append(rel + " differs")
-            except FileNotFoundError:
-                bad.append(rel + " is missing")
-        bad += [os.path.join("cortex", "nets", "team", f) + " is not generated" for f in stale]
-        for line in bad:
-            print("generate.py --check: " + line, file=sys.stderr)
-        if bad:
-            print("generate.py --check: rerun python3 cortex/nets/team/generate.py",
-                  file=sys.stderr)
-            return 1
-        print("generate.py --check: %d files up to date" % len(files))
-        return 0
-    for f in stale:
-        os.remove(os.path.join(team_dir, f))
-    for rel, text in files.items():
-        path = os.path.join(args.root, rel)
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(text)
-    print("generate.py: wrote %d files" % len(files))
-    return 0
-
+    return petri.write_or_check(outputs(), args.root, os.path.join("cortex", "nets", "team"),
+                                "cortex/nets/team/generate.py", args.check)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -16,6 +16,8 @@ marked places (places and transitions alternate), ordered top-down by
 discovery.
 """
 
+import os
+import sys
 from xml.sax.saxutils import escape
 
 LEVELS = ("team_organizer", "behavior_coordinator", "behavior_executor")
@@ -229,3 +231,40 @@ class Net:
                     '<type value="%s"/>' % kind, "</arc>"]
         out += ["</net>", "</pnml>", ""]
         return "\n".join(out)
+
+
+def write_or_check(files, root, folder, generator, check):
+    """The end of a net generator: `files` (path relative to `root` -> text)
+    written, or with `check` compared with the files on disk. A .pnml file in
+    `folder` (relative to `root`) that is not generated any more is removed,
+    or reported. Returns the exit code (1: --check found a difference)."""
+    here = os.path.join(root, folder)
+    stale = sorted(os.path.join(folder, f) for f in os.listdir(here)
+                   if f.endswith(".pnml") and os.path.join(folder, f) not in files)
+    name = os.path.basename(generator)
+    if check:
+        bad = []
+        for rel, text in sorted(files.items()):
+            try:
+                with open(os.path.join(root, rel), encoding="utf-8") as f:
+                    if f.read() != text:
+                        bad.append(rel + " differs")
+            except FileNotFoundError:
+                bad.append(rel + " is missing")
+        bad += [rel + " is not generated" for rel in stale]
+        for line in bad:
+            print("%s --check: %s" % (name, line), file=sys.stderr)
+        if bad:
+            print("%s --check: rerun python3 %s" % (name, generator), file=sys.stderr)
+            return 1
+        print("%s --check: %d files up to date" % (name, len(files)))
+        return 0
+    for rel in stale:
+        os.remove(os.path.join(root, rel))
+    for rel, text in files.items():
+        path = os.path.join(root, rel)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+    print("%s: wrote %d files" % (name, len(files)))
+    return 0
