@@ -151,7 +151,7 @@ TEST(RejectedSamplesTest, TeamBusDropsCountsAndSaysBadSamplesOnceAndGoesOn) {
   // a command stamped far ahead of the robot's clock is taken.
   idl::RefereeCommand later = r;
   later.stamp_ns(wisdom::Seconds(39044).count());
-  later.sequence(r.sequence() + 1);
+  later.sequence_number(r.sequence_number() + 1);
   send(referee_in, referee, testing::CdrOf<wisdom::RefereeCommand>(later));
 
   EXPECT_EQ(world_in.rejected(), 9u);
