@@ -23,8 +23,10 @@ void BM_FromWire(benchmark::State& state) {
   typename WireType<T>::Type wire;
   ToIdl(petrel::testing::Sample<T>(1), &wire);
   T plain;  // reused, as the reader's listener sample is
+  const ReceiveLimits limits;  // the checks a reader makes on arrival, cost included
   for (auto _ : state) {
-    FromIdl(wire, &plain);
+    auto flaw = FromIdl(wire, limits, &plain);
+    benchmark::DoNotOptimize(flaw);
     benchmark::DoNotOptimize(plain);
   }
 }
