@@ -22,7 +22,7 @@ template <typename T>
 void BM_FromWire(benchmark::State& state) {
   typename WireType<T>::Type wire;
   ToIdl(petrel::testing::Sample<T>(1), &wire);
-  T plain;  // reused, as the reader's listener sample is
+  T plain;                     // reused, as the reader's listener sample is
   const ReceiveLimits limits;  // the checks a reader makes on arrival, cost included
   for (auto _ : state) {
     auto flaw = FromIdl(wire, limits, &plain);

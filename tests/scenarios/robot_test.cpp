@@ -80,7 +80,8 @@ class OneRobot {
   std::unique_ptr<Robot> dut_;
 };
 
-TEST(RobotTest, StopsUntilRunningThenDefendsAndPublishesItsRole) {
+// A lone field robot supports (it looks for the ball; wisdom roles.h).
+TEST(RobotTest, StopsUntilRunningThenSupportsAndPublishesItsRole) {
   OneRobot r(2, scenarios::FieldPlayerManifest(), {-8.0, 1.0, 0.0}, {8.5, 0.0});  // unseen
   r.dut().mutable_body()->set_running(false);                                     // switched off
   const TickReport& t = r.Step();
@@ -91,7 +92,7 @@ TEST(RobotTest, StopsUntilRunningThenDefendsAndPublishesItsRole) {
   EXPECT_EQ(r.dut().body().last_wheels(), (std::array<double, 3>{0.0, 0.0, 0.0}));
   r.dut().mutable_body()->set_running(true);
   for (int i = 0; i < 3; ++i) r.Step();
-  EXPECT_EQ(r.dut().last_tick().role, "RoleDefender");
+  EXPECT_EQ(r.dut().last_tick().role, "RoleSupporter");
   EXPECT_EQ(r.dut().last_published().robot, 2);
   EXPECT_EQ(r.dut().last_published().team, "cyan");
   EXPECT_TRUE(r.dut().last_messages().empty());
@@ -132,13 +133,13 @@ TEST(RobotTest, PublishesItsRunningNetsMarkingsAndFiringsAtMostEveryPeriod) {
   ASSERT_EQ(r.network().net_state_count(), 2u);
   const wisdom::NetStateMessage& second = r.network().net_states().at(2);
   EXPECT_EQ(second.sequence_number, 2u);
-  bool defender = false;
+  bool supporter = false;
   bool fired = false;
   for (const wisdom::RunningNetState& n : second.nets) {
-    defender = defender || n.net == "RoleDefender";
+    supporter = supporter || n.net == "RoleSupporter";
     fired = fired || !n.fired.empty();
   }
-  EXPECT_TRUE(defender);
+  EXPECT_TRUE(supporter);
   EXPECT_TRUE(fired);  // the switch from RoleStop fired transitions
   EXPECT_EQ(r.dut().record().net_states_sent, 2u);
 }

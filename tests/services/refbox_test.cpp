@@ -74,7 +74,7 @@ TEST(RefereeScriptTest, ErrorsNameFileLineAndWhatWasExpected) {
   EXPECT_THAT([] { ParseRefereeScript("2 STOP\n1 START\n", "g"); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("g:2: error: time 1")));
   EXPECT_THAT([] { ParseRefereeScript("soon STOP\n", "g"); },
-              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("not a number")));
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("not a finite number")));
   EXPECT_THAT([] { ParseRefereeScript("1 STOP cyan 3 extra\n", "g"); },
               ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("unexpected 'extra'")));
   EXPECT_THAT([] { LoadRefereeScript("/nonexistent/game.txt"); },
