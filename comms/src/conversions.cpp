@@ -18,6 +18,15 @@ void PutString(const std::string& in, eprosima::fastrtps::fixed_string<N>* out, 
   }
   *out = in;
 }
+// An unbounded IDL string that carries at most @p bound characters (the
+// sequences of names: see idl/NetState.idl's `fired`).
+void PutString(const std::string& in, std::size_t bound, std::string* out, const char* field) {
+  if (in.size() > bound) {
+    throw CommsError(std::string(field) + " '" + in + "' is " + std::to_string(in.size()) +
+                     " characters; at most " + std::to_string(bound) + " fit on the wire");
+  }
+  *out = in;
+}
 
 template <typename Vector>
 void CheckBound(const Vector& v, std::size_t bound, const char* field) {
@@ -95,6 +104,16 @@ class Checker {
     if (size <= bound) return true;
     return Fail(field, i, 0, std::to_string(size) + " elements",
                 "at most " + std::to_string(bound));
+  }
+  // A name received as an unbounded string: at most @p bound characters and
+  // no NUL inside (what a bounded string's generated code would truncate).
+  bool NameWithin(const std::string& name, std::size_t bound, const char* field, std::size_t i = 0,
+                  std::size_t k = 0) {
+    if (name.size() <= bound && name.find('\0') == std::string::npos) return true;
+    return Fail(field, i, k,
+                std::to_string(name.size()) + " characters" +
+                    (name.find('\0') == std::string::npos ? "" : " with a NUL inside"),
+                "at most " + std::to_string(bound) + " characters, no NUL");
   }
   // A robot number of any team (-1 allowed when @p none_ok).
   bool Robot(int robot, const char* field, bool none_ok = false, std::size_t i = 0) {
@@ -194,7 +213,8 @@ void ToIdl(const wisdom::WorldInfo& in, idl::WorldInfo* out) {
   CheckBound(in.custom_flags, wisdom::kMaxCustomFlags, "WorldInfo.custom_flags");
   out->custom_flags().resize(in.custom_flags.size());
   for (std::size_t i = 0; i < in.custom_flags.size(); ++i) {
-    PutString(in.custom_flags[i], &out->custom_flags()[i], "WorldInfo.custom_flags[]");
+    PutString(in.custom_flags[i], wisdom::kMaxNameLength, &out->custom_flags()[i],
+              "WorldInfo.custom_flags[]");
   }
 }
 
@@ -215,6 +235,12 @@ std::optional<Flaw> FromIdl(const idl::WorldInfo& in, const ReceiveLimits& limit
       !c.Bound(in.obstacles().size(), wisdom::kMaxObstacles, "WorldInfo.obstacles") ||
       !c.Bound(in.custom_flags().size(), wisdom::kMaxCustomFlags, "WorldInfo.custom_flags")) {
     return c.Result();
+  }
+  for (std::size_t i = 0; i < in.custom_flags().size(); ++i) {
+    if (!c.NameWithin(in.custom_flags()[i], wisdom::kMaxNameLength, "WorldInfo.custom_flags[]",
+                      i)) {
+      return c.Result();
+    }
   }
   for (std::size_t i = 0; i < in.obstacles().size(); ++i) {
     const idl::Obstacle& o = in.obstacles()[i];
@@ -254,7 +280,7 @@ std::optional<Flaw> FromIdl(const idl::WorldInfo& in, const ReceiveLimits& limit
   out->sync = wisdom::SyncFlags(in.sync_flags());
   out->custom_flags.resize(in.custom_flags().size());
   for (std::size_t i = 0; i < in.custom_flags().size(); ++i) {
-    out->custom_flags[i] = in.custom_flags()[i].to_string();
+    out->custom_flags[i] = in.custom_flags()[i];
   }
   return std::nullopt;
 }
@@ -365,7 +391,7 @@ void ToIdl(const wisdom::NetStateMessage& in, idl::NetState* out) {
     CheckBound(net.fired, wisdom::kMaxFiredTransitions, "NetState.nets[].fired");
     o.fired().resize(net.fired.size());
     for (std::size_t k = 0; k < net.fired.size(); ++k) {
-      PutString(net.fired[k], &o.fired()[k], "NetState.nets[].fired[]");
+      PutString(net.fired[k], wisdom::kMaxNetStateName, &o.fired()[k], "NetState.nets[].fired[]");
     }
     o.fired_dropped(net.fired_dropped);
   }
@@ -387,6 +413,12 @@ std::optional<Flaw> FromIdl(const idl::NetState& in, const ReceiveLimits& limits
                  i)) {
       return c.Result();
     }
+    for (std::size_t k = 0; k < in.nets()[i].fired().size(); ++k) {
+      if (!c.NameWithin(in.nets()[i].fired()[k], wisdom::kMaxNetStateName,
+                        "NetState.nets[].fired[]", i, k)) {
+        return c.Result();
+      }
+    }
   }
   out->robot = in.robot();
   out->sequence_number = in.sequence_number();
@@ -405,7 +437,7 @@ std::optional<Flaw> FromIdl(const idl::NetState& in, const ReceiveLimits& limits
     }
     o.marked_dropped = net.marked_dropped();
     o.fired.resize(net.fired().size());
-    for (std::size_t k = 0; k < net.fired().size(); ++k) o.fired[k] = net.fired()[k].to_string();
+    o.fired = net.fired();
     o.fired_dropped = net.fired_dropped();
   }
   return std::nullopt;

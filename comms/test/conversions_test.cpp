@@ -6,7 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "petrel/comms/errors.h"
@@ -161,6 +163,65 @@ TEST(ConversionsTest, SequencesAtTheirBoundConvertAndOverItAreRefused) {
   EXPECT_THAT([&] { DecodeCdr<wisdom::WorldInfo>(cdr.data(), cdr.size()); },
               ::testing::ThrowsMessage<CommsError>(
                   HasSubstr("WorldInfo.obstacles is 33 elements, expected at most 32")));
+}
+
+// The names of a sequence (NetState's fired transitions, WorldInfo's custom
+// flags) travel as unbounded strings; their bound and "no NUL inside" are
+// checked on receipt.
+TEST(ConversionsTest, NamesInSequencesOverTheirBoundOrWithANulAreRefused) {
+  idl::NetState n = Wire(Sample<wisdom::NetStateMessage>());
+  ASSERT_FALSE(n.nets().empty());
+  n.nets()[0].fired() = {"ok", std::string(95, 'f')};
+  EXPECT_EQ(FlawOf<wisdom::NetStateMessage>(n), "");
+  n.nets()[0].fired()[1] += "f";
+  EXPECT_EQ(FlawOf<wisdom::NetStateMessage>(n),
+            "NetState.nets[0].fired[1]|96 characters|at most 95 characters, no NUL");
+  n.nets()[0].fired()[1] = std::string("a\0b", 3);
+  EXPECT_EQ(
+      FlawOf<wisdom::NetStateMessage>(n),
+      "NetState.nets[0].fired[1]|3 characters with a NUL inside|at most 95 characters, no NUL");
+
+  idl::WorldInfo w = Wire(Sample<wisdom::WorldInfo>());
+  w.custom_flags() = {std::string(31, 'c')};
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w), "");
+  w.custom_flags()[0] += "c";
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w),
+            "WorldInfo.custom_flags[0]|32 characters|at most 31 characters, no NUL");
+
+  wisdom::NetStateMessage plain = Sample<wisdom::NetStateMessage>();
+  plain.nets[0].fired = {std::string(96, 'f')};
+  idl::NetState wire;
+  EXPECT_THAT([&] { ToIdl(plain, &wire); },
+              ::testing::ThrowsMessage<CommsError>(HasSubstr("at most 95 fit")));
+}
+
+// Found by tests/fuzz (fuzz_cdr, tests/fuzz/seeds/fuzz_cdr/netstate-fired-oom):
+// a NetState of 143 bytes declaring 3.5 billion fired transitions made the
+// code fastddsgen writes for a sequence of *bounded* strings size the vector
+// (113 GB) before it read an element. For the unbounded form Fast CDR checks
+// a declared length against the bytes left first: the sample ends early.
+TEST(ConversionsTest, ASequenceLongerThanItsBytesIsRefusedBeforeAnythingIsAllocated) {
+  // The 4 bytes of a sequence's length just before its first string's length.
+  const auto declare_length = [](std::vector<std::uint8_t> cdr, const std::string& first) {
+    const auto at = std::search(cdr.begin(), cdr.end(), first.begin(), first.end());
+    EXPECT_NE(at, cdr.end());
+    const std::uint32_t huge = 0xD3800000u;
+    std::memcpy(&*(at - 8), &huge, 4);
+    return cdr;
+  };
+  wisdom::NetStateMessage m = Sample<wisdom::NetStateMessage>();
+  m.nets[0].fired = {"FiredMarker"};
+  const std::vector<std::uint8_t> net_state =
+      declare_length(testing::CdrOf<wisdom::NetStateMessage>(Wire(m)), "FiredMarker");
+  EXPECT_THAT([&] { DecodeCdr<wisdom::NetStateMessage>(net_state.data(), net_state.size()); },
+              ::testing::ThrowsMessage<CommsError>(HasSubstr("bytes ending inside the sample")));
+
+  wisdom::WorldInfo info = Sample<wisdom::WorldInfo>();
+  info.custom_flags = {"FlagMarker"};
+  const std::vector<std::uint8_t> world_info =
+      declare_length(testing::CdrOf<wisdom::WorldInfo>(Wire(info)), "FlagMarker");
+  EXPECT_THAT([&] { DecodeCdr<wisdom::WorldInfo>(world_info.data(), world_info.size()); },
+              ::testing::ThrowsMessage<CommsError>(HasSubstr("bytes ending inside the sample")));
 }
 
 // Every valid value of every enum converts to the same plain value; one past

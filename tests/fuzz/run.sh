@@ -40,16 +40,29 @@ if ! "$cxx" -print-file-name=libclang_rt.fuzzer-x86_64.a | grep -q /; then
   exit 77
 fi
 
+# The build's output goes to a log (its tail is printed when it fails), so that
+# what a run prints - in ctest's output too - is the targets' results.
+mkdir -p "$build/fuzz/logs"
+build_log=$build/fuzz/logs/build.log
+: >"$build_log"
+quiet() {
+  if ! "$@" >>"$build_log" 2>&1; then
+    tail -n 40 "$build_log" >&2
+    echo "$0: '$*' failed; the whole output is in $build_log" >&2
+    exit 2
+  fi
+}
+
 if [[ ! -f $build/CMakeCache.txt ]]; then
   launcher=()
   if command -v ccache >/dev/null; then
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
   fi
-  cmake -S "$src" -B "$build" -G Ninja -DPETREL_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  quiet cmake -S "$src" -B "$build" -G Ninja -DPETREL_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_C_COMPILER="$cc" -DPETREL_BUILD_TESTS=OFF \
-    -DPETREL_BUILD_BENCH=OFF -DPETREL_BUILD_SIM=OFF "${launcher[@]}" >&2
+    -DPETREL_BUILD_BENCH=OFF -DPETREL_BUILD_SIM=OFF "${launcher[@]}"
 fi
-cmake --build "$build" --target petrel_fuzz_targets -j "${PETREL_FUZZ_JOBS:-2}" >&2
+quiet cmake --build "$build" --target petrel_fuzz_targets -j "${PETREL_FUZZ_JOBS:-2}"
 
 # The seeds of each target: the repository's files of its format, and the
 # hand-made ones of tests/fuzz/seeds/<target>/. Files over 64 KiB are left out
@@ -110,6 +123,7 @@ for target in "${targets[@]}"; do
   dict=$here/dict/$(dict_of "$target").dict
   if [[ -f $dict ]]; then args+=(-dict="$dict"); fi
   before=$(find "$artifacts" -type f | wc -l)
+  touch "$log.start"
   status=0
   "$bin" "${args[@]}" "$corpus" "$seeds" >"$log" 2>&1 || status=$?
   after=$(find "$artifacts" -type f | wc -l)
@@ -120,6 +134,10 @@ for target in "${targets[@]}"; do
     failed=1
     echo "$target: see $log; the input is in $artifacts/" >&2
     grep -m 3 -E "ERROR|runtime error|fuzz check failed" "$log" >&2 || true
+    # The input itself, so a CI log alone tells what it was.
+    for a in $(find "$artifacts" -type f -newer "$log.start" 2>/dev/null | head -3); do
+      echo "$target: input $a ($(stat -c %s "$a") bytes): $(head -c 512 "$a" | od -An -v -tx1 | tr -d '\n' | head -c 1600)" >&2
+    done
   fi
   printf '{"target": "%s", "runs": %s, "crashes": %d, "seconds": %d, "corpus": "%s", "artifacts": "%s"}\n' \
     "$target" "${runs:-0}" "$crashes" "$seconds" "$corpus" "$artifacts"
