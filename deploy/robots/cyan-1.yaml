@@ -1,11 +1,11 @@
-# Robot 1 of team cyan (the goalkeeper), on its own computer:
+# Robot 1 of team cyan (a field player), on its own computer:
 #   deploy/launch/robot.sh deploy/robots/cyan-1.yaml
 # Every key is explained in docs/deploy.md ("The robot file").
 team: cyan               # the team's name, as the referee box spells it
 robot: 1
 team_size: 5
-goalkeeper: 1            # the team's keeper runs keeper.yaml; -1: no keeper
-start_pose: [-8.6, 0.0, 0.0]   # where it is placed: x, y [m], theta [rad], own goal at -x
+goalkeeper: 0            # the team's keeper runs keeper.yaml; -1: no keeper
+start_pose: [-6.0, 1.5, 0.0]   # where it is placed: x, y [m], theta [rad], own goal at -x
 control_hz: 50
 report_s: 1.0            # a status line every second (0: none)
 bus:

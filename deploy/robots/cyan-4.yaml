@@ -4,8 +4,8 @@
 team: cyan               # the team's name, as the referee box spells it
 robot: 4
 team_size: 5
-goalkeeper: 1            # the team's keeper runs keeper.yaml; -1: no keeper
-start_pose: [-2.0, 2.0, 0.0]   # where it is placed: x, y [m], theta [rad], own goal at -x
+goalkeeper: 0            # the team's keeper runs keeper.yaml; -1: no keeper
+start_pose: [-1.0, -0.5, 0.0]   # where it is placed: x, y [m], theta [rad], own goal at -x
 control_hz: 50
 report_s: 1.0            # a status line every second (0: none)
 bus:

@@ -38,9 +38,10 @@ set_tests_properties(sim_match_series_baseline PROPERTIES LABELS multiprocess TI
                      RUN_SERIAL TRUE)
 
 # petrel-robot's real mode on a robot file: the board emulator's ptys, a video
-# rendered by the sim's camera model, the referee box over DDS (domain 141).
+# rendered by the sim's camera model, the referee box over DDS (domain 141);
+# and bad samples from a raw writer, which the robot drops and plays on (144).
 petrel_add_test(real_robot_mode_test SOURCES real_robot_mode_test.cpp
-                DEPS petrel_test_subprocess nlohmann_json::nlohmann_json LABELS multiprocess
+                DEPS petrel_test_support nlohmann_json::nlohmann_json LABELS multiprocess
                 TIMEOUT 180)
 add_dependencies(real_robot_mode_test petrel-robot petrel-board-emulator petrel-refbox
                  sim-camera-video petrel-bus)

@@ -7,6 +7,12 @@
 // STOP over DDS. The wheel commands the emulator receives must follow the
 // robot's nets: towards the ball after the kick-off, zero at STOP. Real
 // processes and real time: every wait is for an event, with a timeout.
+//
+// The second test is issue 15's "the robot goes on": a raw writer on the bus
+// sends the robot samples that fail the checks on arrival (a teammate beyond
+// the team, a NaN pose, an unknown commitment kind, an unknown referee
+// command); the robot drops each, says each once on its log naming the writer,
+// counts them, and still plays the referee's kick-off.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -16,9 +22,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "petrel/comms/participant.h"
+#include "petrel/comms/writer.h"
+#include "petrel/testing/domains.h"
+#include "petrel/testing/sample_messages.h"
 #include "petrel/testing/subprocess.h"
 
 namespace petrel {
@@ -29,7 +41,6 @@ using std::chrono::milliseconds;
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
-constexpr int kDomain = 141;
 constexpr double kStartX = -1.5, kStartY = -0.5;  // the robot, facing +x
 constexpr double kBallX = 0.0, kBallY = 0.0;      // the centre spot
 
@@ -90,46 +101,94 @@ bool Moving(const json& wheels) {
   return false;
 }
 
-TEST(RealRobotModeTest, TheNetsDriveTheBoardsOfARobotFile) {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("petrel_real_robot_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const std::string video = (dir / "camera.avi").string();
-  {
-    testing::Subprocess render(
-        {testing::BinPath("sim-camera-video"), "--out", video, "--robot-pose",
-         std::to_string(kStartX) + "," + std::to_string(kStartY) + ",0", "--ball",
-         std::to_string(kBallX) + "," + std::to_string(kBallY), "--frames", "10", "--fps", "10"});
-    ASSERT_EQ(render.Wait(milliseconds(60000)), 0) << "sim-camera-video failed";
+// The robot of a robot file on emulated boards, its camera a rendered video;
+// its stderr (the participant's diagnostics among it) kept in a file.
+class RealRobotModeTest : public ::testing::Test {
+ protected:
+  void TearDown() override {
+    robot_.reset();
+    if (emulator_) emulator_->Terminate();
+    emulator_.reset();
+    if (!dir_.empty()) fs::remove_all(dir_);
   }
-  const Clock::time_point start = Clock::now();
-  Logs logs(start);
-  testing::Subprocess emulator({testing::BinPath("petrel-board-emulator"), "--link-dir",
-                                (dir / "boards").string(), "--start-pose",
-                                std::to_string(kStartX) + "," + std::to_string(kStartY) + ",0",
-                                "--quiet-wheels", "--battery-percent", "80"});
-  logs.Watch("emulator", &emulator);
-  ASSERT_TRUE(logs.WaitFor("emulator", milliseconds(10000),
-                           [](const json& j) { return IsEvent(j, "ready"); }));
 
-  const std::string config = (dir / "cyan-2.yaml").string();
-  std::ofstream(config) << "team: cyan\nrobot: 2\nteam_size: 1\ngoalkeeper: -1\n"
-                        << "start_pose: [" << kStartX << ", " << kStartY << ", 0.0]\n"
-                        << "control_hz: 50\nreport_s: 0.5\n"
-                        << "bus: {domain: " << kDomain << ", transport: loopback}\n"
-                        << "devices:\n"
-                        << "  motor_board: {port: " << (dir / "boards/motor").string() << "}\n"
-                        << "  kicker_board: {port: " << (dir / "boards/kicker").string() << "}\n"
-                        << "  gyro: motor_board\n"
-                        << "  camera: {source: camera.avi, loop: true, fps: 10}\n";
-  testing::Subprocess robot({testing::BinPath("petrel-robot"), "--config", config});
-  logs.Watch("robot", &robot);
-  ASSERT_TRUE(logs.WaitFor("robot", milliseconds(30000), [](const json& j) {
-    return IsEvent(j, "ready");
-  })) << "petrel-robot did not start on its robot file";
+  // Starts the emulator and the robot (team cyan, robot 0, a team of 1) on
+  // DDS domain @p domain; returns once both say they are ready.
+  void StartRobot(int domain) {
+    domain_ = domain;
+    dir_ = fs::path(::testing::TempDir()) /
+           ("petrel_real_robot_" + std::to_string(getpid()) + "_" + std::to_string(domain));
+    fs::create_directories(dir_);
+    const std::string video = (dir_ / "camera.avi").string();
+    {
+      testing::Subprocess render(
+          {testing::BinPath("sim-camera-video"), "--out", video, "--robot-pose",
+           std::to_string(kStartX) + "," + std::to_string(kStartY) + ",0", "--ball",
+           std::to_string(kBallX) + "," + std::to_string(kBallY), "--frames", "10", "--fps", "10"});
+      ASSERT_EQ(render.Wait(milliseconds(60000)), 0) << "sim-camera-video failed";
+    }
+    emulator_ = std::make_unique<testing::Subprocess>(std::vector<std::string>{
+        testing::BinPath("petrel-board-emulator"), "--link-dir", (dir_ / "boards").string(),
+        "--start-pose", std::to_string(kStartX) + "," + std::to_string(kStartY) + ",0",
+        "--quiet-wheels", "--battery-percent", "80"});
+    logs_.Watch("emulator", emulator_.get());
+    ASSERT_TRUE(logs_.WaitFor("emulator", milliseconds(10000),
+                              [](const json& j) { return IsEvent(j, "ready"); }));
+
+    const std::string config = (dir_ / "cyan-0.yaml").string();
+    std::ofstream(config) << "team: cyan\nrobot: 0\nteam_size: 1\ngoalkeeper: -1\n"
+                          << "start_pose: [" << kStartX << ", " << kStartY << ", 0.0]\n"
+                          << "control_hz: 50\nreport_s: 0.5\n"
+                          << "bus: {domain: " << domain << ", transport: loopback}\n"
+                          << "devices:\n"
+                          << "  motor_board: {port: " << (dir_ / "boards/motor").string() << "}\n"
+                          << "  kicker_board: {port: " << (dir_ / "boards/kicker").string() << "}\n"
+                          << "  gyro: motor_board\n"
+                          << "  camera: {source: camera.avi, loop: true, fps: 10}\n";
+    robot_stderr_ = dir_ / "robot.stderr";
+    robot_ = std::make_unique<testing::Subprocess>(std::vector<std::string>{
+        "/bin/sh", "-c", "exec \"$0\" \"$@\" 2>\"" + robot_stderr_.string() + "\"",
+        testing::BinPath("petrel-robot"), "--config", config});
+    logs_.Watch("robot", robot_.get());
+    ASSERT_TRUE(logs_.WaitFor("robot", milliseconds(30000), [](const json& j) {
+      return IsEvent(j, "ready");
+    })) << "petrel-robot did not start on its robot file";
+  }
+
+  // The robot's stderr so far, line by line.
+  std::vector<std::string> RobotStderr() const {
+    std::vector<std::string> lines;
+    std::ifstream in(robot_stderr_);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+
+  // The robot's summary at SIGTERM (it exits 0).
+  json StopRobot() {
+    EXPECT_EQ(kill(robot_->pid(), SIGTERM), 0);
+    const std::optional<Event> summary = logs_.WaitFor(
+        "robot", milliseconds(10000), [](const json& j) { return IsEvent(j, "summary"); });
+    EXPECT_TRUE(summary) << "no summary at SIGTERM";
+    EXPECT_EQ(robot_->Wait(milliseconds(10000)), 0);
+    return summary ? summary->line : json::object();
+  }
+
+  const Clock::time_point start_ = Clock::now();
+  Logs logs_{start_};
+  int domain_ = 0;
+  fs::path dir_;
+  fs::path robot_stderr_;
+  std::unique_ptr<testing::Subprocess> emulator_;
+  std::unique_ptr<testing::Subprocess> robot_;
+};
+
+TEST_F(RealRobotModeTest, TheNetsDriveTheBoardsOfARobotFile) {
+  ASSERT_NO_FATAL_FAILURE(StartRobot(testing::domains::kRealRobot));
+  const int kDomain = domain_;  // the test's own, for the commands below
+  Logs& logs = logs_;
 
   // The referee: STOP, our kick-off, START; STOP once the robot has moved.
-  const fs::path script = dir / "game.txt";
+  const fs::path script = dir_ / "game.txt";
   std::ofstream(script) << "0.0 STOP\n1.0 KICKOFF cyan\n3.0 START\n";
   testing::Subprocess refbox({testing::BinPath("petrel-refbox"), "--domain",
                               std::to_string(kDomain), "--transport", "loopback", "--script",
@@ -198,19 +257,109 @@ TEST(RealRobotModeTest, TheNetsDriveTheBoardsOfARobotFile) {
                             [](const json& j) { return IsEvent(j, "protocol_error"); }));
 
   // The robot's own account of the run, at SIGTERM.
-  ASSERT_EQ(kill(robot.pid(), SIGTERM), 0);
-  const std::optional<Event> summary = logs.WaitFor(
-      "robot", milliseconds(10000), [](const json& j) { return IsEvent(j, "summary"); });
-  ASSERT_TRUE(summary);
-  const json& s = summary->line;
+  const json s = StopRobot();
   EXPECT_EQ(s.at("mode"), "real");
   EXPECT_EQ(s.at("referee_commands"), 4);
+  EXPECT_EQ(s.at("samples_rejected"), 0);
   EXPECT_TRUE(s.at("action_failures").empty()) << s.dump();
   EXPECT_TRUE(s.at("role_s").contains("RoleAttacker")) << s.dump();
   EXPECT_GT(s.at("control_ticks").get<int>(), 100);
-  EXPECT_EQ(robot.Wait(milliseconds(10000)), 0);
-  emulator.Terminate();
-  fs::remove_all(dir);
+}
+
+TEST_F(RealRobotModeTest, ItDropsBadSamplesFromTheBusSaysSoOnceAndPlaysOn) {
+  ASSERT_NO_FATAL_FAILURE(StartRobot(testing::domains::kRealRobotBadSamples));
+  // A participant that claims to be cyan's robot 7 (in a team of 1) and
+  // writes with Petrel's own writers, which check only what fits the wire.
+  comms::ParticipantConfig config;
+  config.domain_id = domain_;
+  config.transport = comms::Transport::kLoopback;
+  config.team = "cyan";
+  config.robot = 7;
+  config.name = "bad-writer";
+  config.log = [](const std::string&) {};
+  auto raw = comms::Participant::Create(config);
+  auto world = raw->CreateWriter<wisdom::WorldInfo>();
+  auto commitments = raw->CreateWriter<wisdom::CommitmentMessage>();
+  auto referee = raw->CreateWriter<wisdom::RefereeCommand>();
+  ASSERT_TRUE(world->WaitForReaders(1, milliseconds(20000)));
+  ASSERT_TRUE(commitments->WaitForReaders(1, milliseconds(20000)));
+  ASSERT_TRUE(referee->WaitForReaders(1, milliseconds(20000)));
+
+  wisdom::WorldInfo beyond_team = testing::SampleWorldInfo("cyan", 7);
+  beyond_team.stamp = wisdom::Time(0);
+  wisdom::WorldInfo nan_pose = testing::SampleWorldInfo("cyan", 0);  // as if the robot itself
+  nan_pose.stamp = wisdom::Time(0);
+  nan_pose.pose.x = std::numeric_limits<double>::quiet_NaN();
+  wisdom::CommitmentMessage unknown_kind = testing::Sample<wisdom::CommitmentMessage>();
+  unknown_kind.team = "cyan";
+  unknown_kind.sender = 0;
+  unknown_kind.requester = 0;
+  unknown_kind.addressee = 0;
+  unknown_kind.stamp = wisdom::Time(0);
+  unknown_kind.kind = static_cast<wisdom::CommitmentKind>(9);
+  wisdom::RefereeCommand unknown_command = testing::Sample<wisdom::RefereeCommand>();
+  unknown_command.command = static_cast<wisdom::RefereeCommandKind>(40);
+
+  // Each is sent until the robot's log names its flaw, then five times more:
+  // still one line (best effort, a sample may be lost: what arrived is the
+  // log's business, not the count's).
+  const auto said = [this](const std::string& text) {
+    int n = 0;
+    for (const std::string& line : RobotStderr()) n += line.find(text) != std::string::npos;
+    return n;
+  };
+  const auto send_until_said = [&](auto& writer, const auto& sample, const std::string& text) {
+    const auto deadline = Clock::now() + milliseconds(20000);
+    while (said(text) == 0 && Clock::now() < deadline) {
+      writer.Write(sample);
+      logs_.Poll(milliseconds(50));  // keeps the children's pipes drained while it waits
+    }
+    ASSERT_EQ(said(text), 1) << "the robot did not say '" << text << "' in 20 s";
+    for (int i = 0; i < 5; ++i) {
+      writer.Write(sample);
+      logs_.Poll(milliseconds(20));
+    }
+  };
+  send_until_said(*world, beyond_team, "WorldInfo.robot is 7, expected a robot of team cyan, 0..0");
+  send_until_said(*world, nan_pose, "WorldInfo.pose is nan, expected a finite number");
+  send_until_said(*commitments, unknown_kind, "CommitmentMessage.kind is 9, expected 0..5");
+  send_until_said(*referee, unknown_command, "RefereeCommand.command is 40, expected 0..30");
+  logs_.Poll(milliseconds(500));
+  EXPECT_EQ(said("WorldInfo.robot is 7"), 1);
+  EXPECT_EQ(said("WorldInfo.pose is nan"), 1);
+  EXPECT_EQ(said("CommitmentMessage.kind is 9"), 1);
+  EXPECT_EQ(said("RefereeCommand.command is 40"), 1);
+  // Each line names the writer, the same participant on every topic.
+  const std::vector<std::string> lines = RobotStderr();
+  std::vector<std::string> drops;
+  for (const std::string& line : lines) {
+    if (line.find("dropped a sample from writer ") != std::string::npos) drops.push_back(line);
+  }
+  ASSERT_EQ(drops.size(), 4u) << ::testing::PrintToString(lines);
+  const std::string guid_prefix = drops[0].substr(drops[0].find("writer ") + 7, 20);
+  for (const std::string& line : drops) EXPECT_THAT(line, ::testing::HasSubstr(guid_prefix));
+
+  // The robot plays on: the referee's kick-off still takes it to the ball.
+  const fs::path script = dir_ / "game.txt";
+  std::ofstream(script) << "0.0 STOP\n1.0 KICKOFF cyan\n3.0 START\n";
+  testing::Subprocess refbox({testing::BinPath("petrel-refbox"), "--domain",
+                              std::to_string(domain_), "--transport", "loopback", "--script",
+                              script.string(), "--wait-for", "1", "--exit-when-done"});
+  logs_.Watch("refbox", &refbox);
+  ASSERT_TRUE(logs_.WaitFor("refbox", milliseconds(30000), [](const json& j) {
+    return IsEvent(j, "sent") && j.at("command").at("command") == "START";
+  }));
+  const std::optional<Event> moved =
+      logs_.WaitFor("emulator", milliseconds(20000), [](const json& j) {
+        if (!IsEvent(j, "wheels")) return false;
+        const json& p = j.at("pose");
+        return std::hypot(p[0].get<double>() - kStartX, p[1].get<double>() - kStartY) > 0.4;
+      });
+  EXPECT_TRUE(moved) << "after the bad samples the wheels did not take the robot 0.4 m in 20 s";
+
+  const json s = StopRobot();
+  EXPECT_EQ(s.at("referee_commands"), 3) << s.dump();  // the unknown one is not among them
+  EXPECT_GE(s.at("samples_rejected").get<int>(), 4) << s.dump();
 }
 
 }  // namespace

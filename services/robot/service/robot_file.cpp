@@ -210,6 +210,21 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
   top.Int("robot", &out.robot, true, 0, 255, "this robot's number in its team");
   top.Int("team_size", &out.team_size, false, 1, 16, "robots in the team, keeper included");
   top.Int("goalkeeper", &out.goalkeeper, false, -1, 255, "the team's keeper (-1: none)");
+  // Robots are numbered 0..team_size-1 on the bus: a teammate's samples with
+  // another number are dropped as not of the team (docs/comms.md).
+  const std::string numbers = "0.." + std::to_string(out.team_size - 1);
+  if (top.Has("robot") && out.robot >= out.team_size) {
+    top.Error(Line(top.Child("robot")),
+              "robot is " + std::to_string(out.robot) + " in a team of " +
+                  std::to_string(out.team_size),
+              "a number in " + numbers + " (robots are numbered from 0; team_size counts them)");
+  }
+  if (out.goalkeeper >= out.team_size) {
+    top.Error(Line(top.Child("goalkeeper")),
+              "goalkeeper is " + std::to_string(out.goalkeeper) + " in a team of " +
+                  std::to_string(out.team_size),
+              "a robot number in " + numbers + ", or -1 for none");
+  }
   top.Pose("start_pose", &out.start_pose, true);
   if (top.Has("nets")) {
     top.String("nets", &out.nets, false, "the folder with robot.yaml and keeper.yaml");

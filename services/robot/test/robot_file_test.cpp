@@ -102,6 +102,26 @@ devices:
           HasSubstr("cyan-3.yaml:12: error: unknown key 'lens' in camera"))));
 }
 
+// Robots are numbered 0..team_size-1 on the bus (a teammate's samples with
+// another number are dropped): a file that numbers its robots from 1 is
+// refused at the number, not found out on the field.
+TEST(RobotFileTest, ARobotOrKeeperNumberOutsideTheTeamIsRefused) {
+  const std::string bad = R"(team: cyan
+robot: 5
+team_size: 5
+goalkeeper: 5
+start_pose: [1, 2, 0]
+devices: {motor_board: {port: /dev/ttyUSB0}, kicker_board: {port: /dev/ttyUSB1}, gyro: motor_board,
+          camera: {source: /dev/video0}}
+)";
+  EXPECT_THAT([&] { (void)ParseRobotFile(bad, "cyan-5.yaml", ""); },
+              ThrowsMessage<cortex::LoadError>(AllOf(
+                  HasSubstr("cyan-5.yaml:2: error: robot is 5 in a team of 5 (expected a number "
+                            "in 0..4 (robots are numbered from 0; team_size counts them))"),
+                  HasSubstr("cyan-5.yaml:4: error: goalkeeper is 5 in a team of 5 (expected a "
+                            "robot number in 0..4, or -1 for none)"))));
+}
+
 TEST(RobotFileTest, NamesWhatIsMissingAndMalformedYaml) {
   EXPECT_THAT([] { (void)ParseRobotFile("team: cyan\n", "f.yaml", ""); },
               ThrowsMessage<cortex::LoadError>(AllOf(HasSubstr("the robot file has no robot"),

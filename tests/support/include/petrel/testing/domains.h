@@ -3,7 +3,7 @@
 /// DDS domain ids of the tests. Every test that opens a participant uses its own
 /// domain, so tests running in parallel (ctest -j) never hear each other.
 /// Ranges: 1-59 comms and services tests, 60-99 robot/team scenario tests,
-/// 100-143 simulator and atlas tests (141: the real robot mode), 150-159 the
+/// 100-144 simulator and atlas tests (141, 144: the real robot mode), 150-159 the
 /// robot benchmarks. Fast DDS allows 0..232.
 
 namespace petrel::testing::domains {
@@ -44,6 +44,8 @@ inline constexpr int kSecurityOutsider = 55;  ///< security_test: an unauthentic
 inline constexpr int kSecurityReferee = 56;   ///< security_test: a robot forging a referee STOP
 inline constexpr int kSecurityMatch = 57;     ///< security_test: a secured simulated match
 inline constexpr int kRejectedSamples = 58;   ///< rejected_samples_test: a raw writer's bad ones
+inline constexpr int kRealRobot = 141;        ///< real_robot_mode_test: boards, camera, referee
+inline constexpr int kRealRobotBadSamples = 144;  ///< real_robot_mode_test: bad samples to a robot
 // 135: tests/sim sim_match_processes; 138: sim_match_lockstep (both sim-match.sh);
 // 143: sim_match_series_baseline (deploy/launch/match_series.py).
 // 136: tests/view (petrel-view in a browser on a simulated match; a script's argument).

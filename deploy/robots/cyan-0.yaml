@@ -1,11 +1,11 @@
-# Robot 5 of team cyan (a field player), on its own computer:
-#   deploy/launch/robot.sh deploy/robots/cyan-5.yaml
+# Robot 0 of team cyan (the goalkeeper), on its own computer:
+#   deploy/launch/robot.sh deploy/robots/cyan-0.yaml
 # Every key is explained in docs/deploy.md ("The robot file").
 team: cyan               # the team's name, as the referee box spells it
-robot: 5
+robot: 0
 team_size: 5
-goalkeeper: 1            # the team's keeper runs keeper.yaml; -1: no keeper
-start_pose: [-1.0, -0.5, 0.0]   # where it is placed: x, y [m], theta [rad], own goal at -x
+goalkeeper: 0            # the team's keeper runs keeper.yaml; -1: no keeper
+start_pose: [-8.6, 0.0, 0.0]   # where it is placed: x, y [m], theta [rad], own goal at -x
 control_hz: 50
 report_s: 1.0            # a status line every second (0: none)
 bus:
