@@ -214,10 +214,10 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
   // another number are dropped as not of the team (docs/comms.md).
   const std::string numbers = "0.." + std::to_string(out.team_size - 1);
   if (top.Has("robot") && out.robot >= out.team_size) {
-    top.Error(Line(top.Child("robot")),
-              "robot is " + std::to_string(out.robot) + " in a team of " +
-                  std::to_string(out.team_size),
-              "a number in " + numbers + " (robots are numbered from 0; team_size counts them)");
+    top.Error(
+        Line(top.Child("robot")),
+        "robot is " + std::to_string(out.robot) + " in a team of " + std::to_string(out.team_size),
+        "a number in " + numbers + " (robots are numbered from 0; team_size counts them)");
   }
   if (out.goalkeeper >= out.team_size) {
     top.Error(Line(top.Child("goalkeeper")),
