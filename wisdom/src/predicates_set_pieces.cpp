@@ -178,11 +178,13 @@ bool ShouldIReceiveFoul(const WorldModel& world, PredicateMemory* memory) {
 }
 
 bool ShouldIFindFoulPosition(const WorldModel& world, PredicateMemory* memory) {
-  // Free kicks and throw-ins too, beyond 3.2.2 (docs/nets.md, FindFoulPosition).
-  const bool searched =
-      DroppedBall(world, memory) || OurKickOff(world, memory) || OurCornerKick(world, memory) ||
-      OppCornerKick(world, memory) || OurGoalKick(world, memory) || OurFreeKick(world, memory) ||
-      OppFreeKick(world, memory) || OurThrowIn(world, memory) || OppThrowIn(world, memory);
+  // Free kicks, throw-ins and our penalty too, beyond 3.2.2 (docs/nets.md,
+  // FindFoulPosition): a set piece of ours nobody sees has no taker.
+  const bool searched = DroppedBall(world, memory) || OurKickOff(world, memory) ||
+                        OurCornerKick(world, memory) || OppCornerKick(world, memory) ||
+                        OurGoalKick(world, memory) || OurFreeKick(world, memory) ||
+                        OppFreeKick(world, memory) || OurThrowIn(world, memory) ||
+                        OppThrowIn(world, memory) || OurPenalty(world, memory);
   if (!searched || world.BallOfTeam() || world.IsGoalkeeper(world.robot())) return false;
   const RoleDecision& d = FixedRoles(world, memory);
   if (d.role == Role::kSupporter) return true;

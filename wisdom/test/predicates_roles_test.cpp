@@ -410,6 +410,40 @@ TEST(RolesTeamTest, RolesFixedWhileNobodyKnewTheBallAreDecidedAgainWhenATeammate
   EXPECT_TRUE(searcher.Eval("ShouldITakeFoul"));
 }
 
+// Found by the thesis' Test01 (docs/thesis-tests.md): our penalty with the
+// whole team in its own half and the ball on the mark unseen had no taker
+// (nobody is ranked to an unknown ball) and nobody searched; the searchers go
+// to the opponent penalty area, and whoever finds the ball takes it.
+TEST(RolesTeamTest, OurPenaltyThatNobodySeesIsSearchedAndTakenByTheFinder) {
+  TestTeam team(4);
+  Robot& defender = team.robot(2);
+  Robot& searcher = team.robot(3);
+  Robot& other = team.robot(4);
+  defender.Place({-7.0, 0.0, 0.0});
+  searcher.Place({-4.0, 2.0, 0.0});
+  other.Place({-5.0, -3.0, 0.0});
+  team.ShareWorldInfo();
+  team.Referee(RefereeCommandKind::kPenalty, testing::kOurTeam);
+  EXPECT_FALSE(defender.Eval("ShouldIFindFoulPosition"));  // the defender nearest our goal stays
+  EXPECT_TRUE(searcher.Eval("ShouldIFindFoulPosition"));
+  EXPECT_TRUE(other.Eval("ShouldIFindFoulPosition"));
+  for (int r = 2; r <= 4; ++r) EXPECT_FALSE(team.robot(r).Eval("ShouldITakeFoul")) << r;
+  team.Advance(3.0);
+  searcher.Place({2.0, 0.5, 0.0});
+  searcher.See({6.0, 0.0});  // the penalty mark
+  team.ShareWorldInfo();
+  EXPECT_TRUE(searcher.Eval("ShouldITakeFoul"));
+  EXPECT_FALSE(other.Eval("ShouldIFindFoulPosition"));  // found: the search ends
+
+  // Their penalty is not searched: the start positions keep the rule
+  // distances from the mark.
+  TestTeam theirs(4);
+  for (int r = 2; r <= 4; ++r) theirs.robot(r).Place({-3.0 + r, 1.0, 0.0});
+  theirs.ShareWorldInfo();
+  theirs.Referee(RefereeCommandKind::kPenalty, testing::kTheirTeam);
+  for (int r = 2; r <= 4; ++r) EXPECT_FALSE(theirs.robot(r).Eval("ShouldIFindFoulPosition")) << r;
+}
+
 // Robot 2 of @p team sees @p ball from @p pose when our set piece @p kind
 // fixes the roles: it takes it and publishes RoleAttacker. Robot 3 is away.
 void FixTakerAttacking(TestTeam* team, RefereeCommandKind kind, Pose2D pose, Vec2 ball) {

@@ -278,8 +278,9 @@ def find_foul_position():
     net = _macro("FindFoulPosition", "3.2.2, table 5, A.7",
                  "Searches the ball in a set piece nobody sees it in, by set-piece type: our "
                  "kickoff at midfield, a corner in the corners, a dropped ball at the dropped-ball "
-                 "points, our goal kick in our penalty area, a free kick or a throw-in all over "
-                 "the field. Reached when the ball is found, not reached at START or STOP.",
+                 "points, our goal kick in our penalty area, our penalty in theirs, a free kick "
+                 "or a throw-in all over the field. Reached when the ball is found, not reached "
+                 "at START or STOP.",
                  ["The goal is reached at `BallPositionKnown` (the robot or a teammate found "
                   "it): wisdom's ShouldIFindFoulPosition turns false as soon as anyone knows the "
                   "ball, and the role must then place the robot relative to it.",
@@ -287,8 +288,11 @@ def find_foul_position():
                   "(BehaviorSearchDroppedBallPoints), unlike 3.2.2 (\"almost always a robot "
                   "sees the ball\"): the thesis' Test01 places the robots anywhere, and a "
                   "team that waits for a ball nobody sees lets the set-piece time run out "
-                  "(docs/thesis-tests.md). Their kick-off, goal kick and penalty are not: the "
-                  "start positions keep the rule distances from a ball whose spot is known.",
+                  "(docs/thesis-tests.md). So is our penalty (towards the opponent penalty "
+                  "area, BehaviorMove2OppPenaltyArea, which stops once the robot sees the "
+                  "ball): with the ball unseen no robot is ranked to it, so nobody would take "
+                  "it. Their kick-off, goal kick and penalty are not: the start positions keep "
+                  "the rule distances from a ball whose spot is known.",
                   "One priority per type orders the choice (they exclude each other); the "
                   "exits (found, START, STOP: the three priorities above the searches') come "
                   "before it, so a ball known at once ends the macro without a search."])
@@ -301,7 +305,8 @@ def find_foul_position():
                 ("OurFreeKick", A("BehaviorSearchDroppedBallPoints")),
                 ("OppFreeKick", A("BehaviorSearchDroppedBallPoints")),
                 ("OurThrowIn", A("BehaviorSearchDroppedBallPoints")),
-                ("OppThrowIn", A("BehaviorSearchDroppedBallPoints"))]
+                ("OppThrowIn", A("BehaviorSearchDroppedBallPoints")),
+                ("OurPenalty", A("BehaviorMove2OppPenaltyArea"))]
     for i, (kind, b) in enumerate(searches):
         net.t([stop], [b], [kind], priority=len(searches) - i)
     places = [stop]
