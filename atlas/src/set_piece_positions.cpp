@@ -223,7 +223,9 @@ Pose2D ThrowInDefendPosition(const ActionContext& c) {
     if (InOwnPenaltyAreaBody(c, p)) p = AlongPenaltyEdge(c, ball, p, d);
     return Facing(ClampToField(c, p), ball);
   }
-  return c.start_pose;
+  // Home, but never within the rule distance (thesis Test01, seed 19: a start
+  // posture 2.85 m from their throw-in).
+  return StartPositionClearOfBall(c);
 }
 
 Pose2D ReceiveFoulPosition(const ActionContext& c) {

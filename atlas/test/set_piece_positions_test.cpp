@@ -177,7 +177,24 @@ TEST(ThrowInDefendTest, TheTwoClosestCoverTheOthersGoHome) {
   EXPECT_GT(wisdom::Distance(first.position(), second.position()), 1.5);
   c.pose = {-8.0, -5.0, 0.0};
   EXPECT_EQ(RankByBallDistance(c), 2);
+  c.team.set_piece = wisdom::SetPieceType::kThrowIn;
+  c.team.set_piece_side = wisdom::Side::kTheirs;
   EXPECT_EQ(ThrowInDefendPosition(c), c.start_pose);
+  // A start posture within the rule distance is left for the rule circle
+  // (thesis Test01, seed 19: a posture 2.85 m from the ball).
+  c = WithBall(-3.86, 5.5, Role::kSupporter);
+  c.team.set_piece = wisdom::SetPieceType::kThrowIn;
+  c.team.set_piece_side = wisdom::Side::kTheirs;
+  c.robot = 3;
+  c.pose = {-0.1, -4.9, 0.0};
+  c.start_pose = {-2.5, 3.0, 0.0};
+  c.team.teammates = {far, near};
+  c.team.teammates[0].pose = {-3.0, 4.0, 0.0};
+  c.team.teammates[1].pose = {-4.0, 4.5, 0.0};
+  ASSERT_EQ(RankByBallDistance(c), 2);
+  const wisdom::Pose2D home = ThrowInDefendPosition(c);
+  EXPECT_GE(wisdom::Distance(home.position(), c.ball.position), 3.0);
+  EXPECT_TRUE(c.field.InField(home.position(), -c.robot_radius));
 }
 
 // The static-pass postures are wisdom's (positions.h), so the IsAt...

@@ -45,7 +45,8 @@ wisdom::Pose2D CornerKickDefendPosition(const ActionContext& c);
 /// Throw-in (Figure 13): the closest robot between the ball and our goal at the
 /// rule distance, the second closest at the rule distance straight into the
 /// field (at least 40 degrees from the first), everybody else at its start
-/// position.
+/// position, or on the rule circle when that is too near the ball
+/// (StartPositionClearOfBall).
 wisdom::Pose2D ThrowInDefendPosition(const ActionContext& c);
 
 /// Receiver of a static pass (3.4.1): thresholds.receive_foul_distance from the
