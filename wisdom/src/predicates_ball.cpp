@@ -71,6 +71,19 @@ bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory) {
   return has_ball && in_range && aimed && internal::SegmentClear(world, me.position(), aim);
 }
 
+bool ClearanceOpportunity(const WorldModel& world, PredicateMemory* memory) {
+  const PredicateThresholds& t = world.thresholds();
+  const Pose2D& me = world.own().pose;
+  if (!HasBall(world, memory) || me.x >= t.clearance_max_x ||
+      std::fabs(WrapAngle(me.theta)) > t.clearance_max_angle) {
+    return false;
+  }
+  for (const Obstacle& o : internal::OpponentObstacles(world)) {
+    if (Distance(o.position, me.position()) - o.radius <= t.clearance_pressure) return true;
+  }
+  return false;
+}
+
 bool IsNearOppGoal(const WorldModel& world, PredicateMemory* memory) {
   const PredicateThresholds& t = world.thresholds();
   return BelowWithHysteresis(Distance(world.own().pose.position(), world.field().opponent_goal()),

@@ -105,6 +105,32 @@ TEST_F(BallTest, KickerOn) {
   EXPECT_FALSE(dut_.Eval("KickerOn"));
 }
 
+// With the ball in our half and an opponent at it, the attacker kicks it
+// forward at once: only facing their half, and only under pressure.
+TEST_F(BallTest, ClearanceOpportunity) {
+  own().has_ball = true;
+  dut_.Place({-6.0, 1.0, Degrees(20.0)});
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));  // nobody near: dribble on
+  Obstacle striker;
+  striker.position = {-5.0, 2.0};
+  striker.radius = 0.25;
+  striker.confidence = 1.0;
+  own().obstacles = {striker};
+  EXPECT_TRUE(dut_.Eval("ClearanceOpportunity"));
+  dut_.Place({-6.0, 1.0, Degrees(120.0)});  // facing our own goal line's side
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
+  dut_.Place({1.0, 1.0, 0.0});  // their half: dribble and shoot as before
+  own().obstacles[0].position = {2.0, 1.5};
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
+  dut_.Place({-6.0, 1.0, 0.0});
+  own().obstacles[0].position = {-3.0, 1.0};  // 3 m away: not pressed
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
+  own().obstacles[0].position = {-5.0, 1.0};
+  own().has_ball = false;
+  team_.Advance(1.0);
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
+}
+
 TEST_F(BallTest, ShootingOpportunity) {
   own().has_ball = true;
   dut_.Place({5.0, 0.5, 0.0});  // 4 m out, aiming at y = 0.5: inside the posts

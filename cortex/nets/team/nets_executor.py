@@ -80,6 +80,10 @@ def base_attack():
                "goal area); `Kick` goes back to `Dribble2Goal` if the robot still holds the ball "
                "and neither reason holds any more, and to `Move2DribblePosition` once the ball "
                "has left.",
+               "`Kick` also at `ClearanceOpportunity` (beyond 3.3): with the ball in our half, "
+               "facing theirs, an opponent at it, the ball is kicked forward at once; a team "
+               "that dribbles out of its own third against a swarm loses the ball in front of "
+               "its goal (the baseline opponent, docs/measurements-sim.md).",
                "A robot that holds the ball (`HasBall`, e.g. it rolled into the drum) "
                "dribbles from wherever it is.",
                "`Move2OppPenaltyArea` (table 6) waits at the edge of the penalty area while the "
@@ -104,6 +108,8 @@ def base_attack():
     net.t([d], [m], ["!HasBall"])
     net.t([d], [k], ["HasBall", "IsAtOppPenaltyArea"])
     net.t([d], [k], ["HasBall", "!IsAtOppPenaltyArea", "KickerOn", "ShootingOpportunity"])
+    net.t([d], [k], ["HasBall", "!IsAtOppPenaltyArea", "KickerOn", "!ShootingOpportunity",
+                     "!IsNearOppGoal", "ClearanceOpportunity"])
     near = ["HasBall", "!IsAtOppPenaltyArea", "KickerOn", "!ShootingOpportunity", "IsNearOppGoal"]
     net.t([d, "Dribble2ScoreNext"], [ds, "Aim2ScoreNext"], near, priority=2)
     net.t([d, "Aim2ScoreNext"], [ai, "Dribble2ScoreNext"], near, priority=1)
@@ -114,7 +120,8 @@ def base_attack():
         net.t([approach], [d], ["HasBall", "!ShootingOpportunity", "!IsAtOppPenaltyArea",
                                 "!IsNearOppGoal"])
     net.t([k], [m], ["!HasBall"])
-    net.t([k], [d], ["HasBall", "!ShootingOpportunity", "!IsAtOppPenaltyArea"])
+    net.t([k], [d], ["HasBall", "!ShootingOpportunity", "!IsAtOppPenaltyArea",
+                     "!ClearanceOpportunity"])
     return net
 
 

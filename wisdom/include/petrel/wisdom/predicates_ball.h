@@ -28,6 +28,10 @@ bool KickerOn(const WorldModel& world, PredicateMemory* memory);
 /// goal line inside the posts by goal_post_margin, and no opponent obstacle
 /// on the way (thesis 3.3, BehaviorBaseAttack).
 bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory);
+/// HasBall in our half (x < clearance_max_x), facing the opponent half within
+/// clearance_max_angle, an opponent obstacle within clearance_pressure: the
+/// attacker kicks the ball forward at once (beyond thesis 3.3).
+bool ClearanceOpportunity(const WorldModel& world, PredicateMemory* memory);
 /// Within shoot_range (the band of ShootingOpportunity's range test) of the
 /// opponent goal's centre: "near the opponent goal", where an attacker with an
 /// operational kicker leaves Dribble2Goal for Dribble2Score or Aim2Score
