@@ -13,6 +13,9 @@ option(PETREL_BUILD_BENCH "Build the benchmarks under bench/." ${PROJECT_IS_TOP_
 option(PETREL_WERROR "Treat compiler warnings as errors (on in CI)." OFF)
 option(PETREL_BUILD_SIM "Build the MuJoCo world (sim/) and the simulator service." ON)
 option(PETREL_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; ASan + UBSan)." OFF)
+set(PETREL_SANITIZE "" CACHE STRING
+    "Instrument every target: 'address' (ASan + UBSan) or 'thread' (TSan); scripts/sanitize.sh")
+set_property(CACHE PETREL_SANITIZE PROPERTY STRINGS "" address thread)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -49,6 +52,19 @@ if(PETREL_BUILD_TESTS)
 endif()
 if(PETREL_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+endif()
+
+# A sanitizer build (scripts/sanitize.sh, docs/hardening.md): our code and the
+# tests are instrumented; the Debian libraries (Fast DDS, MuJoCo, OpenCV) are not.
+if(PETREL_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(PETREL_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT PETREL_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "PETREL_SANITIZE is '${PETREL_SANITIZE}'; expected address, thread or empty")
 endif()
 
 if(PETREL_FUZZ)

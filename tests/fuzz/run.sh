@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # tests/fuzz/run.sh BUILD_DIR SECONDS [TARGET...]
+# PETREL_FUZZ_RUNS=N: each target also stops after N inputs (whichever comes
+# first; issue 15's run: PETREL_FUZZ_RUNS=1000000 ... 600).
 #
 # Fuzzes every input Petrel reads (docs/hardening.md): configures the fuzz
 # build (clang, libFuzzer, ASan + UBSan; PETREL_FUZZ=ON) into BUILD_DIR when it
@@ -23,6 +25,10 @@ seconds=$2
 shift 2
 if ! [[ $seconds =~ ^[0-9]+$ ]] || [[ $seconds -lt 1 ]]; then
   echo "$0: SECONDS '$seconds' is not a whole number >= 1" >&2
+  exit 2
+fi
+if [[ -n ${PETREL_FUZZ_RUNS:-} ]] && ! [[ $PETREL_FUZZ_RUNS =~ ^[1-9][0-9]*$ ]]; then
+  echo "$0: PETREL_FUZZ_RUNS '$PETREL_FUZZ_RUNS' is not a whole number >= 1" >&2
   exit 2
 fi
 here=$(cd "$(dirname "$0")" && pwd)
@@ -120,6 +126,7 @@ for target in "${targets[@]}"; do
   if [[ -d $here/seeds/$target ]]; then cp "$here"/seeds/"$target"/* "$seeds"/; fi
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$artifacts/")
+  if [[ -n ${PETREL_FUZZ_RUNS:-} ]]; then args+=(-runs="$PETREL_FUZZ_RUNS"); fi
   dict=$here/dict/$(dict_of "$target").dict
   if [[ -f $dict ]]; then args+=(-dict="$dict"); fi
   before=$(find "$artifacts" -type f | wc -l)

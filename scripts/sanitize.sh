@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# scripts/sanitize.sh address|thread [BUILD_DIR] [--targets "T..."] [-- CTEST_ARGS...]
+#
+# Builds Petrel with a sanitizer into BUILD_DIR (default build/asan or
+# build/tsan): 'address' is AddressSanitizer + UndefinedBehaviorSanitizer (any
+# undefined behaviour is an error), 'thread' is ThreadSanitizer. Then runs
+# ctest there, by default every test but the ones that build or fuzz another
+# tree (-LE 'fuzz' -E 'find_package|clang_format'); CTEST_ARGS replace that
+# selection, e.g. `-- -L unit`; --targets builds only those targets (and what
+# they need) instead of everything. Our code and tests are instrumented, the Debian
+# libraries (Fast DDS, MuJoCo, OpenCV) are not: reports inside them are
+# suppressed (tests/sanitize/*.supp), reports in Petrel's frames are errors.
+# Exits with ctest's status; the reports are in BUILD_DIR/Testing/Temporary
+# and each failing test's output. docs/hardening.md has the runs and costs.
+set -euo pipefail
+
+usage() {
+  echo "usage: $0 address|thread [BUILD_DIR] [--targets \"T...\"] [-- CTEST_ARGS...]" >&2
+  exit 2
+}
+[[ $# -ge 1 ]] || usage
+kind=$1
+shift
+case $kind in
+  address) default_dir=build/asan ;;
+  thread) default_dir=build/tsan ;;
+  *) echo "$0: sanitizer '$kind' is not one of: address, thread" >&2; usage ;;
+esac
+src=$(cd "$(dirname "$0")/.." && pwd)
+build=$default_dir
+if [[ $# -gt 0 && $1 != -- && $1 != --targets ]]; then build=$1; shift; fi
+[[ $build = /* ]] || build=$src/$build
+targets=()
+if [[ $# -gt 0 && $1 == --targets ]]; then
+  [[ $# -ge 2 ]] || usage
+  read -r -a targets <<<"$2"
+  shift 2
+fi
+ctest_args=(-LE fuzz -E 'find_package|clang_format')
+if [[ $# -gt 0 ]]; then
+  [[ $1 == -- ]] || usage
+  shift
+  if [[ $# -gt 0 ]]; then ctest_args=("$@"); fi
+fi
+
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPETREL_SANITIZE="$kind" \
+  -DPETREL_BUILD_TESTS=ON -DPETREL_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+if [[ ${#targets[@]} -gt 0 ]]; then
+  cmake --build "$build" -j "${PETREL_JOBS:-$(nproc)}" --target "${targets[@]}"
+else
+  cmake --build "$build" -j "${PETREL_JOBS:-$(nproc)}"
+fi
+
+supp=$src/tests/sanitize
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0
+export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0
+cd "$build"
+ctest --output-on-failure --timeout 1500 -j "${PETREL_TEST_JOBS:-2}" "${ctest_args[@]}"
