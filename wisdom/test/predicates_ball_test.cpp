@@ -105,8 +105,9 @@ TEST_F(BallTest, KickerOn) {
   EXPECT_FALSE(dut_.Eval("KickerOn"));
 }
 
-// With the ball in our half and an opponent at it, the attacker kicks it
-// forward at once: only facing their half, and only under pressure.
+// With the ball in our half (or the first 3 m of theirs) and an opponent at
+// it, the attacker kicks it forward at once: only facing their half, and only
+// under pressure.
 TEST_F(BallTest, ClearanceOpportunity) {
   own().has_ball = true;
   dut_.Place({-6.0, 1.0, Degrees(20.0)});
@@ -119,8 +120,11 @@ TEST_F(BallTest, ClearanceOpportunity) {
   EXPECT_TRUE(dut_.Eval("ClearanceOpportunity"));
   dut_.Place({-6.0, 1.0, Degrees(120.0)});  // facing our own goal line's side
   EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
-  dut_.Place({1.0, 1.0, 0.0});  // their half: dribble and shoot as before
-  own().obstacles[0].position = {2.0, 1.5};
+  dut_.Place({2.5, 1.0, 0.0});  // the first 3 m of their half: still kicked on
+  own().obstacles[0].position = {3.5, 1.5};
+  EXPECT_TRUE(dut_.Eval("ClearanceOpportunity"));
+  dut_.Place({4.0, 1.0, 0.0});  // nearer their goal: dribble and shoot as before
+  own().obstacles[0].position = {5.0, 1.5};
   EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
   dut_.Place({-6.0, 1.0, 0.0});
   own().obstacles[0].position = {-3.0, 1.0};  // 3 m away: not pressed

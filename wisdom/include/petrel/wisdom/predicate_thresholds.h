@@ -104,13 +104,13 @@ struct PredicateThresholds {
   /// start a shooting opportunity (on) and may come to the posts (off).
   double goal_post_margin_on = 0.25;
   double goal_post_margin_off = 0.05;
-  /// ClearanceOpportunity: in our half (x below this), an opponent obstacle
-  /// within clearance_pressure of the robot, the robot facing the opponent
-  /// half within clearance_max_angle: the ball is kicked away at once rather
-  /// than dribbled past a swarm in front of our goal (the baseline opponent,
-  /// docs/measurements-sim.md).
-  double clearance_max_x = 0.0;
-  double clearance_pressure = 1.5;
+  /// ClearanceOpportunity: up to 3 m into their half (x below this), an
+  /// opponent obstacle within clearance_pressure of the robot, the robot
+  /// facing their half within clearance_max_angle: the ball is kicked forward
+  /// at once rather than dribbled past a swarm (the baseline opponent,
+  /// docs/measurements-sim.md: 0 / 1.5 m won 3 of 10, 3 / 2 m won 4).
+  double clearance_max_x = 3.0;
+  double clearance_pressure = 2.0;
   double clearance_max_angle = 1.05;  // 60 degrees
   /// A segment is clear when no opponent obstacle comes closer than its radius
   /// plus this: the ball's radius (0.11 m) and the kick's and the estimates'

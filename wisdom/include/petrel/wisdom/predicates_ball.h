@@ -28,7 +28,7 @@ bool KickerOn(const WorldModel& world, PredicateMemory* memory);
 /// goal line inside the posts by goal_post_margin, and no opponent obstacle
 /// on the way (thesis 3.3, BehaviorBaseAttack).
 bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory);
-/// HasBall in our half (x < clearance_max_x), facing the opponent half within
+/// HasBall short of 3 m into their half (x < clearance_max_x), facing it within
 /// clearance_max_angle, an opponent obstacle within clearance_pressure: the
 /// attacker kicks the ball forward at once (beyond thesis 3.3).
 bool ClearanceOpportunity(const WorldModel& world, PredicateMemory* memory);
