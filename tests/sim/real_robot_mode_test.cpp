@@ -155,6 +155,18 @@ class RealRobotModeTest : public ::testing::Test {
     })) << "petrel-robot did not start on its robot file";
   }
 
+  // The referee box over DDS playing STOP, KICKOFF cyan, START (its lines
+  // watched as "refbox").
+  std::unique_ptr<testing::Subprocess> PlayKickOff() {
+    const fs::path script = dir_ / "game.txt";
+    std::ofstream(script) << "0.0 STOP\n1.0 KICKOFF cyan\n3.0 START\n";
+    auto refbox = std::make_unique<testing::Subprocess>(std::vector<std::string>{
+        testing::BinPath("petrel-refbox"), "--domain", std::to_string(domain_), "--transport",
+        "loopback", "--script", script.string(), "--wait-for", "1", "--exit-when-done"});
+    logs_.Watch("refbox", refbox.get());
+    return refbox;
+  }
+
   // The robot's stderr so far, line by line.
   std::vector<std::string> RobotStderr() const {
     std::vector<std::string> lines;
@@ -188,12 +200,7 @@ TEST_F(RealRobotModeTest, TheNetsDriveTheBoardsOfARobotFile) {
   Logs& logs = logs_;
 
   // The referee: STOP, our kick-off, START; STOP once the robot has moved.
-  const fs::path script = dir_ / "game.txt";
-  std::ofstream(script) << "0.0 STOP\n1.0 KICKOFF cyan\n3.0 START\n";
-  testing::Subprocess refbox({testing::BinPath("petrel-refbox"), "--domain",
-                              std::to_string(kDomain), "--transport", "loopback", "--script",
-                              script.string(), "--wait-for", "1", "--exit-when-done"});
-  logs.Watch("refbox", &refbox);
+  const std::unique_ptr<testing::Subprocess> refbox = PlayKickOff();
   const auto sent = [](const std::string& command) {
     return [command](const json& j) {
       return IsEvent(j, "sent") && j.at("command").at("command") == command;
@@ -340,12 +347,7 @@ TEST_F(RealRobotModeTest, ItDropsBadSamplesFromTheBusSaysSoOnceAndPlaysOn) {
   for (const std::string& line : drops) EXPECT_THAT(line, ::testing::HasSubstr(guid_prefix));
 
   // The robot plays on: the referee's kick-off still takes it to the ball.
-  const fs::path script = dir_ / "game.txt";
-  std::ofstream(script) << "0.0 STOP\n1.0 KICKOFF cyan\n3.0 START\n";
-  testing::Subprocess refbox({testing::BinPath("petrel-refbox"), "--domain",
-                              std::to_string(domain_), "--transport", "loopback", "--script",
-                              script.string(), "--wait-for", "1", "--exit-when-done"});
-  logs_.Watch("refbox", &refbox);
+  const std::unique_ptr<testing::Subprocess> refbox = PlayKickOff();
   ASSERT_TRUE(logs_.WaitFor("refbox", milliseconds(30000), [](const json& j) {
     return IsEvent(j, "sent") && j.at("command").at("command") == "START";
   }));
