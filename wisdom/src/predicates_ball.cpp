@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "petrel/wisdom/hysteresis.h"
+#include "petrel/wisdom/predicates_pass.h"
+#include "petrel/wisdom/predicates_set_pieces.h"
 #include "predicate_helpers.h"
 
 namespace petrel::wisdom::predicates {
@@ -68,14 +70,23 @@ bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory) {
   }
   const bool aimed = AboveWithHysteresis(inside, t.goal_post_margin_on, t.goal_post_margin_off,
                                          &memory->shoot_aimed);
+  // After a dropped ball the short pass comes first (thesis 3.4.2, table 16).
+  const bool pass_due =
+      GameIsStarted(world, memory) && LastWasDroppedBall(world, memory) && !world.short_pass_done();
+  if (pass_due && !HeldBallFor(world, memory, t.short_pass_shot_hold)) return false;
   return has_ball && in_range && aimed && internal::SegmentClear(world, me.position(), aim);
 }
 
 bool ClearanceOpportunity(const WorldModel& world, PredicateMemory* memory) {
   const PredicateThresholds& t = world.thresholds();
   const Pose2D& me = world.own().pose;
-  if (!HasBall(world, memory) || me.x >= t.clearance_max_x ||
-      std::fabs(WrapAngle(me.theta)) > t.clearance_max_angle) {
+  // A pass comes first: a team that plays long passes passes out of the
+  // pressure (the thesis' answer to a blocked attacker, table 17; Test03 lost
+  // 11 of 20 long passes to clearances), and none may be pending or
+  // committed; the ball held clearance_hold gives a short pass's request time.
+  if (!HeldBallFor(world, memory, t.clearance_hold) || me.x >= t.clearance_max_x ||
+      std::fabs(WrapAngle(me.theta)) > t.clearance_max_angle || world.commitment().active() ||
+      DynamicPassRequest(world, memory) || WeWantLongPass(world, memory)) {
     return false;
   }
   for (const Obstacle& o : internal::OpponentObstacles(world)) {

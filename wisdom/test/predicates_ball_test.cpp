@@ -105,6 +105,21 @@ TEST_F(BallTest, KickerOn) {
   EXPECT_FALSE(dut_.Eval("KickerOn"));
 }
 
+// After a dropped ball the short pass comes first: a shot waits until the
+// ball is held short_pass_shot_hold (thesis Test02: the attacker near their
+// goal shot before it could ask for the pass).
+TEST_F(BallTest, AfterADroppedBallTheShotWaitsForTheShortPass) {
+  team_.Referee(RefereeCommandKind::kDropBall);
+  team_.Referee(RefereeCommandKind::kStart);
+  own().has_ball = true;
+  dut_.Place({5.0, 0.5, 0.0});
+  EXPECT_FALSE(dut_.Eval("ShootingOpportunity"));
+  team_.Advance(0.6);
+  EXPECT_FALSE(dut_.Eval("ShootingOpportunity"));  // the pass may be asked for now
+  team_.Advance(0.5);
+  EXPECT_TRUE(dut_.Eval("ShootingOpportunity"));  // nobody took it: shoot
+}
+
 // With the ball in our half (or the first 3 m of theirs) and an opponent at
 // it, the attacker kicks it forward at once: only facing their half, and only
 // under pressure.
@@ -117,6 +132,14 @@ TEST_F(BallTest, ClearanceOpportunity) {
   striker.radius = 0.25;
   striker.confidence = 1.0;
   own().obstacles = {striker};
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));  // just caught: a pass may come first
+  team_.Advance(0.5);
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
+  team_.Advance(0.4);  // held 0.9 s
+  EXPECT_TRUE(dut_.Eval("ClearanceOpportunity"));
+  dut_.world.set_we_want_long_pass(true);  // a team that plays long passes passes instead
+  EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
+  dut_.world.set_we_want_long_pass(false);
   EXPECT_TRUE(dut_.Eval("ClearanceOpportunity"));
   dut_.Place({-6.0, 1.0, Degrees(120.0)});  // facing our own goal line's side
   EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));

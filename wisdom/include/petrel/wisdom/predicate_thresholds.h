@@ -35,6 +35,12 @@ struct PredicateThresholds {
   /// touch is committed to a ball already rolling away (thesis Test02, seed
   /// 43 of docs/thesis-tests.md).
   Duration short_pass_hold = Seconds(0.5);
+  /// While the short pass after a dropped ball is still due, a shot waits
+  /// until the ball is held this long (the request goes out at
+  /// short_pass_hold; a commitment takes about 0.1 s more): the thesis'
+  /// Test02 attacker near their goal shot before it could ask
+  /// (docs/thesis-tests.md).
+  Duration short_pass_shot_hold = Seconds(1.0);
 
   //---- ranking (ClosestToBall, SecondClosestToBall, AmIDefender) --------------
   /// A robot overtakes another in the ball ranking only when it is this much
@@ -112,6 +118,7 @@ struct PredicateThresholds {
   double clearance_max_x = 3.0;
   double clearance_pressure = 2.0;
   double clearance_max_angle = 1.05;  // 60 degrees
+  Duration clearance_hold = Seconds(0.8);
   /// A segment is clear when no opponent obstacle comes closer than its radius
   /// plus this: the ball's radius (0.11 m) and the kick's and the estimates'
   /// errors. 0.20 let passes through a 1 m gap between two opponents, which
