@@ -6,8 +6,9 @@
 # undefined behaviour is an error), 'thread' is ThreadSanitizer. Then runs
 # ctest there, by default every test but the ones that build or fuzz another
 # tree (-LE 'fuzz' -E 'find_package|clang_format'); CTEST_ARGS replace that
-# selection, e.g. `-- -L unit`; --targets builds only those targets (and what
-# they need) instead of everything. Our code and tests are instrumented, the Debian
+# selection, e.g. `-- -L unit`. --targets builds only those targets (and what
+# they need) and, without CTEST_ARGS, runs each of them that is a test program
+# (bin/tests/NAME) instead of ctest. Our code and tests are instrumented, the Debian
 # libraries (Fast DDS, MuJoCo, OpenCV) are not: reports inside them are
 # suppressed (tests/sanitize/*.supp), reports in Petrel's frames are errors.
 # Exits with ctest's status; the reports are in BUILD_DIR/Testing/Temporary
@@ -37,16 +38,18 @@ if [[ $# -gt 0 && $1 == --targets ]]; then
   shift 2
 fi
 ctest_args=(-LE fuzz -E 'find_package|clang_format')
+ctest_given=0
 if [[ $# -gt 0 ]]; then
   [[ $1 == -- ]] || usage
   shift
-  if [[ $# -gt 0 ]]; then ctest_args=("$@"); fi
+  if [[ $# -gt 0 ]]; then ctest_args=("$@"); ctest_given=1; fi
 fi
 
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
+mkdir -p "$build/Testing"
 cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPETREL_SANITIZE="$kind" \
   -DPETREL_BUILD_TESTS=ON -DPETREL_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
 if [[ ${#targets[@]} -gt 0 ]]; then
@@ -61,4 +64,20 @@ export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return
 export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0
 cd "$build"
+if [[ ${#targets[@]} -gt 0 && $ctest_given -eq 0 ]]; then
+  failed=()
+  for t in "${targets[@]}"; do
+    [[ -x bin/tests/$t ]] || continue
+    if bin/tests/"$t" >"Testing/$t.log" 2>&1; then
+      echo "$t: passed ($(grep -m1 -o '[0-9]* tests\? from [0-9]* test suites\? ran' "Testing/$t.log"))"
+    else
+      failed+=("$t")
+      echo "$t: FAILED (Testing/$t.log)"
+      grep -m 5 -E "ERROR: |runtime error|SUMMARY|WARNING: ThreadSanitizer" "Testing/$t.log" || true
+    fi
+  done
+  echo "${#failed[@]} of the test programs failed: ${failed[*]}"
+  [[ ${#failed[@]} -eq 0 ]]
+  exit
+fi
 ctest --output-on-failure --timeout 1500 -j "${PETREL_TEST_JOBS:-2}" "${ctest_args[@]}"
