@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -645,9 +646,18 @@ bool RunUnderLoss(bool free_kick, std::uint64_t seed, double loss) {
   ExpectRolesFixedDuringAttempts(m, kTaker);
   ExpectRolesFixedDuringAttempts(m, kReceiver);
   ExpectCleanRun(m);
-  // Nobody is left in an attempt at the end.
+  // Nobody is left in an attempt at the end longer than the timers allow: an
+  // attempt may have begun just before the run ends (after a failed short
+  // pass the dropped ball's pass is asked for again), not before that.
   for (int r : {kTaker, kReceiver}) {
-    EXPECT_EQ(m.samples(r).back().commitment_role, CommitmentRole::kNone)
+    const std::vector<Sample>& samples = m.samples(r);
+    auto first = samples.end();
+    while (first != samples.begin() && std::prev(first)->commitment_role != CommitmentRole::kNone) {
+      --first;
+    }
+    if (first == samples.end()) continue;
+    EXPECT_LE(samples.back().t - first->t, OneSidedBound(c))
+        << "robot " << r << " in an attempt since " << wisdom::ToSeconds(first->t) << " s\n"
         << m.Trace(kTaker) << "---\n"
         << m.Trace(kReceiver);
   }

@@ -257,12 +257,12 @@ TEST(SetPiecesTeamTest, SearchOnlyInSearchedSituationsAndNotByTheLastDefender) {
       {RefereeCommandKind::kGoalKick, kOurTeam, true},
       {RefereeCommandKind::kGoalKick, kTheirTeam, false},
       // Beyond the thesis' table 5 (docs/nets.md, FindFoulPosition): a free
-      // kick or a throw-in nobody sees is searched too.
+      // kick, a throw-in or our penalty nobody sees is searched too.
       {RefereeCommandKind::kFreeKick, kOurTeam, true},
       {RefereeCommandKind::kFreeKick, kTheirTeam, true},
       {RefereeCommandKind::kThrowIn, kOurTeam, true},
       {RefereeCommandKind::kThrowIn, kTheirTeam, true},
-      {RefereeCommandKind::kPenalty, kOurTeam, false},
+      {RefereeCommandKind::kPenalty, kOurTeam, true},
       {RefereeCommandKind::kPenalty, kTheirTeam, false},
       {RefereeCommandKind::kDropBall, "", true},
   };
