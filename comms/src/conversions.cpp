@@ -10,21 +10,23 @@
 namespace petrel::comms::internal {
 namespace {
 
+// Throws CommsError naming @p field when @p in has more than @p bound characters.
+void CheckLength(const std::string& in, std::size_t bound, const char* field) {
+  if (in.size() > bound) {
+    throw CommsError(std::string(field) + " '" + in + "' is " + std::to_string(in.size()) +
+                     " characters; at most " + std::to_string(bound) + " fit on the wire");
+  }
+}
+
 template <std::size_t N>
 void PutString(const std::string& in, eprosima::fastrtps::fixed_string<N>* out, const char* field) {
-  if (in.size() > N) {
-    throw CommsError(std::string(field) + " '" + in + "' is " + std::to_string(in.size()) +
-                     " characters; at most " + std::to_string(N) + " fit on the wire");
-  }
+  CheckLength(in, N, field);
   *out = in;
 }
 // An unbounded IDL string that carries at most @p bound characters (the
 // sequences of names: see idl/NetState.idl's `fired`).
 void PutString(const std::string& in, std::size_t bound, std::string* out, const char* field) {
-  if (in.size() > bound) {
-    throw CommsError(std::string(field) + " '" + in + "' is " + std::to_string(in.size()) +
-                     " characters; at most " + std::to_string(bound) + " fit on the wire");
-  }
+  CheckLength(in, bound, field);
   *out = in;
 }
 
@@ -278,10 +280,7 @@ std::optional<Flaw> FromIdl(const idl::WorldInfo& in, const ReceiveLimits& limit
   out->role = in.role().to_string();
   out->behavior = in.behavior().to_string();
   out->sync = wisdom::SyncFlags(in.sync_flags());
-  out->custom_flags.resize(in.custom_flags().size());
-  for (std::size_t i = 0; i < in.custom_flags().size(); ++i) {
-    out->custom_flags[i] = in.custom_flags()[i];
-  }
+  out->custom_flags = in.custom_flags();
   return std::nullopt;
 }
 
@@ -436,7 +435,6 @@ std::optional<Flaw> FromIdl(const idl::NetState& in, const ReceiveLimits& limits
       o.marked[k].tokens = net.marked()[k].tokens();
     }
     o.marked_dropped = net.marked_dropped();
-    o.fired.resize(net.fired().size());
     o.fired = net.fired();
     o.fired_dropped = net.fired_dropped();
   }

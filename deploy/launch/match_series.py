@@ -45,6 +45,19 @@ logs = args.logs or pathlib.Path(tempfile.mkdtemp(prefix="petrel-series."))
 logs.mkdir(parents=True, exist_ok=True)
 
 rows, failed = [], []
+series_t0 = time.monotonic()
+
+
+def progress(done):
+    """One line on stderr: matches done of all, percent, and the time left at
+    the mean wall time of the matches so far."""
+    elapsed = time.monotonic() - series_t0
+    left = elapsed / done * (args.matches - done)
+    print(f"match_series: {done}/{args.matches} matches ({100 * done // args.matches} %), "
+          f"{elapsed / 60:.1f} min so far, about {left / 60:.1f} min left", file=sys.stderr,
+          flush=True)
+
+
 for k in range(args.matches):
     seed = args.seed + k
     first = "cyan" if k % 2 == 0 else "magenta"
@@ -67,6 +80,7 @@ for k in range(args.matches):
         failed.append({"match": k, "seed": seed, "exit": rc, "logs": str(match_logs)})
         print(f"match {k} (seed {seed}): did not run to its end (exit {rc}; {match_logs})",
               flush=True)
+        progress(k + 1)
         continue
     ours, theirs = numbers["teams"]["cyan"], numbers["teams"]["magenta"]
     gf, ga = numbers["score"]["cyan"], numbers["score"]["magenta"]
@@ -82,6 +96,7 @@ for k in range(args.matches):
     print(f"match {k} (seed {seed}, {first} kicks off): cyan {gf} - {ga} magenta "
           f"({row['result']}), passes {row['passes_tried']} tried / "
           f"{row['passes_completed']} completed, {wall_s:.0f} s", flush=True)
+    progress(k + 1)
 
 
 def total(key):

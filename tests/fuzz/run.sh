@@ -102,7 +102,15 @@ fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 failed=0
+series_start=$(date +%s)
+done_targets=0
 for target in "${targets[@]}"; do
+  # Progress on stderr: each target runs at most SECONDS, so what is left is
+  # at most (targets left) x SECONDS.
+  left=$(((${#targets[@]} - done_targets) * seconds))
+  echo "run.sh: $target ($((done_targets + 1))/${#targets[@]}, $((100 * done_targets / ${#targets[@]})) %" \
+       "done after $(($(date +%s) - series_start)) s; at most $left s left)" >&2
+  done_targets=$((done_targets + 1))
   bin=$build/bin/fuzz/$target
   if [[ ! -x $bin ]]; then
     echo "$0: no fuzz target '$target' in $build/bin/fuzz" >&2

@@ -50,6 +50,28 @@ bool KickerOn(const WorldModel& world, PredicateMemory* /*memory*/) {
   return world.own().kicker_operational;
 }
 
+namespace {
+
+// An attacker that holds the ball with an opponent at it (within
+// clearance_pressure of its edge) kicks it forward, unless a pass comes first: a team that plays
+// long passes passes out of the pressure (the thesis' answer to a blocked attacker, table 17;
+// Test03 lost 11 of 20 long passes to clearances), and none may be pending or committed. The ball
+// held clearance_hold gives a short pass's request time.
+bool PressedAndNoPassFirst(const WorldModel& world, PredicateMemory* memory) {
+  const PredicateThresholds& t = world.thresholds();
+  if (!HeldBallFor(world, memory, t.clearance_hold) || world.commitment().active() ||
+      DynamicPassRequest(world, memory) || WeWantLongPass(world, memory)) {
+    return false;
+  }
+  const Vec2 me = world.own().pose.position();
+  for (const Obstacle& o : internal::OpponentObstacles(world)) {
+    if (Distance(o.position, me) - o.radius <= t.clearance_pressure) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory) {
   const PredicateThresholds& t = world.thresholds();
   const FieldGeometry& f = world.field();
@@ -74,25 +96,16 @@ bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory) {
   const bool pass_due =
       GameIsStarted(world, memory) && LastWasDroppedBall(world, memory) && !world.short_pass_done();
   if (pass_due && !HeldBallFor(world, memory, t.short_pass_shot_hold)) return false;
+  // Pressed, a shot through a lane that is not clear lost more than it won
+  // against the baseline (docs/measurements-sim.md): the lane stays required.
   return has_ball && in_range && aimed && internal::SegmentClear(world, me.position(), aim);
 }
 
 bool ClearanceOpportunity(const WorldModel& world, PredicateMemory* memory) {
   const PredicateThresholds& t = world.thresholds();
   const Pose2D& me = world.own().pose;
-  // A pass comes first: a team that plays long passes passes out of the
-  // pressure (the thesis' answer to a blocked attacker, table 17; Test03 lost
-  // 11 of 20 long passes to clearances), and none may be pending or
-  // committed; the ball held clearance_hold gives a short pass's request time.
-  if (!HeldBallFor(world, memory, t.clearance_hold) || me.x >= t.clearance_max_x ||
-      std::fabs(WrapAngle(me.theta)) > t.clearance_max_angle || world.commitment().active() ||
-      DynamicPassRequest(world, memory) || WeWantLongPass(world, memory)) {
-    return false;
-  }
-  for (const Obstacle& o : internal::OpponentObstacles(world)) {
-    if (Distance(o.position, me.position()) - o.radius <= t.clearance_pressure) return true;
-  }
-  return false;
+  return me.x < t.clearance_max_x && std::fabs(WrapAngle(me.theta)) <= t.clearance_max_angle &&
+         PressedAndNoPassFirst(world, memory);
 }
 
 bool IsNearOppGoal(const WorldModel& world, PredicateMemory* memory) {

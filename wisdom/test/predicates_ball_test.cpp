@@ -120,9 +120,9 @@ TEST_F(BallTest, AfterADroppedBallTheShotWaitsForTheShortPass) {
   EXPECT_TRUE(dut_.Eval("ShootingOpportunity"));  // nobody took it: shoot
 }
 
-// With the ball in our half (or the first 3 m of theirs) and an opponent at
-// it, the attacker kicks it forward at once: only facing their half, and only
-// under pressure.
+// With the ball short of 3 m before their goal line and an opponent at it,
+// the attacker kicks it forward at once: only facing their goal line, and
+// only under pressure.
 TEST_F(BallTest, ClearanceOpportunity) {
   own().has_ball = true;
   dut_.Place({-6.0, 1.0, Degrees(20.0)});
@@ -143,11 +143,11 @@ TEST_F(BallTest, ClearanceOpportunity) {
   EXPECT_TRUE(dut_.Eval("ClearanceOpportunity"));
   dut_.Place({-6.0, 1.0, Degrees(120.0)});  // facing our own goal line's side
   EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
-  dut_.Place({2.5, 1.0, 0.0});  // the first 3 m of their half: still kicked on
-  own().obstacles[0].position = {3.5, 1.5};
+  dut_.Place({5.5, 1.0, 0.0});  // deep in their half: still kicked on
+  own().obstacles[0].position = {6.5, 1.5};
   EXPECT_TRUE(dut_.Eval("ClearanceOpportunity"));
-  dut_.Place({4.0, 1.0, 0.0});  // nearer their goal: dribble and shoot as before
-  own().obstacles[0].position = {5.0, 1.5};
+  dut_.Place({6.2, 3.0, 0.0});  // 3 m from their goal line: dribble and shoot as before
+  own().obstacles[0].position = {7.0, 3.5};
   EXPECT_FALSE(dut_.Eval("ClearanceOpportunity"));
   dut_.Place({-6.0, 1.0, 0.0});
   own().obstacles[0].position = {-3.0, 1.0};  // 3 m away: not pressed

@@ -80,10 +80,11 @@ def base_attack():
                "goal area); `Kick` goes back to `Dribble2Goal` if the robot still holds the ball "
                "and neither reason holds any more, and to `Move2DribblePosition` once the ball "
                "has left.",
-               "`Kick` also at `ClearanceOpportunity` (beyond 3.3): with the ball in our half, "
-               "facing theirs, an opponent at it, the ball is kicked forward at once; a team "
-               "that dribbles out of its own third against a swarm loses the ball in front of "
-               "its goal (the baseline opponent, docs/measurements-sim.md).",
+               "`Kick` also at `ClearanceOpportunity` (beyond 3.3): short of 3 m before their "
+               "goal line and outside the shooting range, facing their goal, an opponent at it, "
+               "the ball is kicked forward at once; a team that dribbles against a swarm loses "
+               "the ball, first in front of its own goal (the baseline opponent, "
+               "docs/measurements-sim.md).",
                "A robot that holds the ball (`HasBall`, e.g. it rolled into the drum) "
                "dribbles from wherever it is.",
                "`Move2OppPenaltyArea` (table 6) waits at the edge of the penalty area while the "
@@ -438,7 +439,10 @@ def keep_goal():
               ["Not in the thesis, which keeps the keeper out of its roles; a five-robot team "
                "needs one. A decision tree like BehaviorBaseSupport's over `HasBall`, "
                "`BallPositionKnown` and `CloseToBall`, with the atlas actions that exist "
-               "(`Move2StartPosition` is the keeper's place on the goal line)."])
+               "(`Move2StartPosition` is the keeper's place on the goal line).",
+               "Holding the ball, the keeper kicks at once, whichever way it faces: turning "
+               "first to the opponent goal (`TurnAroundBallToOppGoal`) lost the ball in front "
+               "of the goal to the baseline's swarm (docs/measurements-sim.md)."])
     _dispatch(net, net.place("Select", 1), [
         (A("Kick"), ["HasBall"]),
         (A("Move2StartPosition"), ["!HasBall", "!BallPositionKnown"]),

@@ -110,12 +110,14 @@ struct PredicateThresholds {
   /// start a shooting opportunity (on) and may come to the posts (off).
   double goal_post_margin_on = 0.25;
   double goal_post_margin_off = 0.05;
-  /// ClearanceOpportunity: up to 3 m into their half (x below this), an
-  /// opponent obstacle within clearance_pressure of the robot, the robot
-  /// facing their half within clearance_max_angle: the ball is kicked forward
-  /// at once rather than dribbled past a swarm (the baseline opponent,
-  /// docs/measurements-sim.md: 0 / 1.5 m won 3 of 10, 3 / 2 m won 4).
-  double clearance_max_x = 3.0;
+  /// ClearanceOpportunity: short of 3 m before their goal line (x below
+  /// this), pressed (an opponent obstacle within clearance_pressure of the
+  /// robot, the ball held clearance_hold), the robot facing their goal line
+  /// within clearance_max_angle: the ball is kicked forward at once rather
+  /// than dribbled past a swarm (the baseline opponent,
+  /// docs/measurements-sim.md: max_x 0 / pressure 1.5 m won 3 of 10, 3 / 2 m
+  /// won 4, 6 / 2 m won 7).
+  double clearance_max_x = 6.0;
   double clearance_pressure = 2.0;
   double clearance_max_angle = 1.05;  // 60 degrees
   Duration clearance_hold = Seconds(0.8);

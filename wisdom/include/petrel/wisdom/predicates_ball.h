@@ -29,11 +29,12 @@ bool KickerOn(const WorldModel& world, PredicateMemory* memory);
 /// on the way (thesis 3.3, BehaviorBaseAttack); while the short pass after a
 /// dropped ball is due, only once the ball is held short_pass_shot_hold.
 bool ShootingOpportunity(const WorldModel& world, PredicateMemory* memory);
-/// The ball held for clearance_hold short of 3 m into their half (x <
-/// clearance_max_x), facing it within clearance_max_angle, an opponent
-/// obstacle within clearance_pressure, no pass committed or asked for and the
-/// team not playing long passes (WeWantLongPass): the attacker kicks the ball
-/// forward (beyond thesis 3.3).
+/// Pressed: the ball held for clearance_hold, an opponent obstacle within
+/// clearance_pressure, no pass committed or asked for and the team not
+/// playing long passes (WeWantLongPass). ClearanceOpportunity: pressed, short
+/// of their goal (x < clearance_max_x; BehaviorBaseAttack also requires
+/// !IsNearOppGoal), facing their goal line within clearance_max_angle: the
+/// attacker kicks the ball forward (beyond thesis 3.3).
 bool ClearanceOpportunity(const WorldModel& world, PredicateMemory* memory);
 /// Within shoot_range (the band of ShootingOpportunity's range test) of the
 /// opponent goal's centre: "near the opponent goal", where an attacker with an
