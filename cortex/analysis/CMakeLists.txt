@@ -12,6 +12,7 @@ petrel_add_library(cortex_analysis
     src/gspn_analysis.cpp
     src/gspn_compiled_net.cpp
     src/gspn_measure.cpp
+    src/gspn_simulation.cpp
     src/gspn_state_space.cpp
     src/gspn_vanishing.cpp
     src/net_composition.cpp
@@ -19,12 +20,12 @@ petrel_add_library(cortex_analysis
     src/steady_state.cpp
     src/transient.cpp
   PUBLIC_DEPS petrel::cortex
-  PRIVATE_DEPS Eigen3::Eigen)
+  PRIVATE_DEPS Eigen3::Eigen Threads::Threads)
 
 if(PETREL_BUILD_TESTS)
   # public_headers: the headers compile without Eigen's include directory.
   foreach(unit IN ITEMS gspn_state_space steady_state transient absorption net_composition
-                        gspn_measure gspn_analysis analysis_models public_headers)
+                        gspn_measure gspn_analysis gspn_simulation analysis_models public_headers)
     petrel_add_test(cortex_analysis_${unit}_test SOURCES test/${unit}_test.cpp
                     DEPS petrel::cortex_analysis LABELS unit)
   endforeach()

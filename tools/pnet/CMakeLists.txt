@@ -11,6 +11,7 @@ petrel_add_executable(pnet
     gspn_options.cpp
     solve_command.cpp
     sensitivity_command.cpp
+    simulate_command.cpp
     progress.cpp
   DEPS petrel::cortex petrel::cortex_analysis petrel_graphviz petrel_services_log CLI11::CLI11
        nlohmann_json::nlohmann_json)

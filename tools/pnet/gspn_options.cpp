@@ -91,6 +91,8 @@ cortex::GspnAnalysisRequest MakeRequest(const GspnCliOptions& o) {
   r.steady_options.omega = o.method == "sor" && o.omega == 1.0 ? 1.2 : o.omega;
   r.steady_options.max_iterations = o.max_iterations;
   r.transient_options.epsilon = o.epsilon;
+  // A method that stalls or is abandoned is said even under --quiet.
+  r.steady_options.notice = [](const std::string& what) { spdlog::warn("steady state: {}", what); };
   // Progress in the log for long runs (progress.h); --quiet: none.
   if (!o.quiet) {
     r.space.progress = StateSpaceReporter();

@@ -30,10 +30,14 @@ int main(int argc, char** argv) {
   AddRenderCommand(&app, &render);
   AddRunCommand(&app, &run);
   AddConvertCommand(&app, &convert);
-  AddSolveCommand(&app);  // solve and sensitivity run from their callbacks
+  AddSolveCommand(&app);  // solve, sensitivity and simulate run from their callbacks
   AddSensitivityCommand(&app);
+  AddSimulateCommand(&app);
   CLI11_PARSE(app, argc, argv);
-  if (app.got_subcommand("solve") || app.got_subcommand("sensitivity")) return 0;
+  if (app.got_subcommand("solve") || app.got_subcommand("sensitivity") ||
+      app.got_subcommand("simulate")) {
+    return 0;
+  }
   try {
     if (app.got_subcommand("check")) return RunCheck(check);
     if (app.got_subcommand("reach")) return RunReach(reach);

@@ -51,7 +51,7 @@ std::function<void(const cortex::SolverProgress&)> SolverReporter(double toleran
     Phases phases;
     std::string phase;
     long long first_sweep = 0;
-    double first_log_change = 0.0, first_seconds = 0.0;
+    double first_log = 0.0, first_seconds = 0.0;
   };
   auto s = std::make_shared<State>();
   return [s, tolerance](const cortex::SolverProgress& p) {
@@ -60,20 +60,31 @@ std::function<void(const cortex::SolverProgress&)> SolverReporter(double toleran
           .Update(static_cast<std::uint64_t>(p.iteration));
       return;
     }
-    if (s->phase != p.phase || p.iteration < s->first_sweep || !(p.change > 0)) {
-      s->phase = p.phase;
+    // The steady state stops on the residual, the sojourn times on the change:
+    // the estimate follows the quantity that decides.
+    const bool on_residual = p.residual >= 0.0;
+    const double value = on_residual ? p.residual : p.change;
+    const double target = on_residual ? p.target : tolerance;
+    const std::string phase = std::string(p.phase) + " " + p.method;
+    if (s->phase != phase || p.iteration < s->first_sweep || !(value > 0)) {
+      s->phase = phase;
       s->first_sweep = p.iteration;
-      s->first_log_change = p.change > 0 ? std::log(p.change) : 0.0;
+      s->first_log = value > 0 ? std::log(value) : 0.0;
       s->first_seconds = p.seconds;
     }
-    char detail[160];
-    int n = std::snprintf(detail, sizeof detail, "largest relative change %.3g (stops at %.3g)",
-                          p.change, tolerance);
+    char detail[200];
+    int n = on_residual ? std::snprintf(detail, sizeof detail,
+                                        "%s: residual ||pi Q||/max exit %.3g (stops at %.3g), "
+                                        "largest relative change %.3g",
+                                        p.method, value, target, p.change)
+                        : std::snprintf(detail, sizeof detail,
+                                        "%s: largest relative change %.3g (stops at %.3g)",
+                                        p.method, value, target);
     const long long sweeps = p.iteration - s->first_sweep;
-    if (sweeps >= 3 && p.change > tolerance) {
-      const double per_sweep = (std::log(p.change) - s->first_log_change) / sweeps;
+    if (sweeps >= 3 && value > target) {
+      const double per_sweep = (std::log(value) - s->first_log) / sweeps;
       if (per_sweep < 0) {
-        const double left = (std::log(tolerance) - std::log(p.change)) / per_sweep;
+        const double left = (std::log(target) - std::log(value)) / per_sweep;
         const double seconds = (p.seconds - s->first_seconds) / sweeps * left;
         std::snprintf(detail + n, sizeof detail - n, ", ETA %s (%.0f sweeps at this rate)",
                       services::FormatDuration(seconds).c_str(), left);

@@ -15,10 +15,11 @@ namespace petrel::pnet {
 /// Tangible markings expanded, found and still to expand (no total exists).
 std::function<void(const cortex::StateSpaceProgress&)> StateSpaceReporter();
 
-/// Transient: products done of those planned, with the time left. Steady and
-/// sojourn sweeps: the sweep's change against @p tolerance and, once the
-/// change has fallen over a few sweeps, the time left at that rate of
-/// convergence (geometric: log(change) falls linearly with the sweeps).
+/// Transient: products done of those planned, with the time left. Steady
+/// sweeps: the method, its residual against the target (and the sweep's
+/// change); sojourn sweeps: the change against @p tolerance. Once the deciding
+/// quantity has fallen over a few sweeps, the time left at that rate of
+/// convergence (geometric: its log falls linearly with the sweeps).
 std::function<void(const cortex::SolverProgress&)> SolverReporter(double tolerance);
 
 /// Reachability: states expanded and found; the liveness pass visits a known

@@ -34,6 +34,7 @@ Json ReportJson(const cortex::GspnAnalysisReport& r, const GspnCliOptions& o) {
   }
   if (r.has_steady || r.has_absorption) {
     j["residual"] = r.residual;
+    j["max_exit_rate"] = r.max_exit_rate;
     j["method"] = r.steady_method;
     j["iterations"] = r.steady_iterations;
   }

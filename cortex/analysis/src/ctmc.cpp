@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "ctmc_kernels.h"
 #include "ctmc_solvers.h"
 
 namespace petrel::cortex {
@@ -15,7 +16,7 @@ double RateMatrix::coeff(int i, int j) const {
   const auto last = row_index.begin() + col_starts[static_cast<std::size_t>(j) + 1];
   const auto it = std::lower_bound(first, last, i);
   if (it == last || *it != i) return 0.0;
-  return value[static_cast<std::size_t>(it - row_index.begin())];
+  return rate(it - row_index.begin());
 }
 
 Ctmc MakeCtmc(int num_states, const std::vector<CtmcEdge>& edges, std::vector<double> initial) {
@@ -85,32 +86,29 @@ namespace gspn_internal {
 void CheckShape(const Ctmc& ctmc) {
   const RateMatrix& q = ctmc.rates;
   const std::size_t n = ctmc.exit_rates.size();
+  const std::size_t rates = q.coded() ? q.code.size() : q.value.size();
+  bool codes_fit = true;
+  if (q.coded()) {
+    const std::uint16_t largest = *std::max_element(q.code.begin(), q.code.end());
+    codes_fit = largest < q.table.size();
+  }
   const bool fits = !q.col_starts.empty() && q.col_starts.size() == n + 1 &&
                     ctmc.initial.size() == n && q.col_starts.front() == 0 &&
-                    q.row_index.size() == q.value.size() &&
-                    static_cast<std::size_t>(q.col_starts.back()) == q.value.size();
+                    q.row_index.size() == rates && codes_fit &&
+                    static_cast<std::size_t>(q.col_starts.back()) == rates;
   if (!fits) {
-    throw std::invalid_argument("inconsistent Ctmc: " + std::to_string(n) + " exit rates, " +
-                                std::to_string(ctmc.initial.size()) + " initial probabilities, " +
-                                std::to_string(q.col_starts.size()) + " column starts, " +
-                                std::to_string(q.row_index.size()) + " row indices, " +
-                                std::to_string(q.value.size()) + " rates");
+    throw std::invalid_argument(
+        "inconsistent Ctmc: " + std::to_string(n) + " exit rates, " +
+        std::to_string(ctmc.initial.size()) + " initial probabilities, " +
+        std::to_string(q.col_starts.size()) + " column starts, " +
+        std::to_string(q.row_index.size()) + " row indices, " + std::to_string(q.value.size()) +
+        " rates, " + std::to_string(q.code.size()) + " rate codes into a table of " +
+        std::to_string(q.table.size()) + (codes_fit ? "" : " (a code beyond the table)"));
   }
 }
 
 double GeneratorResidual(const Ctmc& ctmc, const double* x) {
-  const int n = ctmc.rates.size();
-  const int* outer = ctmc.rates.col_starts.data();
-  const int* inner = ctmc.rates.row_index.data();
-  const double* values = ctmc.rates.value.data();
-  const double* exit = ctmc.exit_rates.data();
-  double worst = 0.0;
-  for (int j = 0; j < n; ++j) {
-    double flow = -x[j] * exit[j];
-    for (int k = outer[j]; k < outer[j + 1]; ++k) flow += x[inner[k]] * values[k];
-    worst = std::max(worst, std::abs(flow));
-  }
-  return worst;
+  return RateCodes(ctmc, false).Residual(ctmc, x);
 }
 
 }  // namespace gspn_internal

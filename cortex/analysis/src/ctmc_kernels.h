@@ -1,62 +1,109 @@
 #pragma once
-// Private to the GSPN analysis: the inner loops over a Ctmc's columns, with
-// the rates read either from the matrix or, when the chain has at most 256
-// (or 65536) distinct rates, from one- or two-byte codes into a table. The
-// codes cut the bytes read per edge from 12 to 5 (or 6), and the sweeps are
-// limited by memory traffic.
+// Private to the GSPN analysis: the dictionary of distinct rates that codes a
+// chain's rates in 16 bits (RateDictionary, used by the state space's edges
+// and matrix), and the inner loops over a Ctmc's columns (RateCodes), which
+// read one-byte codes when the chain has at most 256 distinct rates, else the
+// matrix's own codes or values. The codes cut the bytes read per edge from 12
+// to 5 (or 6), and the sweeps are limited by memory traffic.
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #include "petrel/cortex/analysis/ctmc.h"
 
 namespace petrel::cortex::gspn_internal {
 
+/// Distinct rates (by bit pattern) numbered 0, 1, ... up to 65 535.
+class RateDictionary {
+ public:
+  RateDictionary() : keys_(kSlots), ids_(kSlots, -1) {}
+
+  /// The code of @p rate, added if new; nullopt when 65 536 rates are known.
+  std::optional<std::uint16_t> Code(double rate) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &rate, sizeof bits);
+    if (have_last_ && bits == last_bits_) return last_code_;
+    std::size_t pos = static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ull) >> 47);
+    while (ids_[pos] >= 0 && keys_[pos] != bits) pos = (pos + 1) & (kSlots - 1);
+    if (ids_[pos] < 0) {
+      if (table_.size() == 65536) return std::nullopt;
+      keys_[pos] = bits;
+      ids_[pos] = static_cast<std::int32_t>(table_.size());
+      table_.push_back(rate);
+    }
+    last_bits_ = bits;
+    last_code_ = static_cast<std::uint16_t>(ids_[pos]);
+    have_last_ = true;
+    return last_code_;
+  }
+  /// The rates by code.
+  const std::vector<double>& table() const { return table_; }
+  std::vector<double> TakeTable() { return std::move(table_); }
+
+ private:
+  static constexpr std::size_t kSlots = 1 << 17;  // open addressing, half full at most
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::int32_t> ids_;
+  std::vector<double> table_;
+  std::uint64_t last_bits_ = 0;
+  std::uint16_t last_code_ = 0;
+  bool have_last_ = false;
+};
+
 class RateCodes {
  public:
-  explicit RateCodes(const Ctmc& ctmc) {
-    const auto nnz = static_cast<std::size_t>(ctmc.rates.non_zeros());
-    const double* values = ctmc.rates.value.data();
-    // A small open-addressing dictionary of bit patterns.
-    constexpr std::size_t kSlots = 1 << 17;
-    std::vector<std::uint64_t> keys(kSlots);
-    std::vector<std::int32_t> ids(kSlots, -1);
-    std::vector<std::uint16_t> codes(nnz);
-    std::uint64_t last_bits = 0;
-    std::uint16_t last_code = 0;
-    bool have_last = false;
-    for (std::size_t k = 0; k < nnz; ++k) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &values[k], sizeof bits);
-      if (have_last && bits == last_bits) {
-        codes[k] = last_code;
-        continue;
+  /// Reads @p ctmc's rates as stored, after coding them when it pays: one-byte
+  /// codes for at most 256 distinct rates, and (with @p compress) 16-bit codes
+  /// for a matrix stored as values with at most 65 536. @p ctmc must outlive this.
+  explicit RateCodes(const Ctmc& ctmc, bool compress = true) {
+    const RateMatrix& q = ctmc.rates;
+    const auto nnz = static_cast<std::size_t>(q.non_zeros());
+    if (q.coded()) {
+      table_ = q.table;
+      if (table_.size() <= 256) {
+        codes8_.assign(q.code.begin(), q.code.end());
+        width_ = 1;
+      } else {
+        codes16_ = q.code.data();
+        width_ = 2;
       }
-      std::size_t pos = static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ull) >> 47);
-      while (ids[pos] >= 0 && keys[pos] != bits) pos = (pos + 1) & (kSlots - 1);
-      if (ids[pos] < 0) {
-        if (table_.size() == 65536) return;  // too many distinct rates: no codes
-        keys[pos] = bits;
-        ids[pos] = static_cast<std::int32_t>(table_.size());
-        table_.push_back(values[k]);
-      }
-      codes[k] = static_cast<std::uint16_t>(ids[pos]);
-      last_bits = bits;
-      last_code = codes[k];
-      have_last = true;
+      return;
     }
+    if (!compress) return;
+    RateDictionary dictionary;
+    std::vector<std::uint16_t> codes(nnz);
+    for (std::size_t k = 0; k < nnz; ++k) {
+      const std::optional<std::uint16_t> code = dictionary.Code(q.value[k]);
+      if (!code) return;  // too many distinct rates: read the values
+      codes[k] = *code;
+    }
+    table_ = dictionary.TakeTable();
     if (table_.size() <= 256) {
       codes8_.assign(codes.begin(), codes.end());
       width_ = 1;
     } else {
-      codes16_ = std::move(codes);
+      owned16_ = std::move(codes);
+      codes16_ = owned16_.data();
       width_ = 2;
     }
   }
 
-  /// Calls body(column_flow) for every column j in order, where column_flow
-  /// is sum_i x[i] * rate(i, j) computed by @p flow(j).
+  /// ||x Q||_inf: the largest |sum_i x[i] rate(i, j) - x[j] exit[j]|.
+  double Residual(const Ctmc& ctmc, const double* x) const {
+    const double* exit = ctmc.exit_rates.data();
+    double worst = 0.0;
+    Columns(ctmc, x, [&](int j, double flow) {
+      const double r = flow - x[j] * exit[j];
+      worst = std::max(worst, r < 0 ? -r : r);
+    });
+    return worst;
+  }
+
+  /// Calls body(j, flow) for every column j in order, where flow is
+  /// sum_i x[i] * rate(i, j).
   template <class Body>
   void Columns(const Ctmc& ctmc, const double* x, Body&& body) const {
     const auto& q = ctmc.rates;
@@ -72,7 +119,7 @@ class RateCodes {
         body(j, flow);
       }
     } else if (width_ == 2) {
-      const std::uint16_t* c = codes16_.data();
+      const std::uint16_t* c = codes16_;
       const double* t = table_.data();
       for (int j = 0; j < n; ++j) {
         double flow = 0.0;
@@ -92,7 +139,8 @@ class RateCodes {
  private:
   std::vector<double> table_;
   std::vector<std::uint8_t> codes8_;
-  std::vector<std::uint16_t> codes16_;
+  const std::uint16_t* codes16_ = nullptr;  // the matrix's codes or owned16_
+  std::vector<std::uint16_t> owned16_;
   int width_ = 0;  // 0: read the matrix's values
 };
 

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 
 #include "ctmc_kernels.h"
@@ -22,15 +24,19 @@ constexpr double kAutoOmega = 1.2;
 class ProgressTimer {
  public:
   explicit ProgressTimer(const SteadyStateOptions& options) : options_(options) {}
-  void Tick(const char* phase, long long iteration, double change) {
+  void Tick(const char* phase, const char* method, long long iteration, double change,
+            double residual = -1.0) {
     if (!options_.progress) return;
     const auto now = Clock::now();
     if (now - last_ < std::chrono::milliseconds(options_.progress_period_ms)) return;
     last_ = now;
     SolverProgress p;
     p.phase = phase;
+    p.method = method;
     p.iteration = iteration;
     p.change = change;
+    p.residual = residual;
+    p.target = options_.tolerance;
     p.seconds = std::chrono::duration<double>(now - start_).count();
     options_.progress(p);
   }
@@ -48,6 +54,12 @@ std::string SorName(double omega) {
   return buffer;
 }
 
+std::string Scientific(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
+  return buffer;
+}
+
 StationaryResult SolveDirect(const Ctmc& ctmc) {
   // Q^T pi = 0 with the last equation replaced by sum(pi) = 1.
   const int n = ctmc.num_states();
@@ -55,10 +67,9 @@ StationaryResult SolveDirect(const Ctmc& ctmc) {
   t.reserve(static_cast<std::size_t>(ctmc.num_edges() + 2 * n));
   const int* outer = ctmc.rates.col_starts.data();
   const int* inner = ctmc.rates.row_index.data();
-  const double* values = ctmc.rates.value.data();
   for (int j = 0; j < n - 1; ++j) {
     t.emplace_back(j, j, -ctmc.exit_rates[static_cast<std::size_t>(j)]);
-    for (int k = outer[j]; k < outer[j + 1]; ++k) t.emplace_back(j, inner[k], values[k]);
+    for (int k = outer[j]; k < outer[j + 1]; ++k) t.emplace_back(j, inner[k], ctmc.rates.rate(k));
   }
   for (int i = 0; i < n; ++i) t.emplace_back(n - 1, i, 1.0);
   Eigen::SparseMatrix<double> a(n, n);
@@ -79,51 +90,195 @@ StationaryResult SolveDirect(const Ctmc& ctmc) {
   return r;
 }
 
-// Gauss-Seidel (SOR with @p omega). With @p guarded, gives up (returns an
-// empty pi) as soon as a sweep changes the solution ten times more than the
-// best sweep so far did: over-relaxation that does not contract.
-StationaryResult SolveGaussSeidel(const Ctmc& ctmc, const SteadyStateOptions& options, double omega,
-                                  bool guarded) {
-  const int n = ctmc.num_states();
-  const double* exit = ctmc.exit_rates.data();
-  const double max_exit = *std::max_element(ctmc.exit_rates.begin(), ctmc.exit_rates.end());
-  const RateCodes codes(ctmc);
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 1.0 / n);
-  double* xs = x.data();
-  ProgressTimer timer(options);
-  StationaryResult r;
-  r.method = SorName(omega);
-  double best = std::numeric_limits<double>::infinity();
-  for (long long it = 1; it <= options.max_iterations; ++it) {
-    double change = 0.0;
-    double sum = 0.0;
-    // Gauss-Seidel: column j reads the x[i] already updated in this sweep.
-    codes.Columns(ctmc, xs, [&](int j, double flow) {
-      double v = flow / exit[j];
-      if (omega != 1.0) v = (1.0 - omega) * xs[j] + omega * v;
-      // Relative to the new value; over-relaxation can make it negative for a
-      // sweep, which must count as a change (not as none).
-      if (v != 0.0) change = std::max(change, std::abs(v - xs[j]) / std::abs(v));
-      xs[j] = v;
-      sum += v;
-    });
-    x /= sum;
-    timer.Tick("steady", it, change);
-    if (guarded && it > 10 && !(change <= 10.0 * best)) return StationaryResult{};
-    best = std::min(best, change);
-    if (change <= options.tolerance) {
-      r.residual = GeneratorResidual(ctmc, xs);
-      if (r.residual <= options.tolerance * max_exit) {
-        r.pi = std::move(x);
-        r.iterations = it;
-        return r;
+/// How one iterative method's attempt ended.
+enum class Ending { kConverged, kDiverged, kStalled, kOutOfIterations };
+
+/// The state shared by the methods kAuto tries in turn: the best vector so
+/// far (by residual), the sweeps spent, the residual target.
+class IterativeSolve {
+ public:
+  IterativeSolve(const Ctmc& ctmc, const SteadyStateOptions& options)
+      : ctmc_(ctmc),
+        options_(options),
+        codes_(ctmc),
+        timer_(options),
+        max_exit_(*std::max_element(ctmc.exit_rates.begin(), ctmc.exit_rates.end())),
+        x_(Eigen::VectorXd::Constant(ctmc.num_states(), 1.0 / ctmc.num_states())) {}
+
+  /// Gauss-Seidel (SOR with @p omega) from the current vector. With
+  /// @p may_give_up, returns kDiverged as soon as a sweep changes the
+  /// solution ten times more than the best sweep did (over-relaxation that
+  /// does not contract) and kStalled when the residual has not halved over
+  /// options.stall_window sweeps; without, it goes on (saying once that it
+  /// stalls) until it converges or runs out of sweeps.
+  Ending GaussSeidel(double omega, bool may_give_up) {
+    const std::string name = SorName(omega);
+    method_ = name;
+    const int n = ctmc_.num_states();
+    const double* exit = ctmc_.exit_rates.data();
+    double* xs = x_.data();
+    double best_change = std::numeric_limits<double>::infinity();
+    // best_[k]: the best residual after k * kCheckEvery sweeps of this attempt.
+    std::vector<double> best{Residual()};
+    bool told = false;
+    for (long long sweep = 1; iterations_ < options_.max_iterations; ++sweep) {
+      ++iterations_;
+      double change = 0.0;
+      double sum = 0.0;
+      // Gauss-Seidel: column j reads the x[i] already updated in this sweep.
+      codes_.Columns(ctmc_, xs, [&](int j, double flow) {
+        double v = flow / exit[j];
+        if (omega != 1.0) v = (1.0 - omega) * xs[j] + omega * v;
+        // Relative to the new value; over-relaxation can make it negative for a
+        // sweep, which must count as a change (not as none).
+        if (v != 0.0) change = std::max(change, std::abs(v - xs[j]) / std::abs(v));
+        xs[j] = v;
+        sum += v;
+      });
+      x_ /= sum;
+      if (may_give_up && omega != 1.0 && sweep > 10 && !(change <= 10.0 * best_change)) {
+        Notice(name + " diverges (a sweep changed the solution " + Scientific(change) +
+               " against " + Scientific(best_change) + " at best) after " + std::to_string(sweep) +
+               " sweeps");
+        return Ending::kDiverged;
       }
+      best_change = std::min(best_change, change);
+      // Converged when the sweep changed no probability by more than the
+      // tolerance (relative; PRISM's criterion) and the residual is within it
+      // too: the residual alone stops early on chains whose rates differ by
+      // orders of magnitude (1e-9 off on Kanban at a residual of 1e-12).
+      double residual = -1.0;
+      if (sweep % kCheckEvery == 0 || change <= options_.tolerance || n < 64) {
+        residual = Residual();
+        if (change <= options_.tolerance && residual <= options_.tolerance) {
+          return Ending::kConverged;
+        }
+        if (sweep % kCheckEvery == 0) {
+          best.push_back(std::min(best.back(), residual));
+          const std::size_t window =
+              static_cast<std::size_t>(std::max(1, options_.stall_window / kCheckEvery));
+          if (best.size() > window && best.back() > 0.5 * best[best.size() - 1 - window]) {
+            const std::string what = name + " stalls: its residual ||pi Q||/max exit " +
+                                     Scientific(best.back()) + " has not halved in " +
+                                     std::to_string(window * kCheckEvery) + " sweeps (after " +
+                                     std::to_string(sweep) + ")";
+            if (may_give_up) {
+              Notice(what);
+              return Ending::kStalled;
+            }
+            if (!told) Notice(what + "; --method auto would move to another method");
+            told = true;
+          }
+        }
+      }
+      timer_.Tick("steady", method_.c_str(), iterations_, change, residual);
     }
+    return Ending::kOutOfIterations;
   }
-  throw std::runtime_error(r.method + " did not converge in " +
-                           std::to_string(options.max_iterations) +
-                           " sweeps (raise --max-iterations or try --omega)");
-}
+
+  /// BiCGSTAB with a diagonal (Jacobi) preconditioner on Q^T x = 0 with x_0
+  /// fixed at 1: the generator without state 0's row and column, nonsingular
+  /// for an irreducible chain. Starts from the current vector; keeps its
+  /// answer only if it lowers the residual. (An incomplete LU converges in
+  /// fewer steps but its factorization took 100 s and 1 GB on the 737 280
+  /// states of the polling system; docs/measurements-gspn.md.)
+  Ending Krylov() {
+    method_ = "bicgstab";
+    const int n = ctmc_.num_states();
+    const int m = n - 1;
+    const int* outer = ctmc_.rates.col_starts.data();
+    const int* inner = ctmc_.rates.row_index.data();
+    // Row j - 1 of the reduced system is column j of Q (the flow into j).
+    Eigen::SparseMatrix<double, Eigen::RowMajor> a(m, m);
+    a.reserve(Eigen::VectorXi::Constant(m, 1) + Eigen::Map<const Eigen::VectorXi>(outer + 2, m) -
+              Eigen::Map<const Eigen::VectorXi>(outer + 1, m));
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(m);
+    for (int j = 1; j < n; ++j) {
+      bool diagonal = false;
+      for (int k = outer[j]; k < outer[j + 1]; ++k) {
+        const int i = inner[k];
+        if (i == 0) {
+          b[j - 1] -= ctmc_.rates.rate(k);
+          continue;
+        }
+        if (!diagonal && i > j) {
+          a.insert(j - 1, j - 1) = -ctmc_.exit_rates[static_cast<std::size_t>(j)];
+          diagonal = true;
+        }
+        a.insert(j - 1, i - 1) = ctmc_.rates.rate(k);
+      }
+      if (!diagonal) a.insert(j - 1, j - 1) = -ctmc_.exit_rates[static_cast<std::size_t>(j)];
+    }
+    a.makeCompressed();
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>,
+                    Eigen::DiagonalPreconditioner<double>>
+        solver;
+
+    solver.setTolerance(options_.tolerance * 1e-2);
+    const long long steps =
+        std::min<long long>(std::max<long long>(options_.max_iterations - iterations_, 1), 2000);
+    solver.setMaxIterations(static_cast<Eigen::Index>(steps));
+    solver.compute(a);
+    Eigen::VectorXd guess = x_.tail(m) / std::max(x_[0], 1e-300);
+    const Eigen::VectorXd y = solver.solveWithGuess(b, guess);
+    iterations_ += solver.iterations();
+    Eigen::VectorXd candidate(n);
+    candidate[0] = 1.0;
+    candidate.tail(m) = y;
+    for (int i = 0; i < n; ++i) candidate[i] = std::max(0.0, candidate[i]);
+    const double total = candidate.sum();
+    if (!(total > 0.0) || !std::isfinite(total)) {
+      Notice("bicgstab: no usable vector after " + std::to_string(solver.iterations()) + " steps");
+      return Ending::kDiverged;
+    }
+    candidate /= total;
+    const double before = Residual();
+    const double after = codes_.Residual(ctmc_, candidate.data()) / max_exit_;
+    timer_.Tick("steady", "bicgstab", iterations_, 0.0, after);
+    if (after < before) x_ = std::move(candidate);
+    if (after <= options_.tolerance) return Ending::kConverged;
+    Notice("bicgstab: residual " + Scientific(after) + " after " +
+           std::to_string(solver.iterations()) +
+           " steps; Gauss-Seidel goes on from the best vector");
+    return Ending::kStalled;
+  }
+
+  /// Appends the method just run to the path of methods tried.
+  void Abandon() { path_ += method_ + " > "; }
+
+  StationaryResult Result() {
+    StationaryResult r;
+    r.residual = codes_.Residual(ctmc_, x_.data());
+    r.pi = std::move(x_);
+    r.iterations = iterations_;
+    r.method = path_ + method_;
+    return r;
+  }
+
+  [[noreturn]] void Fail() const {
+    throw std::runtime_error(path_ + method_ + " did not converge in " +
+                             std::to_string(options_.max_iterations) +
+                             " sweeps (raise --max-iterations or try another --method)");
+  }
+
+ private:
+  static constexpr int kCheckEvery = 10;
+
+  double Residual() const { return codes_.Residual(ctmc_, x_.data()) / max_exit_; }
+  void Notice(const std::string& what) const {
+    if (options_.notice) options_.notice(what);
+  }
+
+  const Ctmc& ctmc_;
+  const SteadyStateOptions& options_;
+  const RateCodes codes_;
+  ProgressTimer timer_;
+  const double max_exit_;
+  Eigen::VectorXd x_;
+  long long iterations_ = 0;
+  std::string method_;
+  std::string path_;
+};
 
 }  // namespace
 
@@ -223,13 +378,24 @@ StationaryResult SolveIrreducible(const Ctmc& ctmc, const SteadyStateOptions& op
     r.residual = GeneratorResidual(ctmc, r.pi.data());
     return r;
   }
-  if (options.method == SteadyStateMethod::kAuto) {
-    // SOR(1.2) halves the sweeps on Kanban; fall back to Gauss-Seidel when it
-    // does not contract.
-    StationaryResult r = SolveGaussSeidel(ctmc, options, kAutoOmega, true);
-    if (r.pi.size() == n) return r;  // else it gave up
+  IterativeSolve solve(ctmc, options);
+  if (options.method == SteadyStateMethod::kGaussSeidel) {
+    if (solve.GaussSeidel(options.omega, false) != Ending::kConverged) solve.Fail();
+    return solve.Result();
   }
-  return SolveGaussSeidel(ctmc, options, options.omega, false);
+  // kAuto: SOR(1.2) halves the sweeps on Kanban; Gauss-Seidel contracts where
+  // over-relaxation does not; BiCGSTAB holds on stiff chains where both stall;
+  // the last Gauss-Seidel polishes the best vector until it converges.
+  if (solve.GaussSeidel(kAutoOmega, true) == Ending::kConverged) return solve.Result();
+  solve.Abandon();
+  if (solve.GaussSeidel(1.0, true) == Ending::kConverged) return solve.Result();
+  solve.Abandon();
+  // BiCGSTAB stops on the residual alone; Gauss-Seidel then checks the change
+  // (and polishes) from its vector.
+  solve.Krylov();
+  solve.Abandon();
+  if (solve.GaussSeidel(1.0, false) != Ending::kConverged) solve.Fail();
+  return solve.Result();
 }
 
 std::vector<double> SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_set,
@@ -238,7 +404,6 @@ std::vector<double> SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_s
   const int n = ctmc.num_states();
   const int* outer = ctmc.rates.col_starts.data();
   const int* inner = ctmc.rates.row_index.data();
-  const double* values = ctmc.rates.value.data();
   std::vector<int> local(static_cast<std::size_t>(n), -1);
   std::vector<int> members;
   for (int s = 0; s < n; ++s) {
@@ -264,7 +429,7 @@ std::vector<double> SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_s
       t.emplace_back(lj, lj, exit[j]);
       for (int k = outer[j]; k < outer[j + 1]; ++k) {
         const int li = local[static_cast<std::size_t>(inner[k])];
-        if (li >= 0) t.emplace_back(lj, li, -values[k]);
+        if (li >= 0) t.emplace_back(lj, li, -ctmc.rates.rate(k));
       }
     }
     Eigen::SparseMatrix<double> a(m, m);
@@ -287,13 +452,13 @@ std::vector<double> SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_s
     for (int j : members) {
       double flow = start[static_cast<std::size_t>(j)];
       for (int k = outer[j]; k < outer[j + 1]; ++k) {
-        if (in_set[static_cast<std::size_t>(inner[k])]) flow += zs[inner[k]] * values[k];
+        if (in_set[static_cast<std::size_t>(inner[k])]) flow += zs[inner[k]] * ctmc.rates.rate(k);
       }
       const double v = flow / exit[j];
       if (v > 0.0) change = std::max(change, std::abs(v - zs[j]) / v);
       zs[j] = v;
     }
-    timer.Tick("sojourn", it, change);
+    timer.Tick("sojourn", "gauss-seidel", it, change);
     if (change <= options.tolerance) {
       *iterations = it;
       return z;
@@ -310,7 +475,6 @@ Ctmc SubChain(const Ctmc& ctmc, const std::vector<int>& states) {
     local[static_cast<std::size_t>(states[static_cast<std::size_t>(k)])] = k;
   const int* outer = ctmc.rates.col_starts.data();
   const int* inner = ctmc.rates.row_index.data();
-  const double* values = ctmc.rates.value.data();
   Ctmc sub;
   sub.exit_rates.resize(static_cast<std::size_t>(m));
   sub.rates.col_starts.assign(static_cast<std::size_t>(m) + 1, 0);
@@ -321,7 +485,7 @@ Ctmc SubChain(const Ctmc& ctmc, const std::vector<int>& states) {
     column.clear();
     for (int k = outer[j]; k < outer[j + 1]; ++k) {
       const int li = local[static_cast<std::size_t>(inner[k])];
-      if (li >= 0) column.emplace_back(li, values[k]);
+      if (li >= 0) column.emplace_back(li, ctmc.rates.rate(k));
     }
     std::sort(column.begin(), column.end());  // renumbering may reorder the rows
     for (const auto& [li, rate] : column) {

@@ -1,5 +1,6 @@
 #include "petrel/cortex/analysis/gspn_analysis.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -86,6 +87,7 @@ GspnAnalysisReport AnalyzeGspn(const ComposedNet& net, const GspnAnalysisRequest
   report.vanishing_states = space.num_vanishing();
   report.ctmc_edges = space.ctmc().num_edges();
   report.state_space_bytes = space.memory_bytes();
+  for (double e : space.ctmc().exit_rates) report.max_exit_rate = std::max(report.max_exit_rate, e);
 
   std::vector<std::vector<double>> rewards;
   for (const Measure& m : measures) rewards.push_back(MeasureRewards(m, space));

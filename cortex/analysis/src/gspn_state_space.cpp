@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
+#include "ctmc_kernels.h"
 #include "gspn_compiled_net.h"
 #include "gspn_explore_context.h"
 #include "gspn_vanishing.h"
@@ -19,7 +21,11 @@ using gspn_internal::MarkingTable;
 using gspn_internal::VanishingResolver;
 
 // Forward edges, row by row, in chunks that can be freed one by one while
-// the column-major matrix is assembled.
+// the column-major matrix is assembled. A rate is kept as a 16-bit code
+// (RateDictionary) while there are at most 65 536 distinct rates, else as
+// itself; the matrix is coded the same way. 6 bytes per edge instead of 12,
+// in the exploration's edges and in the matrix, which coexist at the peak
+// of memory (Kanban N = 6: 111 M edges).
 class EdgeStore {
  public:
   static constexpr std::size_t kChunk = std::size_t{1} << 20;
@@ -28,11 +34,25 @@ class EdgeStore {
     if (targets_.empty() || targets_.back().size() == kChunk) {
       targets_.emplace_back();
       targets_.back().reserve(kChunk);
-      rates_.emplace_back();
-      rates_.back().reserve(kChunk);
+      if (coded()) {
+        codes_.emplace_back();
+        codes_.back().reserve(kChunk);
+      } else {
+        rates_.emplace_back();
+        rates_.back().reserve(kChunk);
+      }
     }
     targets_.back().push_back(target);
-    rates_.back().push_back(rate);
+    if (coded()) {
+      if (const std::optional<std::uint16_t> code = dictionary_.Code(rate)) {
+        codes_.back().push_back(*code);
+      } else {
+        Decode();
+        rates_.back().push_back(rate);
+      }
+    } else {
+      rates_.back().push_back(rate);
+    }
     ++size_;
   }
   std::uint64_t size() const { return size_; }
@@ -50,9 +70,13 @@ class EdgeStore {
     RateMatrix m;
     m.col_starts = start;
     m.row_index.resize(static_cast<std::size_t>(size_));
-    m.value.resize(static_cast<std::size_t>(size_));
+    if (coded()) {
+      m.code.resize(static_cast<std::size_t>(size_));
+      m.table = dictionary_.table();
+    } else {
+      m.value.resize(static_cast<std::size_t>(size_));
+    }
     int* inner = m.row_index.data();
-    double* values = m.value.data();
     std::uint64_t e = 0;
     int row = 0;
     for (std::size_t c = 0; c < targets_.size(); ++c) {
@@ -60,17 +84,41 @@ class EdgeStore {
         while (row_end[static_cast<std::size_t>(row)] <= e) ++row;
         const int pos = start[targets_[c][k]]++;
         inner[pos] = row;
-        values[pos] = rates_[c][k];
+        if (coded()) {
+          m.code[static_cast<std::size_t>(pos)] = codes_[c][k];
+        } else {
+          m.value[static_cast<std::size_t>(pos)] = rates_[c][k];
+        }
       }
       std::vector<std::uint32_t>().swap(targets_[c]);
-      std::vector<double>().swap(rates_[c]);
+      if (coded()) {
+        std::vector<std::uint16_t>().swap(codes_[c]);
+      } else {
+        std::vector<double>().swap(rates_[c]);
+      }
     }
     return m;
   }
 
  private:
+  bool coded() const { return !decoded_; }
+
+  // Too many distinct rates: every code so far becomes its rate.
+  void Decode() {
+    for (const auto& chunk : codes_) {
+      rates_.emplace_back();
+      rates_.back().reserve(kChunk);
+      for (std::uint16_t c : chunk) rates_.back().push_back(dictionary_.table()[c]);
+    }
+    std::vector<std::vector<std::uint16_t>>().swap(codes_);
+    decoded_ = true;
+  }
+
   std::vector<std::vector<std::uint32_t>> targets_;
-  std::vector<std::vector<double>> rates_;
+  std::vector<std::vector<std::uint16_t>> codes_;  // while coded()
+  std::vector<std::vector<double>> rates_;         // once decoded
+  gspn_internal::RateDictionary dictionary_;
+  bool decoded_ = false;
   std::uint64_t size_ = 0;
 };
 
@@ -283,7 +331,8 @@ std::vector<double> GspnStateSpace::TransitionRates(TransitionId id) const {
 std::size_t GspnStateSpace::memory_bytes() const {
   const Ctmc& c = impl_->ctmc;
   return impl_->states.capacity() * sizeof(std::uint64_t) +
-         static_cast<std::size_t>(c.rates.non_zeros()) * (sizeof(double) + sizeof(int)) +
+         static_cast<std::size_t>(c.rates.non_zeros()) *
+             ((c.rates.coded() ? sizeof(std::uint16_t) : sizeof(double)) + sizeof(int)) +
          static_cast<std::size_t>(c.num_states()) * (3 * sizeof(double) + sizeof(int));
 }
 

@@ -46,13 +46,12 @@ SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& o
   std::vector<double> reach(static_cast<std::size_t>(c.count), 0.0);
   const int* outer = ctmc.rates.col_starts.data();
   const int* inner = ctmc.rates.row_index.data();
-  const double* values = ctmc.rates.value.data();
   for (int j = 0; j < n; ++j) {
     if (transient[static_cast<std::size_t>(j)]) continue;
     double mass = ctmc.initial[static_cast<std::size_t>(j)];
     for (int k = outer[j]; k < outer[j + 1]; ++k) {
       const auto i = static_cast<std::size_t>(inner[k]);
-      if (transient[i]) mass += out.sojourn[i] * values[k];
+      if (transient[i]) mass += out.sojourn[i] * ctmc.rates.rate(k);
     }
     reach[static_cast<std::size_t>(c.component[static_cast<std::size_t>(j)])] += mass;
   }

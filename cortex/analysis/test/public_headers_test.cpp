@@ -11,6 +11,7 @@
 #include "petrel/cortex/analysis/ctmc.h"
 #include "petrel/cortex/analysis/gspn_analysis.h"
 #include "petrel/cortex/analysis/gspn_measure.h"
+#include "petrel/cortex/analysis/gspn_simulation.h"
 #include "petrel/cortex/analysis/gspn_state_space.h"
 #include "petrel/cortex/analysis/net_composition.h"
 #include "petrel/cortex/analysis/sensitivity.h"

@@ -124,13 +124,97 @@ TEST(SteadyStateTest, AutoFallsBackToGaussSeidelWhenSorDoesNotContract) {
 
   SteadyStateOptions automatic;
   automatic.direct_limit = 0;
+  std::vector<std::string> notices;
+  automatic.notice = [&](const std::string& what) { notices.push_back(what); };
   const SteadyStateResult fallback = SolveSteadyState(chain, automatic);
-  EXPECT_EQ(fallback.method, "gauss-seidel");
+  EXPECT_EQ(fallback.method, "sor(1.2) > gauss-seidel");
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_EQ(notices[0].rfind("sor(1.2) ", 0), 0u) << notices[0];
   SteadyStateOptions direct;
   direct.method = SteadyStateMethod::kDirect;
   const SteadyStateResult exact = SolveSteadyState(chain, direct);
   EXPECT_LT(Distance(fallback.probabilities, exact.probabilities), 1e-9);
   EXPECT_LT(fallback.residual, 1e-9);
+}
+
+// The polling system of PRISM's examples (polling.py) is stiff: the server
+// switches at 200 against service 1 and arrivals 1/N. Whatever kAuto goes
+// through, it stops at the residual asked for with the direct solver's answer,
+// and it says why it left each method.
+TEST(SteadyStateTest, AutoSolvesTheStiffPollingSystem) {
+  const PetriNet net = Load("polling/polling-5.pnml");
+  const GspnStateSpace space = GspnStateSpace::Build(net);
+  ASSERT_EQ(space.num_tangible(), 240);  // 1.5 N 2^N
+  SteadyStateOptions direct;
+  direct.method = SteadyStateMethod::kDirect;
+  const SteadyStateResult exact = SolveSteadyState(space.ctmc(), direct);
+  SteadyStateOptions automatic;
+  automatic.direct_limit = 0;
+  std::vector<std::string> notices;
+  automatic.notice = [&](const std::string& what) { notices.push_back(what); };
+  const SteadyStateResult dut = SolveSteadyState(space.ctmc(), automatic);
+  const double max_exit =
+      *std::max_element(space.ctmc().exit_rates.begin(), space.ctmc().exit_rates.end());
+  EXPECT_LE(dut.residual, 1e-10 * max_exit);
+  EXPECT_LT(Distance(dut.probabilities, exact.probabilities), 1e-8);
+  // One notice per method left behind ("a > b > c": two).
+  const auto abandoned =
+      static_cast<std::size_t>(std::count(dut.method.begin(), dut.method.end(), '>'));
+  EXPECT_EQ(notices.size(), abandoned) << dut.method;
+}
+
+// Two rings of 100 states (rates 1 both ways round) joined by edges of 1e-6
+// and 2e-6: a nearly decomposable chain, on which Gauss-Seidel balances each
+// ring in a few sweeps but moves mass between them at the coupling's pace.
+Ctmc TwoWeaklyCoupledRings() {
+  std::vector<CtmcEdge> edges;
+  for (int ring = 0; ring < 2; ++ring) {
+    for (int k = 0; k < 100; ++k) {
+      const int a = 100 * ring + k, b = 100 * ring + (k + 1) % 100;
+      edges.push_back({a, b, 1.0});
+      edges.push_back({b, a, 1.0 + 0.01 * k});
+    }
+  }
+  edges.push_back({0, 100, 1e-6});
+  edges.push_back({150, 50, 2e-6});
+  return ChainOf(200, edges);
+}
+
+// Every fallback of kAuto down to BiCGSTAB: on the coupled rings neither SOR
+// nor Gauss-Seidel halves its residual in 50 sweeps; the Krylov method, then
+// Gauss-Seidel from its vector, reaches the direct solver's answer (without
+// BiCGSTAB, Gauss-Seidel alone does not converge in 400 sweeps, below).
+TEST(SteadyStateTest, AutoReachesBicgstabWhenGaussSeidelStalls) {
+  const Ctmc chain = TwoWeaklyCoupledRings();
+  SteadyStateOptions direct;
+  direct.method = SteadyStateMethod::kDirect;
+  const SteadyStateResult exact = SolveSteadyState(chain, direct);
+  SteadyStateOptions automatic;
+  automatic.direct_limit = 0;
+  std::vector<std::string> notices;
+  automatic.notice = [&](const std::string& what) { notices.push_back(what); };
+  const SteadyStateResult dut = SolveSteadyState(chain, automatic);
+  EXPECT_EQ(dut.method, "sor(1.2) > gauss-seidel > bicgstab > gauss-seidel");
+  EXPECT_LE(dut.residual, 1e-10 * 2.0);
+  // The coupling makes the chain ill-conditioned (about 1e6): a residual of
+  // 1e-14 leaves an error of some 1e-8, the direct solver's as well as ours.
+  EXPECT_LT(Distance(dut.probabilities, exact.probabilities), 1e-6);
+  EXPECT_LT(dut.iterations, 2000);
+  ASSERT_GE(notices.size(), 2u);
+  EXPECT_NE(notices[1].find("gauss-seidel stalls"), std::string::npos) << notices[1];
+}
+
+// An explicit method is not replaced: when it stalls it goes on, says so
+// once, and fails when its sweeps run out.
+TEST(SteadyStateTest, ExplicitMethodSaysOnceThatItStalls) {
+  SteadyStateOptions gs;
+  gs.method = SteadyStateMethod::kGaussSeidel;
+  gs.max_iterations = 400;
+  std::vector<std::string> notices;
+  gs.notice = [&](const std::string& what) { notices.push_back(what); };
+  EXPECT_THROW(SolveSteadyState(TwoWeaklyCoupledRings(), gs), std::runtime_error);
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_NE(notices[0].find("gauss-seidel stalls"), std::string::npos) << notices[0];
 }
 
 // The published throughput of the Kanban entry transition for N = 1.

@@ -1,6 +1,8 @@
 """Kanban manufacturing system (Ciardo and Tilgner, 1996) in the form of the
 PRISM case study kanban.sm: four cells, N kanbans per cell, all transitions
-exponential and single-server. Writes kanban/kanban-N.pnml for N = 1..5.
+exponential and single-server. Writes kanban/kanban-N.pnml for N = 1..8 (N = 6:
+11 261 376 states, the largest the solver targets; N = 8: 133 865 325, for
+`pnet simulate`).
 
 Cell i: kanban_i (free kanbans), m_i (parts being machined), back_i (parts
 to redo), out_i (finished parts). Rates as in kanban.sm.
@@ -38,5 +40,5 @@ def kanban(n):
 
 if __name__ == "__main__":
     here = os.path.dirname(os.path.abspath(__file__))
-    for n in range(1, 6):
+    for n in range(1, 9):
         kanban(n).write(os.path.join(here, "kanban", "kanban-%d.pnml" % n))

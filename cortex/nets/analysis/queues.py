@@ -3,6 +3,8 @@
 - mmck.pnml: M/M/c/K, arrivals (rate 2) blocked by an inhibitor arc at K = 8
   customers, c = 3 servers of rate 0.75 as the marking-dependent rate
   0.75*min(#(customers),3).
+- mm1k.pnml: M/M/1/K, arrivals at rate 1 blocked by an inhibitor arc at
+  K = 5 customers, one server of rate 1.5: p_n proportional to (2/3)^n.
 - mminf.pnml: M/M/infinity, arrivals at rate 3, an infinite-server service
   transition of rate 1 per customer; an inhibitor arc at 40 customers keeps
   the chain finite (P(N >= 40) < 1e-26 for Poisson(3)).
@@ -24,6 +26,14 @@ def mmck():
     net.place("customers")
     net.timed("arrive", 2.0, outputs=["customers"], inhibitors={"customers": 8})
     net.timed("serve", "0.75*min(#(customers),3)", inputs=["customers"])
+    return net
+
+
+def mm1k():
+    net = Net("mm1k", columns=3)
+    net.place("customers")
+    net.timed("arrive", 1.0, outputs=["customers"], inhibitors={"customers": 5})
+    net.timed("serve", 1.5, inputs=["customers"])
     return net
 
 
@@ -59,6 +69,6 @@ def switch():
 
 if __name__ == "__main__":
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "queues")
-    for build in (mmck, mminf, erlang, switch):
+    for build in (mmck, mm1k, mminf, erlang, switch):
         net = build()
         net.write(os.path.join(here, net.id + ".pnml"))

@@ -228,6 +228,51 @@ TEST(PnetConvertTest, RewritesADialectKeepingTheNet) {
   std::remove(out.c_str());
 }
 
+// The stiff polling system (PRISM's example, 5 stations): over-relaxation
+// stops contracting, the default solver says so even under --quiet, moves on
+// and answers at the residual asked for.
+TEST(PnetSolveTest, SaysWhyItLeavesAMethodEvenWhenQuiet) {
+  const std::string net =
+      std::string(PETREL_SOURCE_DIR) + "/cortex/nets/analysis/polling/polling-10.pnml";
+  const Result r =
+      Pnet("solve " + net + " --steady --quiet --json --measure 'w=prob(full1 && serve1==0)'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "sor(1.2) > gauss-seidel");
+  EXPECT_LE(j["residual"].get<double>(), 1e-10 * j["max_exit_rate"].get<double>());
+  EXPECT_NEAR(j["steady"]["w"].get<double>(), 0.1402132815, 1e-9);
+  EXPECT_THAT(r.err, HasSubstr("pnet: warning: steady state: sor(1.2) diverges"));
+}
+
+// `pnet simulate`: intervals in JSON, the same answer for the same seed, a
+// clear error for a bad request.
+TEST(PnetSimulateTest, PrintsIntervalsAndRejectsBadRequests) {
+  const std::string net =
+      std::string(PETREL_SOURCE_DIR) + "/cortex/nets/analysis/kanban/kanban-2.pnml";
+  const std::string args = "simulate " + net +
+                           " --measure 'in=throughput(in1)' --until 2000 --runs 4 --seed 5"
+                           " --transient 1,10 --steady --json --quiet";
+  const Result r = Pnet(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["runs"], 4);
+  EXPECT_NEAR(j["steady"]["in"]["mean"].get<double>(), 0.1738717, 0.01);
+  EXPECT_GT(j["steady"]["in"]["half_width"].get<double>(), 0.0);
+  EXPECT_EQ(j["steady"]["in"]["samples"], 40);
+  ASSERT_EQ(j["transient"].size(), 2u);
+  EXPECT_EQ(j["transient"][1]["t"], 10.0);
+  const nlohmann::json again = nlohmann::json::parse(Pnet(args).out);
+  EXPECT_EQ(again["steady"], j["steady"]);
+  EXPECT_EQ(again["events"], j["events"]);
+  const Result late =
+      Pnet("simulate " + net + " --measure 'in=throughput(in1)' --until 5 --transient 9");
+  EXPECT_EQ(late.status, 1);
+  EXPECT_THAT(late.err, HasSubstr("pnet: error: simulate: transient time 9"));
+  const Result bad = Pnet("simulate " + net + " --measure 'in=throughput(nothing)' --until 5");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.err, HasSubstr("nothing"));
+}
+
 TEST(PnetTest, UsageErrorsExitWithTwo) {
   EXPECT_NE(Pnet("").status, 0);
   EXPECT_NE(Pnet("reach").status, 0);

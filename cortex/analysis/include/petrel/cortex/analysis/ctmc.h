@@ -6,6 +6,7 @@
 /// read. Plain vectors only: the solvers' linear algebra stays inside the
 /// library.
 
+#include <cstdint>
 #include <vector>
 
 namespace petrel::cortex {
@@ -21,14 +22,28 @@ namespace petrel::cortex {
 /// states, no diagonal entry and only positive rates. (The same arrays as a
 /// compressed column-major Eigen::SparseMatrix<double, Eigen::ColMajor, int>
 /// or a SuiteSparse CSC matrix.)
+///
+/// The rates are stored either as `value` (one double per edge) or, when the
+/// chain has at most 65 536 distinct rates, coded: `value` is empty and the
+/// rate of edge k is table[code[k]]. A GSPN's state space is coded (6 bytes
+/// per edge instead of 12: Kanban N = 6 has 111 M edges); read a rate with
+/// rate(k) to serve both.
 struct RateMatrix {
-  std::vector<int> col_starts{0};  ///< n + 1 offsets into row_index and value
-  std::vector<int> row_index;      ///< source state of each edge
-  std::vector<double> value;       ///< rate of each edge
+  std::vector<int> col_starts{0};   ///< n + 1 offsets into row_index (and value or code)
+  std::vector<int> row_index;       ///< source state of each edge
+  std::vector<double> value;        ///< rate of each edge; empty when coded
+  std::vector<std::uint16_t> code;  ///< when coded: index into table of each edge's rate
+  std::vector<double> table;        ///< when coded: the distinct rates
 
   /// n, the number of rows and of columns.
   int size() const { return static_cast<int>(col_starts.size()) - 1; }
-  long long non_zeros() const { return static_cast<long long>(value.size()); }
+  long long non_zeros() const { return static_cast<long long>(row_index.size()); }
+  bool coded() const { return value.empty() && !code.empty(); }
+  /// The rate of edge @p k. @pre 0 <= k < non_zeros().
+  double rate(long long k) const {
+    const auto i = static_cast<std::size_t>(k);
+    return coded() ? table[code[i]] : value[i];
+  }
   /// The rate from state @p i to state @p j, 0 if there is no such edge
   /// (searches column j). @pre 0 <= i, j < size().
   double coeff(int i, int j) const;

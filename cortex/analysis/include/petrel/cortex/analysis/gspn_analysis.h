@@ -42,6 +42,7 @@ struct GspnAnalysisReport {
   bool has_steady = false;
   std::vector<double> steady;  ///< one per measure
   double residual = 0.0;       ///< ||pi Q||_inf of the long-run distribution
+  double max_exit_rate = 0.0;  ///< the chain's largest exit rate (the residual's scale)
   long long steady_iterations = 0;
   std::string steady_method;
   bool irreducible = false;

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// The long-run (steady-state) distribution of a Ctmc from its initial
-/// distribution: a direct sparse LU solve for small chains, Gauss-Seidel or
-/// SOR with a residual check for large ones; reducible chains are split into
-/// their bottom strongly connected components.
+/// distribution: a direct sparse LU solve for small chains; for large ones
+/// SOR, Gauss-Seidel and BiCGSTAB, each abandoned for the next as soon as it
+/// stops contracting, stopping on the sweep's change and the residual;
+/// reducible chains are split into their bottom strongly connected components.
 
 #include <functional>
 #include <string>
@@ -14,42 +15,61 @@
 namespace petrel::cortex {
 
 enum class SteadyStateMethod {
-  kAuto,         ///< direct up to `direct_limit` states, else SOR(1.2), else Gauss-Seidel
+  /// Direct up to `direct_limit` states; above, SOR(1.2), then Gauss-Seidel,
+  /// then BiCGSTAB with a diagonal preconditioner, then Gauss-Seidel again
+  /// from the best vector so far: each method gives way when it diverges or
+  /// stalls (see SteadyStateOptions::stall_window).
+  kAuto,
   kDirect,       ///< sparse LU (COLAMD ordering)
   kGaussSeidel,  ///< forward Gauss-Seidel; SOR when omega != 1
 };
 
 /// Reported by the iterative solvers, from the solving thread.
 struct SolverProgress {
-  const char* phase = "";  ///< "steady", "sojourn" or "transient"
+  const char* phase = "";   ///< "steady", "sojourn" or "transient"
+  const char* method = "";  ///< the method iterating: "sor(1.2)", "gauss-seidel", "bicgstab"
   long long iteration = 0;
   long long iterations = 0;  ///< planned total (transient), else 0
   double change = 0.0;       ///< the last sweep's largest relative change (steady, sojourn)
+  /// The last residual ||x Q||_inf / max exit rate computed (steady), else -1:
+  /// the solver stops when it is at most `target`.
+  double residual = -1.0;
+  double target = 0.0;
   double seconds = 0.0;
 };
 
 struct SteadyStateOptions {
   SteadyStateMethod method = SteadyStateMethod::kAuto;
-  /// Iterate until the largest relative change of a sweep is at most this
-  /// (PRISM's criterion), then until the residual ||pi Q||_inf divided by the
-  /// largest exit rate is at most `tolerance` as well.
+  /// The steady state is reached when a sweep's largest relative change is at
+  /// most this (PRISM's criterion) and the residual ||pi Q||_inf divided by
+  /// the largest exit rate is too; the sojourn times when the change is.
   double tolerance = 1e-10;
   /// SOR relaxation factor in (0, 2) for kGaussSeidel; 1 is Gauss-Seidel.
-  /// kAuto tries 1.2 and falls back to 1 if a sweep grows the change tenfold.
   double omega = 1.0;
-  long long max_iterations = 100000;
-  int direct_limit = 2000;  ///< kAuto solves chains up to this many states directly
+  long long max_iterations = 100000;  ///< sweeps (or Krylov steps) in all
+  int direct_limit = 2000;            ///< kAuto solves chains up to this many states directly
+  /// A method stalls when its best residual has not halved over this many
+  /// sweeps: kAuto moves to the next method, an explicit method goes on and
+  /// says so (`notice`). Contracting slower than that would take more than
+  /// 1 600 sweeps for ten decades.
+  int stall_window = 50;
   /// Called about every `progress_period_ms` while iterating. Nullable.
   std::function<void(const SolverProgress&)> progress;
   int progress_period_ms = 1000;
+  /// Called with one sentence when a method stalls, diverges or is abandoned
+  /// (whether or not progress is reported). Nullable.
+  std::function<void(const std::string&)> notice;
 };
 
 struct SteadyStateResult {
   std::vector<double> probabilities;  ///< the long-run distribution (n, sums to 1)
   double residual = 0.0;              ///< ||pi Q||_inf of `probabilities`
-  long long iterations = 0;           ///< sweeps of the iterative method (0 for direct)
-  std::string method;                 ///< "direct", "gauss-seidel", "sor(omega)" or "trivial"
-  int bottom_components = 0;          ///< closed classes of the chain
+  long long iterations = 0;           ///< sweeps and Krylov steps of every method tried (0: direct)
+  /// The method that reached the answer: "direct", "gauss-seidel", "sor(omega)",
+  /// "bicgstab" or "trivial"; with kAuto, the ones abandoned before it come
+  /// first, e.g. "sor(1.2) > gauss-seidel".
+  std::string method;
+  int bottom_components = 0;  ///< closed classes of the chain
   bool irreducible = false;
   std::vector<double> sojourn;  ///< expected time spent in each transient state (n; 0 elsewhere)
   /// Probability of ending in an absorbing state (a state without exits).
