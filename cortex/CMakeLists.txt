@@ -15,6 +15,7 @@ petrel_add_library(cortex
     src/hierarchy_manifest.cpp
     src/label.cpp
     src/level.cpp
+    src/level_prefixes.cpp
     src/marking.cpp
     src/net.cpp
     src/net_library.cpp
@@ -43,6 +44,7 @@ if(PETREL_BUILD_TESTS)
 
   foreach(unit IN ITEMS
       action_args action_registry dot_writer hierarchy_executor hierarchy_loader hierarchy_manifest label
+      level_prefixes
       net net_executor net_statistics_observer net_validator pnml_reader pnml_writer
       predicate_registry rate_expression reachability tick_script)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${unit}_test.cpp)

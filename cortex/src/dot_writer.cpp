@@ -24,6 +24,8 @@ struct Style {
 Style PlaceStyle(PlaceKind kind) {
   switch (kind) {
     case PlaceKind::kAction: return {"#cfe2ff", "action place"};
+    case PlaceKind::kRole: return {"#e2d9f3", "role place"};
+    case PlaceKind::kBehavior: return {"#cff4fc", "behavior place"};
     case PlaceKind::kPredicate: return {"#d1e7dd", "predicate place"};
     case PlaceKind::kNegatedPredicate: return {"#f8d7da", "predicate.NOT_ place"};
     case PlaceKind::kMacro: return {"#fff3cd", "macro place"};

@@ -172,13 +172,37 @@ class TreeBuilder {
       const PlaceId place(net.children[slot].place);
       const Place& p = net.net->place(place);
       const Reference at{file, p.source_line};
-      if (p.kind == PlaceKind::kAction && level == Level::kBehaviorExecutor) {
+      if ((p.kind == PlaceKind::kRole || p.kind == PlaceKind::kBehavior) &&
+          p.kind != ChildPlaceKind(level)) {
+        errors_.push_back(MakeError(
+            file, p.source_line,
+            "place " + p.id + " '" + p.name + "' runs a " + std::string(PlaceKindName(p.kind)) +
+                " from a " + std::string(LevelName(level)) + " net",
+            "role.<Name> places in team_organizer nets, behavior.<Name> in "
+            "behavior_coordinator nets (action.<Name> for primitive actions, at any level)"));
+        continue;
+      }
+      // A primitive action: an action place of a behaviour net, or of a net
+      // above that names no net (the new convention: RoleStop as action.Stop in
+      // a TeamOrganizer net). An action place above that names a net is the old
+      // convention's role or behaviour place; without an action registry to
+      // check against, one that names nothing is reported as a missing net.
+      const bool primitive =
+          p.kind == PlaceKind::kAction && (level == Level::kBehaviorExecutor ||
+                                           (actions_ != nullptr && Get(p.base_name) == nullptr));
+      if (primitive) {
         children[slot].kind = ChildBinding::Kind::kAction;
         children[slot].action = IndexOf(&action_index_, p.base_name);
         children[slot].args = ParseArgList(p.arguments);  // the syntax was checked with the net
         const ActionManifest* manifest = actions_ ? actions_->Find(p.base_name) : nullptr;
         if (actions_ != nullptr && manifest == nullptr) {
-          Missing("action", p.base_name, at, "an action registered in the ActionRegistry");
+          Missing("action", p.base_name, at,
+                  level == Level::kBehaviorExecutor
+                      ? "an action registered in the ActionRegistry"
+                      : "an action registered in the ActionRegistry, or a net of that name "
+                        "(the old convention's " +
+                            std::string(ActionPlaceMeaning(level)) +
+                            " place): " + library_.WhereLooked(p.base_name));
         } else if (manifest != nullptr && !manifest->takes_any_arguments) {
           try {
             (void)BindArgs(manifest->args, children[slot].args);

@@ -82,16 +82,21 @@ LabelClass<PlaceKind> ClassifyPlaceLabel(std::string_view label) {
     return out;
   }
   std::string_view name;
-  if (split->prefix == "action" || split->prefix == "macro") {
-    out.kind = split->prefix == "action" ? PlaceKind::kAction : PlaceKind::kMacro;
+  if (split->prefix == "action" || split->prefix == "macro" || split->prefix == "role" ||
+      split->prefix == "behavior") {
+    out.kind = split->prefix == "action"  ? PlaceKind::kAction
+               : split->prefix == "macro" ? PlaceKind::kMacro
+               : split->prefix == "role"  ? PlaceKind::kRole
+                                          : PlaceKind::kBehavior;
     std::string_view rest = split->rest;
     const std::size_t open = rest.find('(');
     if (open != std::string_view::npos) {
       if (rest.back() != ')') {
         out.error = "arguments without a closing ')' in place label '" + std::string(label) + "'";
         out.expected = "action.<Name>(key=value, ...)";
-      } else if (out.kind == PlaceKind::kMacro) {
-        out.error = "macro place '" + std::string(label) + "' has arguments";
+      } else if (out.kind != PlaceKind::kAction) {
+        out.error = std::string(PlaceKindName(out.kind)) + " place '" + std::string(label) +
+                    "' has arguments";
         out.expected = "arguments on action places of primitive actions only";
       } else {
         out.arguments = std::string(rest.substr(open + 1, rest.size() - open - 2));
@@ -134,7 +139,8 @@ LabelClass<PlaceKind> ClassifyPlaceLabel(std::string_view label) {
   out.error = "unknown place prefix '" + std::string(split->prefix) + ".' in label '" +
               std::string(label) + "'";
   out.expected =
-      "action.<Name>, predicate.<Name>, predicate.NOT_<Name>, macro.<Name>, or a label "
+      "action.<Name>, role.<Name>, behavior.<Name>, macro.<Name>, predicate.<Name>, "
+      "predicate.NOT_<Name>, or a label "
       "without prefix for a memory place";
   return out;
 }
@@ -215,6 +221,8 @@ std::string_view PlaceKindName(PlaceKind kind) {
   switch (kind) {
     case PlaceKind::kMemory: return "memory";
     case PlaceKind::kAction: return "action";
+    case PlaceKind::kRole: return "role";
+    case PlaceKind::kBehavior: return "behavior";
     case PlaceKind::kPredicate: return "predicate";
     case PlaceKind::kNegatedPredicate: return "negated_predicate";
     case PlaceKind::kMacro: return "macro";

@@ -28,4 +28,13 @@ std::string_view ActionPlaceMeaning(Level level) {
   return "?";
 }
 
+PlaceKind ChildPlaceKind(Level level) {
+  switch (level) {
+    case Level::kTeamOrganizer: return PlaceKind::kRole;
+    case Level::kBehaviorCoordinator: return PlaceKind::kBehavior;
+    case Level::kBehaviorExecutor: return PlaceKind::kAction;
+  }
+  return PlaceKind::kAction;
+}
+
 }  // namespace petrel::cortex

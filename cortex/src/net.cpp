@@ -42,6 +42,18 @@ PlaceId PetriNet::AddPlace(Place place) {
   return id;
 }
 
+void PetriNet::RenamePlace(PlaceId p, std::string name) {
+  if (name.empty()) {
+    throw std::invalid_argument("place [" + place(p).id + "] would have an empty label");
+  }
+  Place& target = places_[static_cast<std::size_t>(p.value())];
+  LabelClass<PlaceKind> label = ClassifyPlaceLabel(name);
+  target.name = std::move(name);
+  target.kind = label.kind;
+  target.base_name = std::move(label.base_name);
+  target.arguments = std::move(label.arguments);
+}
+
 PlaceId PetriNet::AddPlace(std::string name, int initial_tokens) {
   Place place;
   place.id = name;

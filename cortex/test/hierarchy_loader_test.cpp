@@ -94,13 +94,91 @@ TEST(HierarchyLoaderTest, ListsEveryMissingNameAtOnce) {
   // Each at the line of the first place naming it.
   EXPECT_THAT(errors, ContainsRegex("TacticBase.pnml:[0-9]+: error: predicate \\[ShouldIGo\\] "
                                     "not found"));
-  EXPECT_THAT(errors, ContainsRegex("TacticBase.pnml:[0-9]+: error: role \\[RoleGhost\\] not "
-                                    "found \\(expected a net named RoleGhost in memory\\)"));
+  // With an action registry, an action place of the old convention that names
+  // neither a net nor an action says both.
+  EXPECT_THAT(errors, ContainsRegex("TacticBase.pnml:[0-9]+: error: action \\[RoleGhost\\] not "
+                                    "found \\(expected an action registered in the "
+                                    "ActionRegistry, or a net of that name \\(the old "
+                                    "convention's role place\\): a net named RoleGhost in "
+                                    "memory\\)"));
   EXPECT_THAT(errors, ContainsRegex("RoleAttacker.pnml:[0-9]+: error: macro \\[Missing\\] not "
                                     "found"));
   EXPECT_THAT(errors, ContainsRegex("BehaviorAttack.pnml:[0-9]+: error: action \\[Dribble\\] "
                                     "not found \\(expected an action registered in the "
                                     "ActionRegistry\\)"));
+}
+
+// The thesis' future work: role. and behavior. places give the same tree as
+// the old convention's action. places (Tactic() above).
+TEST(HierarchyLoaderTest, LevelPrefixesBuildTheSameTree) {
+  InMemoryNetLibrary library;
+  AddNet(&library, "TacticBase", R"(
+    marking: role.RoleDefender predicate.NOT_ShouldIGo
+    T1: role.RoleDefender + predicate.ShouldIGo -> role.RoleAttacker + predicate.ShouldIGo
+    T2: role.RoleAttacker + predicate.NOT_ShouldIGo -> role.RoleDefender + predicate.NOT_ShouldIGo
+  )");
+  AddNet(&library, "RoleDefender", "marking: behavior.BehaviorStop");
+  AddNet(&library, "RoleAttacker", R"(
+    marking: behavior.BehaviorStop predicate.NOT_GameStarted
+    T1: behavior.BehaviorStop + predicate.GameStarted -> macro.TakeFoul + predicate.GameStarted
+    GOAL_REACHED: macro.TakeFoul -> behavior.BehaviorStop
+    GOAL_NOT_REACHED: macro.TakeFoul -> behavior.BehaviorStop
+  )");
+  AddNet(&library, "TakeFoul", R"(
+    marking: behavior.BehaviorStop predicate.NOT_FoulTaken
+    T1: behavior.BehaviorStop + predicate.FoulTaken -> GOAL_REACHED + predicate.FoulTaken
+    T2: GOAL_NOT_REACHED -> GOAL_NOT_REACHED
+  )");
+  AddNet(&library, "BehaviorStop", "marking: action.Stop");
+  const Hierarchy old = HierarchyLoader(Tactic(), nullptr, nullptr).Load("TacticBase");
+  const Hierarchy dut = HierarchyLoader(library, nullptr, nullptr).Load("TacticBase");
+  ASSERT_EQ(dut.num_nodes(), old.num_nodes());
+  for (int i = 0; i < dut.num_nodes(); ++i) {
+    EXPECT_EQ(dut.node(i).path, old.node(i).path);
+    EXPECT_EQ(dut.node(i).level, old.node(i).level);
+  }
+  EXPECT_THAT(dut.actions(), ElementsAre("Stop"));
+}
+
+TEST(HierarchyLoaderTest, RefusesRoleAndBehaviourPlacesAtTheWrongLevel) {
+  InMemoryNetLibrary library;
+  AddNet(&library, "TacticBase", "marking: behavior.BehaviorStop");
+  AddNet(&library, "RoleAttacker", "marking: role.RoleAttacker");
+  AddNet(&library, "BehaviorStop", "marking: action.Stop");
+  EXPECT_THAT(
+      [&] { HierarchyLoader(library, nullptr, nullptr).Load("TacticBase"); },
+      testing::ThrowsMessage<LoadError>(HasSubstr(
+          "error: place behavior.BehaviorStop 'behavior.BehaviorStop' runs a behavior "
+          "from a team_organizer net (expected role.<Name> places in team_organizer nets")));
+  EXPECT_THAT(
+      [&] {
+        HierarchyLoader(library, nullptr, nullptr)
+            .Load("RoleAttacker", Level::kBehaviorCoordinator);
+      },
+      testing::ThrowsMessage<LoadError>(HasSubstr("runs a role from a behavior_coordinator net")));
+}
+
+// RoleStop "should not be a role but a primitive action" (thesis, chapter 6):
+// an action place of a TeamOrganizer net that names no net is the primitive
+// action, checked against the registry like a behaviour's.
+TEST(HierarchyLoaderTest, RunsPrimitiveActionsAboveTheBehaviourLevel) {
+  InMemoryNetLibrary library;
+  AddNet(&library, "TacticBase", R"(
+    marking: action.Stop predicate.NOT_GameStarted
+    T1: action.Stop + predicate.GameStarted -> role.RoleDefender + predicate.GameStarted
+    T2: role.RoleDefender + predicate.NOT_GameStarted -> action.Stop + predicate.NOT_GameStarted
+  )");
+  AddNet(&library, "RoleDefender", "marking: behavior.BehaviorCover");
+  AddNet(&library, "BehaviorCover", "marking: action.CoverGoal");
+  ActionRegistry actions;
+  actions.Register<RecordingAction>("Stop");
+  actions.Register<RecordingAction>("CoverGoal");
+  const Hierarchy dut = HierarchyLoader(library, nullptr, &actions).Load("TacticBase");
+  EXPECT_EQ(dut.num_nodes(), 3);
+  EXPECT_THAT(dut.actions(), ElementsAre("CoverGoal", "Stop"));
+  // Without a registry to check against, a name that is no net is a missing role.
+  EXPECT_THAT([&] { HierarchyLoader(library, nullptr, nullptr).Load("TacticBase"); },
+              testing::ThrowsMessage<LoadError>(HasSubstr("role [Stop] not found")));
 }
 
 TEST(HierarchyLoaderTest, RefusesMacrosWithoutBothEnds) {

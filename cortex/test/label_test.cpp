@@ -22,6 +22,8 @@ TEST(LabelTest, ClassifiesPlaceLabels) {
         Case{"predicate.SeeBall", PlaceKind::kPredicate, "SeeBall"},
         Case{"predicate.NOT_SeeBall", PlaceKind::kNegatedPredicate, "SeeBall"},
         Case{"macro.TakeFoul", PlaceKind::kMacro, "TakeFoul"},
+        Case{"role.RoleAttacker", PlaceKind::kRole, "RoleAttacker"},
+        Case{"behavior.BehaviorStop#2", PlaceKind::kBehavior, "BehaviorStop"},
         Case{"GOAL_REACHED", PlaceKind::kGoalReached, "GOAL_REACHED"},
         Case{"GOAL_NOT_REACHED", PlaceKind::kGoalNotReached, "GOAL_NOT_REACHED"},
         Case{"DynamicPassControl", PlaceKind::kMemory, "DynamicPassControl"},
@@ -41,6 +43,9 @@ TEST(LabelTest, RejectsBadPlaceLabels) {
   EXPECT_FALSE(ClassifyPlaceLabel("action.Move 2").error.empty());
   EXPECT_FALSE(ClassifyPlaceLabel("predicate.NOT_").error.empty());
   EXPECT_FALSE(ClassifyPlaceLabel("predicate.See#2").error.empty());  // one place per predicate
+  EXPECT_EQ(ClassifyPlaceLabel("role.RoleAttacker(speed=1)").error,
+            "role place 'role.RoleAttacker(speed=1)' has arguments");
+  EXPECT_FALSE(ClassifyPlaceLabel("behavior.").error.empty());
 }
 
 TEST(LabelTest, ClassifiesTransitionLabels) {
@@ -82,6 +87,7 @@ TEST(LabelTest, FiresBeforeUsesPriorityThenNaturalOrder) {
 
 TEST(LabelTest, KindsHaveNames) {
   EXPECT_EQ(PlaceKindName(PlaceKind::kNegatedPredicate), "negated_predicate");
+  EXPECT_EQ(PlaceKindName(PlaceKind::kBehavior), "behavior");
   EXPECT_EQ(TransitionKindName(TransitionKind::kGoalNotReached), "goal_not_reached");
 }
 

@@ -244,8 +244,8 @@ TEST(PnmlReaderTest, ReportsBadWeightsAndMarkings) {
 TEST(PnmlReaderTest, ReportsTheThesisRules) {
   EXPECT_EQ(ErrorsOf(Iso("<place id=\"a\"><name><text>acton.Kick</text></name></place>")),
             "bad.pnml:4: error: unknown place prefix 'acton.' in label 'acton.Kick' (expected "
-            "action.<Name>, predicate.<Name>, predicate.NOT_<Name>, macro.<Name>, or a label "
-            "without prefix for a memory place)");
+            "action.<Name>, role.<Name>, behavior.<Name>, macro.<Name>, predicate.<Name>, "
+            "predicate.NOT_<Name>, or a label without prefix for a memory place)");
   EXPECT_EQ(ErrorsOf(Iso("<place id=\"p\"><name><text>predicate.SeeBall</text></name></place>")),
             "bad.pnml:4: error: predicate place 'predicate.SeeBall' has no twin (expected a place "
             "labelled 'predicate.NOT_SeeBall')");

@@ -40,7 +40,9 @@ int RunRender(const RenderOptions& options);
 
 struct ConvertOptions {
   std::string file;
-  std::string dialect;
+  std::string dialect;  ///< "iso", "pipe2" or empty (the file's own)
+  std::string level;    ///< --prefixes: the net's level, empty for none
+  std::vector<std::string> net_dirs;
   std::string output;
 };
 void AddConvertCommand(CLI::App* app, ConvertOptions* options);

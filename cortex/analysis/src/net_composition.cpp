@@ -10,13 +10,30 @@
 namespace petrel::cortex {
 namespace {
 
-// The action place of @p net used only as a running condition, if any:
-// every transition touching it takes and gives back the same tokens.
+// A place that runs a model: an action place, or a role or behaviour place
+// of the new convention.
+bool RunsAModel(PlaceKind kind) {
+  return kind == PlaceKind::kAction || kind == PlaceKind::kRole || kind == PlaceKind::kBehavior;
+}
+
+// What binds a model to its places: the label with `role.` or `behavior.`
+// read as `action.`, so nets of the old and the new convention compose.
+std::string BindingLabel(const std::string& label) {
+  for (const char* prefix : {"role.", "behavior."}) {
+    const std::string p = prefix;
+    if (label.rfind(p, 0) == 0) return "action." + label.substr(p.size());
+  }
+  return label;
+}
+
+// The action (role, behaviour) place of @p net used only as a running
+// condition, if any: every transition touching it takes and gives back the
+// same tokens.
 std::vector<PlaceId> RunningConditions(const PetriNet& net) {
   std::vector<PlaceId> out;
   for (int p = 0; p < net.num_places(); ++p) {
     const Place& place = net.place(PlaceId(p));
-    if (place.kind != PlaceKind::kAction || net.arcs_of(PlaceId(p)).empty()) continue;
+    if (!RunsAModel(place.kind) || net.arcs_of(PlaceId(p)).empty()) continue;
     std::map<int, std::pair<int, int>> flow;  // transition -> (taken, given)
     bool read_only = true;
     for (ArcId a : net.arcs_of(PlaceId(p))) {
@@ -232,7 +249,7 @@ Id FindByName(const Items& items, std::string_view name, const std::vector<NetIn
 PlaceId ComposedNet::FindPlace(std::string_view name) const {
   return FindByName<PlaceId>(net.places(), name, instances, place_instance, "place",
                              [this](PlaceId p) { return QualifiedName(p); },
-                             {"predicate.", "action."});
+                             {"predicate.", "action.", "role.", "behavior."});
 }
 
 TransitionId ComposedNet::FindTransition(std::string_view name) const {
@@ -304,7 +321,7 @@ ComposedNet ComposeNets(std::vector<NetSource> inputs) {
     names.push_back(name);
     const std::vector<PlaceId> rc = RunningConditions(doc.net);
     std::set<std::string> labels;
-    for (PlaceId p : rc) labels.insert(doc.net.place(p).name);
+    for (PlaceId p : rc) labels.insert(BindingLabel(doc.net.place(p).name));
     if (labels.size() > 1 || rc.size() > 1) {
       std::string list;
       for (PlaceId p : rc) list += (list.empty() ? "" : ", ") + doc.net.place(p).name;
@@ -327,15 +344,16 @@ ComposedNet ComposeNets(std::vector<NetSource> inputs) {
     for (int i = 0; i < n; ++i) {
       if (done[static_cast<std::size_t>(i)]) continue;
       const PetriNet& net = out.inputs[static_cast<std::size_t>(i)].net;
-      const std::string& label = net.place(*running[static_cast<std::size_t>(i)]).name;
+      const std::string label = BindingLabel(net.place(*running[static_cast<std::size_t>(i)]).name);
       bool ready = true;
       for (int k = 0; k < n && ready; ++k) {
         if (k == i || done[static_cast<std::size_t>(k)]) continue;
         const PetriNet& other = out.inputs[static_cast<std::size_t>(k)].net;
         for (const Place& p : other.places()) {
           const bool owns =
-              p.name == label && (!running[static_cast<std::size_t>(k)] ||
-                                  other.place(*running[static_cast<std::size_t>(k)]).name != label);
+              BindingLabel(p.name) == label &&
+              (!running[static_cast<std::size_t>(k)] ||
+               BindingLabel(other.place(*running[static_cast<std::size_t>(k)]).name) != label);
           if (owns) ready = false;
         }
       }
@@ -344,7 +362,7 @@ ComposedNet ComposeNets(std::vector<NetSource> inputs) {
       for (std::size_t k = 0; k < out.instances.size(); ++k) {
         const NetInstance& inst = out.instances[k];
         for (PlaceId p : inst.places) {
-          if (composer.Label(p) == label && inst.bound_to != p &&
+          if (BindingLabel(composer.Label(p)) == label && inst.bound_to != p &&
               std::find(owners.begin(), owners.end(), p) == owners.end() &&
               out.place_instance[static_cast<std::size_t>(p.value())] == static_cast<int>(k)) {
             owners.push_back(p);

@@ -73,6 +73,22 @@ TEST(NetCompositionTest, MergesPredicatesAndBindsActionModels) {
   EXPECT_EQ(dut.net.place(dut.FindPlace("predicate.Arrived")).initial_tokens, 0);
 }
 
+// A coordinator of the new convention (behavior.Go) binds a model whose
+// running condition is the old convention's action.Go, and the reverse: the
+// composition reads role. and behavior. as action. when it binds.
+TEST(NetCompositionTest, BindsModelsAcrossTheLevelPrefixes) {
+  NetSource coordinator = Behaviour("nets/role.pnml");
+  coordinator.net.RenamePlace(coordinator.net.GetPlace("go0"), "behavior.Go");
+  const ComposedNet dut = ComposeNets({coordinator, GoModel()});
+  ASSERT_EQ(dut.instances.size(), 2u);
+  EXPECT_EQ(dut.instances[1].bound_to, dut.FindPlace("role:behavior.Go"));
+  EXPECT_EQ(dut.FindPlace("Go"), dut.FindPlace("role:behavior.Go"));
+  NetSource model = GoModel();
+  model.net.RenamePlace(model.net.GetPlace("action.Go"), "behavior.Go");
+  const ComposedNet reverse = ComposeNets({Behaviour("nets/b.pnml"), model});
+  EXPECT_EQ(reverse.instances[1].bound_to, reverse.FindPlace("b:action.Go"));
+}
+
 TEST(NetCompositionTest, ReplicatesActionModelPerActionPlace) {
   const ComposedNet dut = ComposeNets({Behaviour("behaviour.pnml", 2), GoModel()});
   ASSERT_EQ(dut.instances.size(), 3u);

@@ -273,6 +273,25 @@ TEST(PnetSimulateTest, PrintsIntervalsAndRejectsBadRequests) {
   EXPECT_THAT(bad.err, HasSubstr("nothing"));
 }
 
+// --prefixes: the thesis' action places that run nets become role. places in
+// a TeamOrganizer net; the result checks and keeps its dialect.
+TEST(PnetConvertTest, RewritesToTheLevelPrefixes) {
+  const std::string out = testing::TempDir() + "/" + std::to_string(getpid()) + "_tactic.pnml";
+  const std::string nets = kData + "/hierarchy/nets";
+  const Result r = Pnet("convert " + nets + "/TacticBase.xml --prefixes team_organizer -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("'action.RoleAttacker' -> 'role.RoleAttacker'"));
+  EXPECT_THAT(r.err, HasSubstr("place(s) renamed"));
+  const std::string text = Slurp(out);
+  // Labels change, ids stay (arcs and drawings refer to them).
+  EXPECT_NE(text.find("<value>role.RoleAttacker</value>"), std::string::npos);
+  EXPECT_EQ(text.find("<value>action.RoleAttacker</value>"), std::string::npos);
+  EXPECT_NE(text.find("<place id=\"action.RoleAttacker\">"), std::string::npos);
+  EXPECT_EQ(Pnet("check --no-warnings " + out).status, 0);
+  std::remove(out.c_str());
+  EXPECT_NE(Pnet("convert " + nets + "/TacticBase.xml --prefixes tactics").status, 0);
+}
+
 TEST(PnetTest, UsageErrorsExitWithTwo) {
   EXPECT_NE(Pnet("").status, 0);
   EXPECT_NE(Pnet("reach").status, 0);

@@ -32,9 +32,9 @@ struct LabelClass {
   std::string expected;
 };
 
-/// Classifies a place label: `action.X[#suffix][(args)]`, `predicate.X`,
-/// `predicate.NOT_X`, `macro.X[#suffix]`, `GOAL_REACHED`, `GOAL_NOT_REACHED`,
-/// or a memory place.
+/// Classifies a place label: `action.X[#suffix][(args)]`, `role.X[#suffix]`,
+/// `behavior.X[#suffix]`, `macro.X[#suffix]`, `predicate.X`, `predicate.NOT_X`,
+/// `GOAL_REACHED`, `GOAL_NOT_REACHED`, or a memory place.
 LabelClass<PlaceKind> ClassifyPlaceLabel(std::string_view label);
 /// Classifies a transition label: `event.X`, `GOAL_REACHED[_suffix]`,
 /// `GOAL_NOT_REACHED[_suffix]`, or an immediate transition.

@@ -73,6 +73,10 @@ class PetriNet {
   ArcId AddArc(TransitionId from, PlaceId to, int weight = 1);
   /// Adds an inhibitor arc: @p to is disabled while @p from holds >= @p weight tokens.
   ArcId AddInhibitorArc(PlaceId from, TransitionId to, int weight = 1);
+  /// Gives place @p p the label @p name; its kind, base name and arguments
+  /// follow the new label (as AddPlace() sets them). @throws
+  /// std::invalid_argument for an empty label.
+  void RenamePlace(PlaceId p, std::string name);
 
   //---- reading ----
 

@@ -12,8 +12,14 @@ namespace petrel::cortex {
 
 /// What a place stands for, taken from its label.
 enum class PlaceKind {
-  kMemory,            ///< no prefix: an internal memory, e.g. `DynamicPassControl`
-  kAction,            ///< `action.<Name>`: runs a role, behaviour or primitive action
+  kMemory,  ///< no prefix: an internal memory, e.g. `DynamicPassControl`
+  /// `action.<Name>`: runs the primitive action <Name>, at any level. In nets
+  /// of the thesis' convention (before `role.` and `behavior.`), an action
+  /// place of a TeamOrganizer or BehaviorCoordinator net that names a net runs
+  /// that role or behaviour net instead (`pnet convert --prefixes` rewrites it).
+  kAction,
+  kRole,              ///< `role.<Name>`: runs the role net <Name> (in TeamOrganizer nets)
+  kBehavior,          ///< `behavior.<Name>`: runs the behaviour net <Name> (in role nets)
   kPredicate,         ///< `predicate.<Name>`: marked while the world evaluation holds
   kNegatedPredicate,  ///< `predicate.NOT_<Name>`: marked while it does not hold
   kMacro,             ///< `macro.<Name>`: runs the sub-net <Name> at the same level
@@ -26,7 +32,8 @@ std::string_view PlaceKindName(PlaceKind kind);
 
 /// Whether a place of @p kind starts something at the level below (or beside) it.
 constexpr bool IsChildPlace(PlaceKind kind) {
-  return kind == PlaceKind::kAction || kind == PlaceKind::kMacro;
+  return kind == PlaceKind::kAction || kind == PlaceKind::kRole || kind == PlaceKind::kBehavior ||
+         kind == PlaceKind::kMacro;
 }
 /// Whether a place of @p kind is half of a predicate pair.
 constexpr bool IsPredicatePlace(PlaceKind kind) {
