@@ -60,7 +60,16 @@ fi
 
 supp=$src/tests/sanitize
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0
+# fast_unwind_on_malloc=0: the Debian libraries have no frame pointers, so the
+# fast unwinder stops at their first frame and a leak in OpenCV's video
+# plugins shows only libusb or an unloaded module; the full unwinder reaches
+# the libopencv_ frame lsan.supp names. new_delete_type_mismatch=0: Fast DDS
+# 2.9 deletes its statistics writer's 88-byte listener as the 56-byte base
+# (allocated in StatisticsWriterImpl(), freed in ~RTPSWriter(), no Petrel
+# frame between), in every test that deletes a DataWriter or DataReader;
+# ASan cannot suppress this by library. Petrel's own code is held to it by
+# -Wdelete-non-virtual-dtor (in -Wall, an error in CI).
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:fast_unwind_on_malloc=0:new_delete_type_mismatch=0
 export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0
 cd "$build"

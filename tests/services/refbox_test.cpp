@@ -99,13 +99,15 @@ std::vector<wisdom::RefereeCommand> Receive(comms::Reader<wisdom::RefereeCommand
 TEST(RefBoxProcessTest, PlaysAScriptInOrder) {
   auto robot = comms::Participant::Create(Config(domains::kRefboxScript));
   auto reader = robot->CreateReader<wisdom::RefereeCommand>();
-  // The script waits a second before its commands, so this reader has matched.
+  // The script starts once this reader has matched (--wait-for 1): a fixed
+  // delay lost every command under ASan on a loaded machine, where discovery
+  // took longer than the script's first second.
   const std::string script = std::string(PETREL_BINARY_DIR) + "/refbox_test_game.txt";
   std::ofstream(script) << "1.0 STOP\n1.1 THROWIN magenta\n1.2 START\n1.3 STOP\n"
                            "1.4 PENALTY cyan\n1.5 START\n";
   testing::Subprocess refbox({testing::BinPath("petrel-refbox"), "--domain",
                               std::to_string(domains::kRefboxScript), "--script", script,
-                              "--exit-when-done"});
+                              "--wait-for", "1", "--exit-when-done"});
   const auto got = Receive(reader.get(), 6);
   ASSERT_EQ(got.size(), 6u);
   const std::vector<wisdom::RefereeCommandKind> expected = {
