@@ -94,6 +94,31 @@ class CompiledGspn {
   /// The rate of timed @p t in @p tokens, with the enabling degree applied.
   /// @pre Enabled(t, tokens). @throws GspnError if it is negative or not finite.
   double Rate(const Transition& t, const int* tokens) const;
+  /// Rate() with the common case, a constant single-server rate, inline (the
+  /// explorer's and the simulator's inner loops).
+  double FastRate(const Transition& t, const int* tokens) const {
+    return t.expression < 0 && !t.infinite_server && t.rate > 0.0 ? t.rate : Rate(t, tokens);
+  }
+  /// The immediate transitions that race in @p tokens: the enabled ones of the
+  /// highest priority among the enabled, written to @p out (indices into
+  /// transitions(), in immediates() order; room for immediates().size()).
+  /// Returns how many, with their weight sum in @p weight_sum; 0 when the
+  /// marking is tangible.
+  std::size_t RacingImmediates(const int* tokens, int* out, double* weight_sum) const {
+    std::size_t count = 0;
+    double total = 0.0;
+    int priority = 0;
+    for (int i : immediates_) {
+      const Transition& t = transitions_[static_cast<std::size_t>(i)];
+      if (count > 0 && t.priority < priority) break;
+      if (!Enabled(t, tokens)) continue;
+      priority = t.priority;
+      out[count++] = i;
+      total += t.weight;
+    }
+    *weight_sum = total;
+    return count;
+  }
   /// Text of the rate for messages.
   std::string RateText(const Transition& t) const;
   /// A marking as "name=k ..." for messages.

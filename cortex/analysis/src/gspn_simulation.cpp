@@ -153,10 +153,7 @@ class Runner {
     const auto& timed = net_.timed();
     for (std::size_t k = 0; k < timed.size(); ++k) {
       const CompiledGspn::Transition& tr = net_.transitions()[static_cast<std::size_t>(timed[k])];
-      double r = 0.0;
-      if (net_.Enabled(tr, tokens_.data())) {
-        r = tr.expression < 0 && !tr.infinite_server ? tr.rate : net_.Rate(tr, tokens_.data());
-      }
+      const double r = net_.Enabled(tr, tokens_.data()) ? net_.FastRate(tr, tokens_.data()) : 0.0;
       rates_[k] = r;
       total += r;
     }
@@ -206,17 +203,8 @@ class Runner {
     const auto& immediates = net_.immediates();
     if (immediates.empty()) return;
     for (long long chain = 0;; ++chain) {
-      std::size_t count = 0;
       double total = 0.0;
-      int priority = 0;
-      for (int i : immediates) {
-        const CompiledGspn::Transition& tr = net_.transitions()[static_cast<std::size_t>(i)];
-        if (count > 0 && tr.priority < priority) break;
-        if (!net_.Enabled(tr, tokens_.data())) continue;
-        priority = tr.priority;
-        chosen_[count++] = i;
-        total += tr.weight;
-      }
+      const std::size_t count = net_.RacingImmediates(tokens_.data(), chosen_.data(), &total);
       if (count == 0) return;
       if (!(total > 0.0)) {
         throw GspnError("the immediate transitions enabled in marking " +

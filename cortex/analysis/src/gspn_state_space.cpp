@@ -201,9 +201,7 @@ GspnStateSpace GspnStateSpace::Build(const PetriNet& net, const StateSpaceOption
     for (int i : compiled.timed()) {
       const CompiledGspn::Transition& t = compiled.transitions()[static_cast<std::size_t>(i)];
       if (!compiled.Enabled(t, tokens.data())) continue;
-      const double rate = t.expression < 0 && !t.infinite_server && t.rate > 0.0
-                              ? t.rate
-                              : compiled.Rate(t, tokens.data());
+      const double rate = compiled.FastRate(t, tokens.data());
       if (rate == 0.0) continue;
       if (has_immediates) {
         compiled.Fire(t, tokens.data(), next.data());

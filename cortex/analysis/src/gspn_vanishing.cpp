@@ -24,19 +24,9 @@ std::vector<VanishingResolver::Successor> VanishingResolver::Successors(std::uin
   next_.resize(static_cast<std::size_t>(net.num_places()));
   context_->codec.Unpack(context_->vanishing.state(v), tokens_.data());
   std::vector<Successor> out;
-  int priority = 0;
-  bool found = false;
   double total = 0.0;
-  std::vector<int> chosen;
-  for (int i : net.immediates()) {
-    const CompiledGspn::Transition& t = net.transitions()[static_cast<std::size_t>(i)];
-    if (found && t.priority < priority) break;
-    if (!net.Enabled(t, tokens_.data())) continue;
-    found = true;
-    priority = t.priority;
-    chosen.push_back(i);
-    total += t.weight;
-  }
+  std::vector<int> chosen(net.immediates().size());
+  chosen.resize(net.RacingImmediates(tokens_.data(), chosen.data(), &total));
   if (!(total > 0.0)) {
     throw GspnError("the immediate transitions enabled in marking " + net.Format(tokens_.data()) +
                     " all have weight 0 (expected a positive weight sum)");
