@@ -60,12 +60,14 @@ std::function<void(const cortex::SolverProgress&)> SolverReporter(double toleran
           .Update(static_cast<std::uint64_t>(p.iteration));
       return;
     }
-    // The steady state stops on the residual, the sojourn times on the change:
-    // the estimate follows the quantity that decides.
-    const bool on_residual = p.residual >= 0.0;
+    // The steady state stops when both the residual and the change are within
+    // the tolerance, the sojourn times on the change: the estimate follows the
+    // quantity still above its target.
+    const bool on_residual = p.residual >= 0.0 && p.residual > p.target;
     const double value = on_residual ? p.residual : p.change;
     const double target = on_residual ? p.target : tolerance;
-    const std::string phase = std::string(p.phase) + " " + p.method;
+    // A new estimate when the method or the deciding quantity changes.
+    const std::string phase = std::string(p.phase) + " " + p.method + (on_residual ? " r" : " c");
     if (s->phase != phase || p.iteration < s->first_sweep || !(value > 0)) {
       s->phase = phase;
       s->first_sweep = p.iteration;
@@ -77,9 +79,14 @@ std::function<void(const cortex::SolverProgress&)> SolverReporter(double toleran
                                         "%s: residual ||pi Q||/max exit %.3g (stops at %.3g), "
                                         "largest relative change %.3g",
                                         p.method, value, target, p.change)
-                        : std::snprintf(detail, sizeof detail,
-                                        "%s: largest relative change %.3g (stops at %.3g)",
-                                        p.method, value, target);
+            : p.residual >= 0.0
+                ? std::snprintf(detail, sizeof detail,
+                                "%s: residual ||pi Q||/max exit %.3g (within %.3g), "
+                                "largest relative change %.3g (stops at %.3g)",
+                                p.method, p.residual, p.target, value, target)
+                : std::snprintf(detail, sizeof detail,
+                                "%s: largest relative change %.3g (stops at %.3g)", p.method, value,
+                                target);
     const long long sweeps = p.iteration - s->first_sweep;
     if (sweeps >= 3 && value > target) {
       const double per_sweep = (std::log(value) - s->first_log) / sweeps;

@@ -118,8 +118,10 @@ class IterativeSolve {
     const double* exit = ctmc_.exit_rates.data();
     double* xs = x_.data();
     double best_change = std::numeric_limits<double>::infinity();
-    // best_[k]: the best residual after k * kCheckEvery sweeps of this attempt.
-    std::vector<double> best{Residual()};
+    // best[k]: the best residual after k * kCheckEvery sweeps of this attempt;
+    // residual: the last one computed (what progress reports between checks).
+    double residual = Residual();
+    std::vector<double> best{residual};
     bool told = false;
     for (long long sweep = 1; iterations_ < options_.max_iterations; ++sweep) {
       ++iterations_;
@@ -147,7 +149,6 @@ class IterativeSolve {
       // tolerance (relative; PRISM's criterion) and the residual is within it
       // too: the residual alone stops early on chains whose rates differ by
       // orders of magnitude (1e-9 off on Kanban at a residual of 1e-12).
-      double residual = -1.0;
       if (sweep % kCheckEvery == 0 || change <= options_.tolerance || n < 64) {
         residual = Residual();
         if (change <= options_.tolerance && residual <= options_.tolerance) {
