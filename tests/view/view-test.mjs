@@ -65,7 +65,20 @@ try {
     document.getElementById('referee').dataset.command !== '', 10000);
 
   // Select a robot by clicking it: its nets are drawn, with their marking.
-  await page.click('#robots .robot');
+  // The robots move: a click aimed at where one was can land beside it on a
+  // loaded machine, so aim again, up to five times. (CI once saw every click
+  // land on the ball, drawn over the robot that held it; the ball no longer
+  // takes clicks.)
+  for (let attempt = 1; attempt <= 5; ++attempt) {
+    await page.click('#robots .robot');
+    try {
+      await page.waitForFunction(() => window.petrelView.selected !== '',
+        { timeout: 1000, polling: 50 });
+      break;
+    } catch (e) {
+      step(`click ${attempt} selected nothing (the robot moved)`);
+    }
+  }
   await awaitPage(page, 'a selected robot', () => window.petrelView.selected !== '', 5000);
   const selected = await page.evaluate(() => window.petrelView.selected);
   step(`selected ${selected}`);
