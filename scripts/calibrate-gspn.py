@@ -90,8 +90,8 @@ ACTIONS = [
 # Role-level phases of the dynamic pass (Figure 28): the macros and the pass itself.
 # (key, net, places, ended-by transitions: success; anything else ends it as "stopped").
 PHASES = [
-    ("pass.taker", "RoleAttacker", ["action.BehaviorDynamicPassTaker"], ["T13"]),
-    ("pass.receiver", "RoleSupporter", ["action.BehaviorDynamicPassReceiver"], ["T10"]),
+    ("pass.taker", "RoleAttacker", ["behavior.BehaviorDynamicPassTaker"], ["T13"]),
+    ("pass.receiver", "RoleSupporter", ["behavior.BehaviorDynamicPassReceiver"], ["T10"]),
     ("commitment.breaking", None, ["macro.CommitmentBreakingBC", "macro.CommitmentBreakingBC#2"],
      None),
 ]

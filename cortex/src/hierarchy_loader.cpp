@@ -5,6 +5,7 @@
 
 #include "hierarchy_data.h"
 #include "petrel/cortex/hierarchy.h"
+#include "petrel/cortex/level_prefixes.h"
 
 namespace petrel::cortex {
 namespace {
@@ -168,6 +169,7 @@ class TreeBuilder {
     data_->nodes[static_cast<std::size_t>(index)].predicates = std::move(predicates);
     ancestors.emplace_back(name, level);
     std::vector<ChildBinding> children(net.children.size());
+    const bool prefixed = UsesLevelPrefixes(*net.net);
     for (std::size_t slot = 0; slot < net.children.size(); ++slot) {
       const PlaceId place(net.children[slot].place);
       const Place& p = net.net->place(place);
@@ -182,13 +184,14 @@ class TreeBuilder {
             "behavior_coordinator nets (action.<Name> for primitive actions, at any level)"));
         continue;
       }
-      // A primitive action: an action place of a behaviour net, or of a net
-      // above that names no net (the new convention: RoleStop as action.Stop in
-      // a TeamOrganizer net). An action place above that names a net is the old
-      // convention's role or behaviour place; without an action registry to
-      // check against, one that names nothing is reported as a missing net.
+      // A primitive action: an action place of a behaviour net, of a net in
+      // the prefixes' convention (the team's tactics stop a robot with
+      // action.Stop), or of an old-convention net above that names no net. An
+      // action place of an old-convention net above that names a net is its
+      // role or behaviour place; without an action registry to check against,
+      // one that names nothing is reported as a missing net.
       const bool primitive =
-          p.kind == PlaceKind::kAction && (level == Level::kBehaviorExecutor ||
+          p.kind == PlaceKind::kAction && (level == Level::kBehaviorExecutor || prefixed ||
                                            (actions_ != nullptr && Get(p.base_name) == nullptr));
       if (primitive) {
         children[slot].kind = ChildBinding::Kind::kAction;

@@ -2,6 +2,13 @@
 
 namespace petrel::cortex {
 
+bool UsesLevelPrefixes(const PetriNet& net) {
+  for (const Place& p : net.places()) {
+    if (p.kind == PlaceKind::kRole || p.kind == PlaceKind::kBehavior) return true;
+  }
+  return false;
+}
+
 std::vector<PrefixChange> ConvertToLevelPrefixes(
     PetriNet* net, Level level, const std::function<bool(const std::string& name)>& is_net) {
   std::vector<PrefixChange> changes;

@@ -176,9 +176,26 @@ TEST(HierarchyLoaderTest, RunsPrimitiveActionsAboveTheBehaviourLevel) {
   const Hierarchy dut = HierarchyLoader(library, nullptr, &actions).Load("TacticBase");
   EXPECT_EQ(dut.num_nodes(), 3);
   EXPECT_THAT(dut.actions(), ElementsAre("CoverGoal", "Stop"));
-  // Without a registry to check against, a name that is no net is a missing role.
-  EXPECT_THAT([&] { HierarchyLoader(library, nullptr, nullptr).Load("TacticBase"); },
-              testing::ThrowsMessage<LoadError>(HasSubstr("role [Stop] not found")));
+  // In the prefixes' convention (the net has role. places) an action place is
+  // a primitive action also without a registry to check it against ...
+  const Hierarchy unchecked = HierarchyLoader(library, nullptr, nullptr).Load("TacticBase");
+  EXPECT_THAT(unchecked.actions(), ElementsAre("CoverGoal", "Stop"));
+  // ... even when a net has its name: action. never runs a net there.
+  AddNet(&library, "Stop", "marking: behavior.BehaviorCover");
+  EXPECT_EQ(HierarchyLoader(library, nullptr, &actions).Load("TacticBase").num_nodes(), 3);
+  EXPECT_EQ(HierarchyLoader(library, nullptr, nullptr).Load("TacticBase").num_nodes(), 3);
+
+  // In the thesis' convention, without a registry, an action place above the
+  // behaviour level that names no net is a missing role.
+  InMemoryNetLibrary old;
+  AddNet(&old, "TacticOld", R"(
+    marking: action.Halt predicate.NOT_GameStarted
+    T1: action.Halt + predicate.GameStarted -> action.RoleDefender + predicate.GameStarted
+  )");
+  AddNet(&old, "RoleDefender", "marking: action.BehaviorCover");
+  AddNet(&old, "BehaviorCover", "marking: action.CoverGoal");
+  EXPECT_THAT([&] { HierarchyLoader(old, nullptr, nullptr).Load("TacticOld"); },
+              testing::ThrowsMessage<LoadError>(HasSubstr("role [Halt] not found")));
 }
 
 TEST(HierarchyLoaderTest, RefusesMacrosWithoutBothEnds) {

@@ -3,7 +3,7 @@
 what every robot did, from the JSON lines petrel-referee (referee.jsonl, when
 the automatic referee refereed), simworld and the robots wrote.
 Exit status 1 if the match did not run as a match: a robot that did not follow
-the game to its end, did not hear its whole team, never left RoleStop, or whose
+the game to its end, did not hear its whole team, never played a role, or whose
 team actions failed; or nobody ever had the ball; or (--min-commitments N) a
 team established fewer than N commitments. Writes LOG_DIR/report.json: the
 run's real-time factor, the CPU of simworld and the robots, their ticks per
@@ -101,7 +101,7 @@ for team in ("cyan", "magenta"):
             problems.append("did not see the end of the game")
         if heard != [r for r in range(per_team) if r != robot]:
             problems.append(f"heard {heard}")
-        if set(roles) <= {"RoleStop"}:
+        if not roles:  # a stopped robot runs no role
             problems.append("never played")
         if s["action_failures"]:
             problems.append(f"team actions failed: {s['action_failures'][:2]}")

@@ -30,7 +30,7 @@ set_tests_properties(team_nets_check PROPERTIES LABELS unit FAIL_REGULAR_EXPRESS
 set(run_levels
   TacticBase:team_organizer TacticKeeper:team_organizer
   RoleAttacker:behavior_coordinator RoleDefender:behavior_coordinator
-  RoleSupporter:behavior_coordinator RoleStop:behavior_coordinator
+  RoleSupporter:behavior_coordinator
   RoleKeeper:behavior_coordinator FindFoulPosition:behavior_coordinator
   TakeFoul:behavior_coordinator ReceiveFoul:behavior_coordinator
   CommitmentEstablishmentStaticPass_Request:behavior_coordinator

@@ -6,8 +6,8 @@ reachability checks"):
   - a macro ends in its GOAL_REACHED / GOAL_NOT_REACHED place, where nothing is
     enabled by design: every deadlock must mark a goal place (team_nets_test
     closes the macros and proves there is no other);
-  - BehaviorStop and BehaviorHalt (one place, no transition), RoleStop and the
-    one-shot Send behaviours rest in their last place.
+  - BehaviorStop and BehaviorHalt (one place, no transition) and the one-shot
+    Send behaviours rest in their last place.
 Usage: check_reach.py PNET NET.pnml"""
 import json
 import os
@@ -31,7 +31,7 @@ if r["dead_transitions"]:
     errors.append(f"dead transitions: {r['dead_transitions']}")
 if r["never_marked_places"]:
     errors.append(f"places never marked: {r['never_marked_places']}")
-one_shot = name in ("BehaviorStop", "BehaviorHalt", "BehaviorAbandonCommitment", "RoleStop") or \
+one_shot = name in ("BehaviorStop", "BehaviorHalt", "BehaviorAbandonCommitment") or \
     name.startswith("BehaviorSend")
 # A macro has goal *places* (its parents have GOAL_* transitions).
 places = ET.parse(net).getroot().iter()

@@ -52,7 +52,6 @@ const std::map<std::string, DeadlockException>& Exceptions() {
     t["BehaviorStop"] = {"action.Stop", "single action: runs until the selecting net leaves"};
     t["BehaviorHalt"] = {"action.Stop(halt=true)",
                          "single action: runs until the selecting net leaves"};
-    t["RoleStop"] = {"action.BehaviorHalt", "a stopped robot halts until TacticBase leaves"};
     for (const char* send : {"BehaviorSendFoulFinished", "BehaviorSendStaticPassRequest",
                              "BehaviorSendStaticPassAccept", "BehaviorSendShortPassRequest",
                              "BehaviorSendLongPassRequest", "BehaviorSendDynamicPassAccept",
@@ -104,7 +103,7 @@ PetriNet CloseMacro(const PetriNet& net) {
 }
 
 TEST(TeamNetsTest, TheDirectoryHoldsEveryNet) {
-  EXPECT_EQ(NetFiles().size(), 46u);
+  EXPECT_EQ(NetFiles().size(), 45u);
   for (const auto& [name, exception] : Exceptions()) {
     EXPECT_TRUE(fs::exists(kNets / (name + ".pnml"))) << name;
   }
@@ -377,7 +376,8 @@ TEST(TeamNetsTest, BothManifestsLoadWithTheRealRegistriesAndNoWarning) {
 }
 
 // The baseline plays without the team's commitments: its field player uses
-// none of the team's actions but SendStopped (RoleStop, shared with the team).
+// none of the team's actions but SendStopped (its tactics stop a robot as the
+// team's do).
 TEST(TeamNetsTest, TheBaselineFieldPlayerMakesNoCommitment) {
   const cortex::Hierarchy h = cortex::HierarchyLoader::LoadManifest(
       cortex::ReadHierarchyManifest((kBaselineNets / "robot.yaml").string()), nullptr, nullptr);

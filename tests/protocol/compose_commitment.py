@@ -450,10 +450,11 @@ def instantiate(robot, path, name, nets_dir, cache, dropped):
             child = label[len("macro."):].split("#")[0]
             inst.children[label] = instantiate(robot, path + "/" + label[len("macro."):], child,
                                                nets_dir, cache, dropped)
-        elif label.startswith("action."):
-            what = label[len("action."):].split("(")[0].split("#")[0]
+        elif label.startswith(("behavior.", "action.")):  # a behaviour net, a primitive action
+            run = label.split(".", 1)[1]
+            what = run.split("(")[0].split("#")[0]
             if what in RELATIONAL:
-                inst.children[label] = instantiate(robot, path + "/" + label[len("action."):],
+                inst.children[label] = instantiate(robot, path + "/" + run,
                                                    what, nets_dir, cache, dropped)
             elif what.startswith("BehaviorSend") or what == "BehaviorAbandonCommitment":
                 inst.actions[label] = one_shot(nets_dir, what, cache, dropped)[0]
@@ -691,7 +692,7 @@ def compose(mode, nets_dir, dropped, reorder=False, stop=True):
     c.events = {}
     for inst in list(all_instances(r1)) + list(all_instances(r2)):
         for q, a in inst.actions.items():
-            what = q[len("action."):].split("#")[0]
+            what = q.split(".", 1)[1].split("#")[0]
             c.events[(inst.net.name, q)] = (one_shot(nets_dir, what, cache, dropped)[1]
                                             if what.startswith("Behavior") else a.replace(
                                                 "Send", "", 1) + "Sent")
@@ -798,7 +799,7 @@ def world(c, r1, r2):
     # BehaviorFoulTakerAlone, abstracted: after START the taker kicks alone
     # and raises FoulTaken, before the set-piece timer expires (TakeFoul, which
     # ticks before it, leaves it in the tick the timer expires: T9).
-    alone = r1.p("action.BehaviorFoulTakerAlone")
+    alone = r1.p("behavior.BehaviorFoulTakerAlone")
     c.add("WORLD:kick_alone", [alone, "REF=started", "K1=0"] + live,
           [alone, "REF=started", "K1=1"] + live)
     if mode == "lossy":
@@ -952,7 +953,7 @@ def classify(c, r1, r2, result):
     live world is one of these: from it only the freeze can fire)."""
     end1 = [r1.p("GOAL_REACHED"), r1.p("GOAL_NOT_REACHED")]
     end2 = [r2.p("GOAL_REACHED"), r2.p("GOAL_NOT_REACHED")]
-    rel1, rel2 = r1.p("action.BehaviorFoulTaker"), r2.p("action.BehaviorFoulReceiver")
+    rel1, rel2 = r1.p("behavior.BehaviorFoulTaker"), r2.p("behavior.BehaviorFoulReceiver")
     moves = world_moves(c)
     k = collections.defaultdict(list)
     outcomes, nets_outcomes = collections.Counter(), collections.Counter()

@@ -85,10 +85,10 @@ TEST(RobotTest, StopsUntilRunningThenSupportsAndPublishesItsRole) {
   OneRobot r(2, scenarios::FieldPlayerManifest(), {-8.0, 1.0, 0.0}, {8.5, 0.0});  // unseen
   r.dut().mutable_body()->set_running(false);                                     // switched off
   const TickReport& t = r.Step();
-  EXPECT_EQ(t.role, "RoleStop");
-  EXPECT_EQ(r.dut().last_published().role, "RoleStop");
+  EXPECT_EQ(t.role, "");  // the tactic runs its stop actions, no role
+  EXPECT_EQ(r.dut().last_published().role, "");
   EXPECT_FALSE(r.dut().last_published().running);
-  EXPECT_EQ(Name(t.commander), "Stop");  // BehaviorHalt
+  EXPECT_EQ(Name(t.commander), "Stop");  // the tactic's action.Stop(halt=true)
   EXPECT_EQ(r.dut().body().last_wheels(), (std::array<double, 3>{0.0, 0.0, 0.0}));
   r.dut().mutable_body()->set_running(true);
   for (int i = 0; i < 3; ++i) r.Step();
@@ -107,21 +107,22 @@ TEST(RobotTest, StopsUntilRunningThenSupportsAndPublishesItsRole) {
 TEST(RobotTest, PublishesItsRunningNetsMarkingsAndFiringsAtMostEveryPeriod) {
   OneRobot r(2, scenarios::FieldPlayerManifest(), {-8.0, 1.0, 0.0}, {8.5, 0.0});
   r.dut().mutable_body()->set_running(false);
-  r.Step();                                      // RoleStop
+  r.Step();                                      // TacticBase stops the robot
   ASSERT_EQ(r.network().net_state_count(), 1u);  // the first change goes out at once
   const wisdom::NetStateMessage first = r.network().net_states().at(2);
   EXPECT_EQ(first.team, "cyan");
   EXPECT_EQ(first.robot, 2);
   EXPECT_EQ(first.sequence_number, 1u);
   EXPECT_EQ(first.tick, 1u);
-  ASSERT_GE(first.nets.size(), 2u);
+  ASSERT_EQ(first.nets.size(), 1u);  // no role runs: the tactic's own actions stop it
   EXPECT_EQ(first.nets[0].path, "TacticBase");
   EXPECT_EQ(first.nets[0].net, "TacticBase");
-  const auto stop =
-      std::find_if(first.nets.begin(), first.nets.end(),
-                   [](const wisdom::RunningNetState& n) { return n.net == "RoleStop"; });
-  ASSERT_NE(stop, first.nets.end());
-  EXPECT_EQ(stop->path.rfind("TacticBase/", 0), 0u);
+  std::vector<std::string> marked;
+  for (const wisdom::MarkedPlace& p : first.nets[0].marked) {
+    if (p.place.rfind("predicate.", 0) != 0) marked.push_back(p.place);
+  }
+  EXPECT_THAT(marked,
+              ::testing::UnorderedElementsAre("action.Stop(halt=true)", "action.SendStopped"));
   for (const wisdom::RunningNetState& n : first.nets) {
     EXPECT_FALSE(n.marked.empty()) << n.path;  // a running net holds a token somewhere
     for (const wisdom::MarkedPlace& p : n.marked) EXPECT_GT(p.tokens, 0u);
@@ -140,7 +141,7 @@ TEST(RobotTest, PublishesItsRunningNetsMarkingsAndFiringsAtMostEveryPeriod) {
     fired = fired || !n.fired.empty();
   }
   EXPECT_TRUE(supporter);
-  EXPECT_TRUE(fired);  // the switch from RoleStop fired transitions
+  EXPECT_TRUE(fired);  // the switch from the stop actions fired transitions
   EXPECT_EQ(r.dut().record().net_states_sent, 2u);
 }
 

@@ -277,7 +277,7 @@ TEST(StaticPass, APartnerSwitchedOffAfterCommittingIsLeftWithinTheBound) {
     m.Referee(RefereeCommandKind::kFreeKick, For::kUs);
     ASSERT_TRUE(m.RunFor(5.0, [&] { return Committed(m.samples(kReceiver).back()); }));
     m.RunFor(0.5);
-    // A human switches the receiver off: RoleStop leaves the commitment.
+    // A human switches the receiver off: its tactic's SendStopped leaves the commitment.
     m.world().body(kReceiver).running = false;
     off = true;
     const double switched = m.seconds();
@@ -285,7 +285,7 @@ TEST(StaticPass, APartnerSwitchedOffAfterCommittingIsLeftWithinTheBound) {
     m.Referee(RefereeCommandKind::kStart);
     m.RunFor(8.0);
 
-    EXPECT_TRUE(m.RanBehavior(kReceiver, "BehaviorSendStopped")) << m.Trace(kReceiver);
+    EXPECT_TRUE(m.Ran(kReceiver, "SendStopped")) << m.Trace(kReceiver);
     const double taker_left = m.FirstTime(kTaker, [&](const Sample& s) {
       return wisdom::ToSeconds(s.t) > switched && s.commitment_role == CommitmentRole::kNone;
     });

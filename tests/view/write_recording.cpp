@@ -90,15 +90,19 @@ int main(int argc, char** argv) {
       n.stamp = wisdom::Time(t);
       n.tick = static_cast<std::uint64_t>(t / (kSecond / 50));
       const bool see = (t / kSecond) % 2 == 0;
-      n.nets = {
-          {"TacticBase", "TacticBase", {{"action.RoleAttacker", 1}}, 0, {}, 0},
-          {"TacticBase/RoleAttacker", "RoleAttacker", {{"action.BehaviorBaseAttack", 1}}, 0, {}, 0},
-          {"TacticBase/RoleAttacker/BehaviorBaseAttack",
-           "BehaviorBaseAttack",
-           {{see ? "predicate.SeeBall" : "predicate.NOT_SeeBall", 1}},
-           0,
-           {"T1"},
-           0}};
+      n.nets = {{"TacticBase", "TacticBase", {{"role.RoleAttacker", 1}}, 0, {}, 0},
+                {"TacticBase/RoleAttacker",
+                 "RoleAttacker",
+                 {{"behavior.BehaviorBaseAttack", 1}},
+                 0,
+                 {},
+                 0},
+                {"TacticBase/RoleAttacker/BehaviorBaseAttack",
+                 "BehaviorBaseAttack",
+                 {{see ? "predicate.SeeBall" : "predicate.NOT_SeeBall", 1}},
+                 0,
+                 {"T1"},
+                 0}};
       write(net_state, kStart + t, n);
     }
   }

@@ -124,7 +124,7 @@ bool WorldModel::IsFresh(const TeammateRecord& record) const {
 }
 
 bool WorldModel::IsActive(const TeammateRecord& record) const {
-  return IsFresh(record) && record.info.running && record.info.role != kRoleStop;
+  return IsFresh(record) && record.info.running;
 }
 
 const TeammateRecord* WorldModel::FreshTeammate(int robot) const {

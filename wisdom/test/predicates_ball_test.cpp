@@ -261,7 +261,8 @@ TEST_F(BallTest, PossessionAndLongPassWish) {
   EXPECT_FALSE(dut_.Eval("WeWantLongPass"));
   WorldInfo coach = MateInfo(4, {}, 1);
   coach.sync.set(SyncFlag::kWeWantLongPass);
-  coach.role = kRoleStop;  // a stopped robot may still carry the team's wish
+  coach.running = false;  // a stopped robot may still carry the team's wish
+  coach.role.clear();
   Mate(coach);
   EXPECT_TRUE(dut_.Eval("WeWantLongPass"));
   team_.Advance(1.1);

@@ -159,8 +159,6 @@ TEST_F(RolesTest, StaleAndStoppedTeammatesAreNotRanked) {
   dut_.See(ball);
   EXPECT_TRUE(dut_.Eval("ClosestToBall"));
 
-  Mate(4, {0.4, 0.0, 0.0}, ball, kRoleStop);
-  EXPECT_TRUE(dut_.Eval("ClosestToBall"));
   WorldInfo idle = MateInfo(5, {0.3, 0.0, 0.0}, ++sequence_);
   idle.ball = BallAt(ball);
   idle.running = false;
@@ -250,7 +248,10 @@ TEST_F(RolesTest, IsRunningAndOnlyRobotRunning) {
   EXPECT_TRUE(dut_.Eval("OnlyRobotRunning"));
   Mate(1, {-8.5, 0.0, 0.0});  // the goalkeeper is no field robot
   EXPECT_TRUE(dut_.Eval("OnlyRobotRunning"));
-  Mate(3, {0.0, 0.0, 0.0}, std::nullopt, kRoleStop);
+  WorldInfo stopped = MateInfo(3, {0.0, 0.0, 0.0}, ++sequence_);
+  stopped.running = false;  // its tactic stops it: no role
+  stopped.role.clear();
+  dut_.world.OnWorldInfo(stopped);
   EXPECT_TRUE(dut_.Eval("OnlyRobotRunning"));
   Mate(4, {0.0, 0.0, 0.0});
   EXPECT_FALSE(dut_.Eval("OnlyRobotRunning"));

@@ -50,10 +50,11 @@ TEST_F(WorldModelTest, OwnAndOtherTeamsInfoIsIgnored) {
 
 TEST_F(WorldModelTest, StoppedTeammatesAreFreshButNotActive) {
   WorldInfo stopped = MateInfo(3, {});
-  stopped.role = kRoleStop;
+  stopped.running = false;  // stopped by its tactic: no role
+  stopped.role.clear();
   dut_.OnWorldInfo(stopped);
   WorldInfo idle = MateInfo(4, {});
-  idle.running = false;
+  idle.running = false;  // a robot that publishes a role but does not run
   dut_.OnWorldInfo(idle);
   EXPECT_NE(dut_.FreshTeammate(3), nullptr);
   EXPECT_NE(dut_.FreshTeammate(4), nullptr);
@@ -90,7 +91,8 @@ TEST_F(WorldModelTest, TeamBallPrefersOwnThenMostConfidentActiveTeammate) {
   b.ball = BallAt({1.1, 1.0}, 0.8);
   WorldInfo c = MateInfo(5, {});
   c.ball = BallAt({5.0, 5.0}, 0.99);
-  c.role = kRoleStop;  // not used
+  c.running = false;  // not used
+  c.role.clear();
   dut_.OnWorldInfo(a);
   dut_.OnWorldInfo(b);
   dut_.OnWorldInfo(c);

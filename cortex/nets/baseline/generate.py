@@ -14,8 +14,9 @@ going to the ball after START.
 The nets are built with the team's builder (cortex/nets/team/petri.py) and
 use only atlas's primitive actions and wisdom's predicates; the manifests
 (robot.yaml, keeper.yaml) resolve the behaviours they share with the team
-(RoleStop, BehaviorHalt, BehaviorFoulDefend, BehaviorDroppedBall,
-BehaviorMove2StartPosition) in cortex/nets/team. The test
+(BehaviorHalt, BehaviorFoulDefend, BehaviorDroppedBall,
+BehaviorMove2StartPosition) in cortex/nets/team; a baseline robot that does not
+run stops as the team's do (the tactics' Stop and SendStopped actions). The test
 `baseline_nets_generated` runs --check.
 """
 
@@ -26,21 +27,21 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "team"))
 
+from nets_coordinator import _stop_while_not_running  # noqa: E402
 from nets_executor import _dispatch  # noqa: E402
-from petri import Net, action, write_or_check  # noqa: E402
+from petri import Net, action, behavior, role, write_or_check  # noqa: E402
 
-A = action
+A, B, R = action, behavior, role
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 GENERATOR = "cortex/nets/baseline/generate.py"
 BASELINE = "(baseline opponent)"
 
 
-def tactic(name, role, purpose):
-    """One role while the robot runs, the team's RoleStop otherwise (as TacticKeeper)."""
+def tactic(name, role_net, purpose):
+    """One role while the robot runs, the team's stop actions otherwise (as TacticKeeper)."""
     net = Net(name, "team_organizer", "tactic", BASELINE, purpose)
-    net.place(A(role), 1)
-    net.t([A(role)], [A("RoleStop")], ["!IsRunning"])
-    net.t([A("RoleStop")], [A(role)], ["IsRunning"])
+    net.place(R(role_net), 1)
+    _stop_while_not_running(net, [role_net], role_net)
     return net
 
 
@@ -55,9 +56,9 @@ def role_striker():
               "set pieces after START included), BehaviorFoulDefend while a set piece is set "
               "up and through the opponent's until it is taken, BehaviorDroppedBall at a "
               "dropped ball, BehaviorHalt when stopped.")
-    halt = net.place(A("BehaviorHalt"), 1)
-    strike, defend, dropped = (A("BehaviorBaselineStrike"), A("BehaviorFoulDefend"),
-                               A("BehaviorDroppedBall"))
+    halt = net.place(B("BehaviorHalt"), 1)
+    strike, defend, dropped = (B("BehaviorBaselineStrike"), B("BehaviorFoulDefend"),
+                               B("BehaviorDroppedBall"))
     net.t([halt], [strike], ["GameIsStarted", "!OppFoul"])
     net.t([halt], [defend], ["FoulSituation", "!GameIsStarted"])
     net.t([halt], [defend], ["FoulSituation", "GameIsStarted", "OppFoul"])
@@ -75,8 +76,8 @@ def role_keeper():
               "The baseline keeper: BehaviorBaselineKeeper while the game runs, the start "
               "position on the goal line while a set piece or dropped ball is announced, "
               "BehaviorHalt when stopped.")
-    halt, keep, start = (A("BehaviorHalt"), A("BehaviorBaselineKeeper"),
-                         A("BehaviorMove2StartPosition"))
+    halt, keep, start = (B("BehaviorHalt"), B("BehaviorBaselineKeeper"),
+                         B("BehaviorMove2StartPosition"))
     net.place(halt, 1)
     net.t([halt], [keep], ["GameIsStarted"])
     net.t([keep], [halt], ["!GameIsStarted"])
@@ -117,10 +118,10 @@ def all_nets():
     return [
         tactic("TacticBaseline", "RoleBaselineStriker",
                "The baseline field players' tactic: RoleBaselineStriker for all of them while "
-               "the robot runs (no roles, no passes), RoleStop otherwise."),
+               "the robot runs (no roles, no passes), the stop actions otherwise."),
         tactic("TacticBaselineKeeper", "RoleBaselineKeeper",
                "The baseline keeper's tactic: RoleBaselineKeeper while the robot runs, "
-               "RoleStop otherwise."),
+               "the stop actions otherwise."),
         role_striker(), role_keeper(), strike(), keeper(),
     ]
 

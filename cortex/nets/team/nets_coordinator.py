@@ -2,9 +2,9 @@
 (thesis 3.2, tables 1-4, Figures 15-16), and the macros (tables 5, 13, 14;
 the commitment protocol of 2.5.1-2.5.3 and 3.4.2)."""
 
-from petri import Net, action, macro
+from petri import Net, action, behavior, macro, role
 
-A, M = action, macro
+A, B, M, R = action, behavior, macro, role
 
 # The team actions that can fail, by the behaviour that runs each, and the
 # event they raise then (services/robot/src/team_actions.cpp). A place running
@@ -20,7 +20,7 @@ FAILURE_EVENTS = {
 
 def _failed(net, place, target):
     """The exit of @p place (a fallible Send behaviour) when its action fails."""
-    behaviour = place[len("action."):].split("#")[0]
+    behaviour = place[len("behavior."):].split("#")[0]
     net.event(FAILURE_EVENTS[behaviour], [place], [target], priority=2)
 
 
@@ -29,9 +29,9 @@ def check_failure_exits(nets):
     event: a failed Send must not leave its net waiting for ever."""
     for net in nets:
         for label, _ in net.places:
-            if not label.startswith("action."):
+            if not label.startswith("behavior."):
                 continue
-            behaviour = label[len("action."):].split("#")[0]
+            behaviour = label[len("behavior."):].split("#")[0]
             event = FAILURE_EVENTS.get(behaviour)
             if event is None:
                 continue
@@ -42,42 +42,61 @@ def check_failure_exits(nets):
 # ---------------------------------------------------------------- TeamOrganizer
 
 
+# What a robot does while it does not run (thesis 3.2.1: RoleStop, which "should
+# only be a primitive action"): two primitive actions of the tactic, side by
+# side. Stop(halt=true) stands still in the tick the robot stops (zero wheel
+# speed, no ramp); SendStopped leaves any commitment (STOPPED to a partner, a
+# no-op without one), so a robot switched off does not hold its partner, or its
+# own fixed role, in an attempt. No role net runs meanwhile.
+STOPPED = (A("Stop(halt=true)"), A("SendStopped"))
+
+
+def _stop_while_not_running(net, roles, back):
+    """Every role in @p roles to STOPPED on NOT_IsRunning; back to @p back on IsRunning."""
+    for r in roles:
+        net.t([R(r)], list(STOPPED), ["!IsRunning"])
+    net.t(list(STOPPED), [R(back)], ["IsRunning"])
+
+
 def tactic_base():
     net = Net("TacticBase", "team_organizer", "tactic", "3.2.1, table 1, A.1",
               "The field players' tactic: selects the role (Attacker, Defender, Supporter) "
               "from ShouldIGo / ShouldIDefend / ShouldISupport, starting as Defender, and "
-              "RoleStop while the robot does not run.",
-              ["The initial token is on `RoleDefender` (\"starts, for safety reasons, as a "
-               "Defender\"); with `NOT_IsRunning` the first tick moves it to `RoleStop` before "
-               "any role starts.",
+              "stops (the primitive actions Stop(halt=true) and SendStopped, the thesis' "
+              "RoleStop) while the robot does not run.",
+              ["The initial token is on `role.RoleDefender` (\"starts, for safety reasons, as a "
+               "Defender\"); with `NOT_IsRunning` the first tick moves it to the stop actions "
+               "before any role starts.",
                "A role is left for another only when the other's predicate holds and its own "
                "does not (`ShouldIGo` and `NOT_ShouldIDefend`, ...): wisdom makes exactly one "
                "true, and the extra literal keeps any valuation from cycling between roles "
                "within a tick.",
                "Priorities (Attacker 3, Defender 2, Supporter 1) order the moves out of a role "
                "for the same reason; `IsRunning` / `NOT_IsRunning` keep them apart from the "
-               "moves to `RoleStop`."])
+               "moves to the stop actions.",
+               "The thesis' RoleStop \"should only be a primitive action\": here it is two, "
+               "marked together, `action.Stop(halt=true)` (stands still in the tick the robot "
+               "stops) and `action.SendStopped` (STOPPED to a partner, a no-op without one). "
+               "While they run no role net runs, and the robot publishes no role."])
     roles = [("RoleAttacker", "ShouldIGo", 3), ("RoleDefender", "ShouldIDefend", 2),
              ("RoleSupporter", "ShouldISupport", 1)]
-    net.place(A("RoleDefender"), 1)
-    for role, _, _ in roles:
-        net.t([A(role)], [A("RoleStop")], ["!IsRunning"])
-    net.t([A("RoleStop")], [A("RoleDefender")], ["IsRunning"])
+    net.place(R("RoleDefender"), 1)
+    _stop_while_not_running(net, [r for r, _, _ in roles], "RoleDefender")
     for src, src_pred, _ in roles:
         for dst, dst_pred, prio in roles:
             if src != dst:
-                net.t([A(src)], [A(dst)], ["IsRunning", dst_pred, "!" + src_pred], priority=prio)
+                net.t([R(src)], [R(dst)], ["IsRunning", dst_pred, "!" + src_pred], priority=prio)
     return net
 
 
 def tactic_keeper():
     net = Net("TacticKeeper", "team_organizer", "tactic", "(new: the goalkeeper)",
-              "The goalkeeper's tactic: RoleKeeper while the robot runs, RoleStop otherwise.",
+              "The goalkeeper's tactic: RoleKeeper while the robot runs, the stop actions "
+              "(as TacticBase) otherwise.",
               ["The thesis keeps the keeper out of its tactic (ShouldIGo and the rankings "
-               "exclude it); this two-role tactic gives it the same formalism."])
-    net.place(A("RoleKeeper"), 1)
-    net.t([A("RoleKeeper")], [A("RoleStop")], ["!IsRunning"])
-    net.t([A("RoleStop")], [A("RoleKeeper")], ["IsRunning"])
+               "exclude it); this one-role tactic gives it the same formalism."])
+    net.place(R("RoleKeeper"), 1)
+    _stop_while_not_running(net, ["RoleKeeper"], "RoleKeeper")
     return net
 
 # ---------------------------------------------------------------- roles
@@ -88,7 +107,7 @@ RUNNING = ["GameIsStarted", "!FoulSituation", "!DroppedBall"]
 def _set_pieces(net, stop, finder_from_dropped=False):
     """The game situations every role shares: a set piece (BehaviorFoulDefend)
     and a dropped ball (BehaviorDroppedBall), each left when it ends."""
-    fd, db = A("BehaviorFoulDefend"), A("BehaviorDroppedBall")
+    fd, db = B("BehaviorFoulDefend"), B("BehaviorDroppedBall")
     net.t([stop], [fd], ["FoulSituation"])
     net.t([stop], [db], ["DroppedBall", "!FoulSituation"])
     net.t([fd], [stop], ["!FoulSituation"])
@@ -112,7 +131,7 @@ def _dynamic_pass(net, behaviours, relational, establish):
     behaviour no longer runs (the game stopped meanwhile) is broken at once."""
     ctl, est = net.place("DynamicPassControl", 1), M(establish)
     brk, brk_alone = M("CommitmentBreakingBC"), M("CommitmentBreakingBC#2")
-    rel = A(relational)
+    rel = B(relational)
     net.t([ctl], [est], ["GameIsStarted", "!FoulSituation", "DynamicPassConditionsOK"],
           priority=2)
     net.t([ctl], [est], ["GameIsStarted", "!FoulSituation", "DynamicPassRequest",
@@ -162,8 +181,8 @@ def role_attacker():
                "Besides `DynamicPassEnded` and `StopDynamicPass`, the event "
                "`PartnerStoppedCommitment` (2.5.3's <Partner>StoppedCommitment) ends the "
                "relational behaviour at once."])
-    stop = net.place(A("BehaviorHalt"), 1)
-    attack, edge = A("BehaviorBaseAttack"), A("BehaviorMove2OppPenaltyArea")
+    stop = net.place(B("BehaviorHalt"), 1)
+    attack, edge = B("BehaviorBaseAttack"), B("BehaviorMove2OppPenaltyArea")
     fd, _ = _set_pieces(net, stop)
     net.t([stop], [attack], RUNNING + ["!BallInOppGoalArea"])
     net.t([stop], [edge], RUNNING + ["BallInOppGoalArea"])
@@ -189,10 +208,10 @@ def role_defender():
                "from; `GOAL_NOT_REACHED` (not found before START or STOP) to BehaviorHalt.",
                "There are two FindFoulPosition places (`macro.FindFoulPosition` from the "
                "dropped ball, `#2` from a set piece) so each knows where to return."])
-    stop = net.place(A("BehaviorHalt"), 1)
+    stop = net.place(B("BehaviorHalt"), 1)
     fd, _ = _set_pieces(net, stop, finder_from_dropped=True)
-    net.t([stop], [A("BehaviorBaseDefend")], RUNNING)
-    net.t([A("BehaviorBaseDefend")], [stop], ["!GameIsStarted"])
+    net.t([stop], [B("BehaviorBaseDefend")], RUNNING)
+    net.t([B("BehaviorBaseDefend")], [stop], ["!GameIsStarted"])
     ffp = M("FindFoulPosition#2")
     net.t([fd], [ffp], ["FoulSituation", "ShouldIFindFoulPosition"])
     net.goal(True, ffp, [fd])
@@ -214,8 +233,8 @@ def role_supporter():
                "never makes both true (the receiver is ranked second to a known ball).",
                "The dynamic-pass structure is RoleAttacker's with BehaviorBaseSupport, "
                "BehaviorDynamicPassReceiver and CommitmentEstablishmentDynamicPassSupporter."])
-    stop = net.place(A("BehaviorHalt"), 1)
-    support = A("BehaviorBaseSupport")
+    stop = net.place(B("BehaviorHalt"), 1)
+    support = B("BehaviorBaseSupport")
     fd, _ = _set_pieces(net, stop, finder_from_dropped=True)
     net.t([stop], [support], RUNNING)
     net.t([support], [stop], ["!GameIsStarted"], priority=2)
@@ -232,22 +251,6 @@ def role_supporter():
     return net
 
 
-def role_stop():
-    net = Net("RoleStop", "behavior_coordinator", "role", "3.2.1",
-              "The role of a robot that does not run: it leaves any commitment (STOPPED to a "
-              "partner, no-op when there is none) and, in the same tick, stands still at once.",
-              ["The thesis' RoleStop \"should only be a primitive action\"; ending a commitment "
-               "keeps a robot switched off from holding its partner (and its own fixed role) in "
-               "an attempt.",
-               "BehaviorHalt runs beside BehaviorSendStopped from the first tick, so the "
-               "referee's STOP is obeyed in the tick it arrives (zero wheel speed, no ramp), "
-               "not a tick later when STOPPED is out."])
-    send = net.place(A("BehaviorSendStopped"), 1)
-    net.place(A("BehaviorHalt"), 1)
-    net.event("StoppedSent", [send], ["Sent"])
-    return net
-
-
 def role_keeper():
     net = Net("RoleKeeper", "behavior_coordinator", "role", "(new: the goalkeeper)",
               "The goalkeeper's behaviours: BehaviorKeepGoal while the game runs, its start "
@@ -255,7 +258,7 @@ def role_keeper():
               "BehaviorHalt when the game is stopped.",
               ["An announced set piece is the play state between STOP and START: neither "
                "`GameIsStarted` nor `GameIsStopped`."])
-    stop, keep, start = A("BehaviorHalt"), A("BehaviorKeepGoal"), A("BehaviorMove2StartPosition")
+    stop, keep, start = B("BehaviorHalt"), B("BehaviorKeepGoal"), B("BehaviorMove2StartPosition")
     net.place(stop, 1)
     net.t([stop], [keep], ["GameIsStarted"])
     net.t([keep], [stop], ["!GameIsStarted"])
@@ -296,17 +299,17 @@ def find_foul_position():
                   "One priority per type orders the choice (they exclude each other); the "
                   "exits (found, START, STOP: the three priorities above the searches') come "
                   "before it, so a ball known at once ends the macro without a search."])
-    stop = net.place(A("BehaviorStop"), 1)
-    searches = [("OurKickOff", A("BehaviorMove2Midfield")),
-                ("OurCornerKick", A("BehaviorFindBallInCorner")),
-                ("OppCornerKick", A("BehaviorFindBallInCorner")),
-                ("DroppedBall", A("BehaviorSearchDroppedBallPoints")),
-                ("OurGoalKick", A("BehaviorMove2OwnPenaltyArea")),
-                ("OurFreeKick", A("BehaviorSearchDroppedBallPoints")),
-                ("OppFreeKick", A("BehaviorSearchDroppedBallPoints")),
-                ("OurThrowIn", A("BehaviorSearchDroppedBallPoints")),
-                ("OppThrowIn", A("BehaviorSearchDroppedBallPoints")),
-                ("OurPenalty", A("BehaviorMove2OppPenaltyArea"))]
+    stop = net.place(B("BehaviorStop"), 1)
+    searches = [("OurKickOff", B("BehaviorMove2Midfield")),
+                ("OurCornerKick", B("BehaviorFindBallInCorner")),
+                ("OppCornerKick", B("BehaviorFindBallInCorner")),
+                ("DroppedBall", B("BehaviorSearchDroppedBallPoints")),
+                ("OurGoalKick", B("BehaviorMove2OwnPenaltyArea")),
+                ("OurFreeKick", B("BehaviorSearchDroppedBallPoints")),
+                ("OppFreeKick", B("BehaviorSearchDroppedBallPoints")),
+                ("OurThrowIn", B("BehaviorSearchDroppedBallPoints")),
+                ("OppThrowIn", B("BehaviorSearchDroppedBallPoints")),
+                ("OurPenalty", B("BehaviorMove2OppPenaltyArea"))]
     for i, (kind, b) in enumerate(searches):
         net.t([stop], [b], [kind], priority=len(searches) - i)
     places = [stop]
@@ -341,11 +344,11 @@ def take_foul():
                   "`OurFoulTaken` is gone first (a STOP), the macro ends not reached.",
                   "Outcome: reached when the foul (or penalty) was taken, not reached when it "
                   "ended otherwise (time, STOP)."])
-    stop = net.place(A("BehaviorStop"), 1)
-    penalty, request = A("BehaviorPenaltyTaker"), M("CommitmentEstablishmentStaticPass_Request")
-    taker, alone = A("BehaviorFoulTaker"), A("BehaviorFoulTakerAlone")
+    stop = net.place(B("BehaviorStop"), 1)
+    penalty, request = B("BehaviorPenaltyTaker"), M("CommitmentEstablishmentStaticPass_Request")
+    taker, alone = B("BehaviorFoulTaker"), B("BehaviorFoulTakerAlone")
     brk, brk_fail = M("CommitmentBreakingBC"), M("CommitmentBreakingBC#2")
-    finished = A("BehaviorSendFoulFinished")
+    finished = B("BehaviorSendFoulFinished")
     net.t([stop], [penalty], ["OurPenalty"])
     net.t([stop], [request], ["!OurPenalty"])
     net.t([penalty], ["GOAL_REACHED"], ["PenaltyTaken"])
@@ -381,11 +384,11 @@ def receive_foul():
                   "`OurFoulTaken` (priority 3) comes before the taker's STOPPED (2): the "
                   "taker breaks the commitment right after its kick, so its STOPPED and the "
                   "FoulTaken flag can arrive in one tick; the foul was taken, a success."])
-    stop = net.place(A("BehaviorStop"), 1)
-    wait, accept = A("BehaviorStop#2"), M("CommitmentEstablishmentStaticPass_Accept")
-    receiver, defend = A("BehaviorFoulReceiver"), A("BehaviorFoulDefend")
+    stop = net.place(B("BehaviorStop"), 1)
+    wait, accept = B("BehaviorStop#2"), M("CommitmentEstablishmentStaticPass_Accept")
+    receiver, defend = B("BehaviorFoulReceiver"), B("BehaviorFoulDefend")
     brk, brk_fail = M("CommitmentBreakingBC"), M("CommitmentBreakingBC#2")
-    finished = A("BehaviorSendFoulFinished")
+    finished = B("BehaviorSendFoulFinished")
     net.t([stop], [wait], ["OurPenalty"])
     net.t([stop], [accept], ["!OurPenalty"])
     net.t([wait], ["GOAL_REACHED"], ["!OurPenalty"])
@@ -423,10 +426,10 @@ def static_request():
                   "with STOPPED at once: a set piece that was stopped is no pass to wait for.",
                   "A Send action that fails (no acceptor left to confirm, say) raises its "
                   "`...Failed` event, which withdraws the attempt like a timer."])
-    send = net.place(A("BehaviorSendStaticPassRequest"), 1)
-    wait_accept, confirm = A("BehaviorStop"), A("BehaviorSendConfirm")
-    wait_committed, committed = A("BehaviorStop#2"), A("BehaviorSendCommitted")
-    stopped, abandon = A("BehaviorSendStopped"), A("BehaviorAbandonCommitment")
+    send = net.place(B("BehaviorSendStaticPassRequest"), 1)
+    wait_accept, confirm = B("BehaviorStop"), B("BehaviorSendConfirm")
+    wait_committed, committed = B("BehaviorStop#2"), B("BehaviorSendCommitted")
+    stopped, abandon = B("BehaviorSendStopped"), B("BehaviorAbandonCommitment")
     net.event("StaticPassRequestSent", [send], [wait_accept])
     net.t([wait_accept], [stopped], ["GameIsStopped"], priority=2)
     net.t([wait_accept], [confirm], ["RequestTimeExpired", "AcceptReceived"])
@@ -465,10 +468,10 @@ def static_accept():
                   "A REJECT ends the attempt silently; a timer that expires ends it with "
                   "STOPPED to R1 (step 7: \"sends the messages to R1 that the commitment "
                   "wasn't successful\", and at step 5 too, so R1 need not time out)."])
-    wait_request = net.place(A("BehaviorStop"), 1)
-    accept, wait_confirm = A("BehaviorSendStaticPassAccept"), A("BehaviorStop#2")
-    committed, wait_committed = A("BehaviorSendCommitted"), A("BehaviorStop#3")
-    stopped, abandon = A("BehaviorSendStopped"), A("BehaviorAbandonCommitment")
+    wait_request = net.place(B("BehaviorStop"), 1)
+    accept, wait_confirm = B("BehaviorSendStaticPassAccept"), B("BehaviorStop#2")
+    committed, wait_committed = B("BehaviorSendCommitted"), B("BehaviorStop#3")
+    stopped, abandon = B("BehaviorSendStopped"), B("BehaviorAbandonCommitment")
     net.t([wait_request], [accept], ["StaticPassRequest"], priority=4)
     net.t([wait_request], ["GOAL_NOT_REACHED"], ["!StaticPassRequest", "GameIsStarted"],
           priority=3)
@@ -522,11 +525,11 @@ def dynamic_establishment(name, request, thesis, role, requested, accepted):
                   "The Attacker's and the Supporter's macros are the same net but for the "
                   "request action (3.4.2: \"the macros are the same\")."])
     start = net.place("Start", 1)
-    send_req, wait_accept = A("Behavior" + request), "WaitAccept"
-    commit1, wait_commit1 = A("BehaviorSendCommitted"), "WaitCommitted"
-    accept, wait_commit2 = A("BehaviorSendDynamicPassAccept"), "WaitCommittedR2"
-    commit2, doing = A("BehaviorSendCommitted#2"), A("BehaviorSendDoingPass")
-    stopped, abandon = A("BehaviorSendStopped"), A("BehaviorAbandonCommitment")
+    send_req, wait_accept = B("Behavior" + request), "WaitAccept"
+    commit1, wait_commit1 = B("BehaviorSendCommitted"), "WaitCommitted"
+    accept, wait_commit2 = B("BehaviorSendDynamicPassAccept"), "WaitCommittedR2"
+    commit2, doing = B("BehaviorSendCommitted#2"), B("BehaviorSendDoingPass")
+    stopped, abandon = B("BehaviorSendStopped"), B("BehaviorAbandonCommitment")
     net.t([start], [send_req], ["DynamicPassConditionsOK"], priority=2)
     net.t([start], [accept], ["DynamicPassRequest", "DynamicPassAcceptConditionsOK"], priority=1)
     net.t([start], ["GOAL_NOT_REACHED"], ["!DynamicPassConditionsOK",
@@ -574,8 +577,8 @@ def commitment_breaking():
                   "out of the attempt (and its role no longer fixed) one tick after the "
                   "parent asked."])
     committed = net.place("Committed", 1)
-    stopped, stopped_alone = A("BehaviorSendStopped"), A("BehaviorSendStopped#2")
-    abandon = A("BehaviorAbandonCommitment")
+    stopped, stopped_alone = B("BehaviorSendStopped"), B("BehaviorSendStopped#2")
+    abandon = B("BehaviorAbandonCommitment")
     net.t([committed], [abandon], ["PartnerStoppedCommitment"], priority=4)
     net.t([committed], [stopped], ["!PartnerStoppedCommitment", "EndCommitmentMe"], priority=3)
     net.t([committed], [stopped], ["!PartnerStoppedCommitment", "!EndCommitmentMe",
@@ -596,7 +599,7 @@ def all_nets():
 
 def _all_nets():
     return [tactic_base(), tactic_keeper(), role_attacker(), role_defender(), role_supporter(),
-            role_stop(), role_keeper(), find_foul_position(), take_foul(), receive_foul(),
+            role_keeper(), find_foul_position(), take_foul(), receive_foul(),
             static_request(), static_accept(),
             dynamic_establishment("CommitmentEstablishmentDynamicPassAttacker",
                                   "SendShortPassRequest", "3.4.2, table 16, A.5", "attacker",

@@ -21,8 +21,10 @@ the thesis' authors did; two manifests describe a robot:
 - `cortex/nets/team/robot.yaml`: a field player, root **TacticBase**;
 - `cortex/nets/team/keeper.yaml`: the goalkeeper, root **TacticKeeper**.
 
-Conventions are cortex's (docs/cortex.md): `action.X` runs a role, behaviour or
-primitive action by level, `macro.X` a net at the same level, `predicate.X` /
+Conventions are cortex's (docs/cortex.md, "Prefixes"): `role.X` runs a role
+net (in the tactics), `behavior.X` a behaviour net (in the roles and their
+macros), `action.X` a primitive action (at any level), `macro.X` a net at the
+same level, `predicate.X` /
 `predicate.NOT_X` are read-only pairs, `event.X` waits for an action's event,
 `GOAL_REACHED#n` / `GOAL_NOT_REACHED#n` for a macro's end, places without a
 prefix are memories. Every predicate is one of wisdom's (docs/wisdom.md),
@@ -138,7 +140,8 @@ then CommitmentBreakingBC runs the managers of Figure 6 (`Committed`,
 EndCommitment<Me>, NotCommitted<Partner>, <Partner>StoppedCommitment) and
 ends the attempt. Every path that leaves an attempt goes through
 BehaviorSendStopped or BehaviorAbandonCommitment, so wisdom's fixed roles
-(held while an attempt is open) are released; RoleStop sends STOPPED too.
+(held while an attempt is open) are released; a robot that stops sends STOPPED
+too (the tactics' `action.SendStopped`).
 """
 
 # The reachability exceptions: the same list is in tests/nets/team_nets_test.cpp.
@@ -150,9 +153,6 @@ EXCEPTIONS = [
      "one-shot: the action sends once, its event moves the token to `Sent` and the behaviour "
      "rests there; sending again would start a new protocol step. The selecting net moves on "
      "with the same event"),
-    ("RoleStop", "deadlock at `BehaviorStop`",
-     "after its STOPPED the stopped robot stands; TacticBase leaves RoleStop when the robot "
-     "runs again"),
 ]
 
 TYPOS = [
@@ -183,6 +183,38 @@ TYPOS = [
     ("table 15 (BehaviorFoulReceiver) lists TakeFoul's behaviours", "the actions of the prose"),
     ("tables 3 and 5 have no name in their Name row", "RoleDefender, FindFoulPosition"),
 ]
+
+PREFIXES = """## Prefixes: what changed from the thesis' convention, and why
+
+The thesis wrote every place that runs something as `action.X`; what X was
+(a role, a behaviour, a primitive action) followed from the net's level. Its
+chapter 6 asks for prefixes that say it, and for RoleStop to be a primitive
+action. The nets now say it:
+
+| level | runs | thesis | now |
+|---|---|---|---|
+| TeamOrganizer (tactics) | role nets | `action.RoleAttacker` | `role.RoleAttacker` |
+| BehaviorCoordinator (roles, their macros) | behaviour nets | `action.BehaviorBaseAttack` | `behavior.BehaviorBaseAttack` |
+| BehaviorExecutor (behaviours) | primitive actions | `action.Dribble2Goal` | `action.Dribble2Goal` (unchanged) |
+| any | a net at the same level | `macro.X` | `macro.X` (unchanged) |
+
+- **Why.** A reader sees from a place alone what it runs; the loader checks it
+  (a `role.` place outside a tactic, or a `behavior.` place outside a role or
+  its macros, is an error naming the file and line), so a net copied to the
+  wrong level fails to load instead of running something else; and an
+  `action.` place can now be a primitive action at any level.
+- **RoleStop is gone.** A robot that does not run used to run the role net
+  RoleStop (BehaviorSendStopped beside BehaviorHalt). The tactics now mark two
+  primitive actions instead, `action.Stop(halt=true)` and `action.SendStopped`:
+  the same two effects, with no role and no behaviour net in between. A stopped
+  robot publishes no role (`WorldInfo.role` is empty); its teammates ignore it
+  because it does not run (`WorldInfo.running`), as before.
+- **Old nets still load.** An `action.` place above the behaviour level that
+  names a net still runs it (the old convention); one that names no net is a
+  primitive action. `pnet convert NET --prefixes LEVEL --nets DIR -o OUT`
+  rewrites an old net (docs/cortex.md, "Prefixes"); the GSPN composition binds
+  a model to its place in either convention.
+"""
 
 CHOICES = """## Choices where the thesis is silent or ambiguous (all nets)
 
@@ -226,7 +258,11 @@ def _section(net):
              net.purpose, ""]
     runs = {"team_organizer": "Roles", "behavior_coordinator": "Behaviours",
             "behavior_executor": "Primitive actions"}[net.level]
-    lines.append("- %s: %s" % (runs, _cell(net.actions())))
+    children = {"team_organizer": net.roles, "behavior_coordinator": net.behaviours,
+                "behavior_executor": net.actions}[net.level]()
+    lines.append("- %s: %s" % (runs, _cell(children)))
+    if net.level != "behavior_executor" and net.actions():
+        lines.append("- Primitive actions: %s" % _cell(net.actions()))
     if net.macros():
         lines.append("- Macros: %s" % _cell(net.macros()))
     lines.append("- Predicates: %s" % _cell(net.predicates()))
@@ -246,7 +282,7 @@ def _section(net):
 
 
 def document(nets):
-    out = [HEADER, METHOD, EVENTS, PROTOCOL, CHOICES]
+    out = [HEADER, METHOD, PREFIXES, EVENTS, PROTOCOL, CHOICES]
     out.append("## Exceptions to the reachability checks\n")
     out.append("| net | exception | reason |")
     out.append("|---|---|---|")

@@ -507,7 +507,7 @@ def all_nets():
                "of the static-pass commitment)."),
         single("BehaviorHalt", "Stop(halt=true)", "3.2.1 (new)",
                "Stands still at once: zero wheel speed from its first tick, without the "
-               "deceleration ramp (the referee's STOP: RoleStop, the keeper while the game "
+               "deceleration ramp (the referee's STOP: the keeper while the game "
                "is stopped)."),
     ]
     for name, act, event, thesis, purpose in SEND_BEHAVIOURS:

@@ -1,8 +1,9 @@
 """A small builder for the team's Petri nets, written in PIPE2's PNML dialect.
 
-The nets follow the thesis' conventions (docs/cortex.md): places are
-`action.X`, `macro.X`, `predicate.X` / `predicate.NOT_X`, `GOAL_REACHED`,
-`GOAL_NOT_REACHED` or memories; transitions are immediate (`T<n>`),
+The nets follow cortex's conventions (docs/cortex.md): places are `role.X`
+(a TeamOrganizer net runs a role), `behavior.X` (a role runs a behaviour),
+`action.X` (a primitive action, at any level), `macro.X`, `predicate.X` /
+`predicate.NOT_X`, `GOAL_REACHED`, `GOAL_NOT_REACHED` or memories; transitions are immediate (`T<n>`),
 `event.X` or `GOAL_REACHED` / `GOAL_NOT_REACHED` (with a `#n` suffix).
 
 Predicates are read, never consumed: a guard literal "SeeBall" adds the arcs
@@ -23,7 +24,18 @@ from xml.sax.saxutils import escape
 LEVELS = ("team_organizer", "behavior_coordinator", "behavior_executor")
 
 
+def role(name):
+    """A place of a TeamOrganizer net that runs the role net `name`."""
+    return "role." + name
+
+
+def behavior(name):
+    """A place of a role net that runs the behaviour net `name`."""
+    return "behavior." + name
+
+
 def action(name):
+    """A place that runs the primitive action `name` (with its arguments)."""
     return "action." + name
 
 
@@ -121,8 +133,14 @@ class Net:
                     out.append(name)
         return out
 
+    def roles(self):
+        return self._named("role.")
+
+    def behaviours(self):
+        return self._named("behavior.")
+
     def actions(self):
-        """What the action places run: roles, behaviours or primitive actions."""
+        """The primitive actions the action places run (with their arguments)."""
         return self._named("action.")
 
     def macros(self):

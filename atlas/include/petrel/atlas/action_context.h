@@ -25,7 +25,7 @@ namespace petrel::atlas {
 
 /// What the team and the referee say, as the world model knows it this tick.
 struct TeamSituation {
-  /// The role net running (its last decision); kNone for RoleStop and the keeper.
+  /// The role net running (its last decision); kNone for the keeper and while no role runs.
   wisdom::Role role = wisdom::Role::kNone;
   bool goalkeeper = false;                   ///< this robot is the team's goalkeeper
   std::vector<wisdom::WorldInfo> teammates;  ///< the fresh teammates' latest WorldInfo

@@ -22,6 +22,12 @@ struct PrefixChange {
   std::string to;
 };
 
+/// Whether @p net is written in the prefixes' convention: it has a `role.` or
+/// a `behavior.` place. In such a net an `action.` place is a primitive action
+/// at any level; in a net without one, an `action.` place above the behaviour
+/// level that names a net runs it (the thesis' convention).
+bool UsesLevelPrefixes(const PetriNet& net);
+
 /// Rewrites @p net, a net of @p level in the thesis' convention: each
 /// `action.X` place (with its `#suffix`) whose X @p is_net says is a net
 /// becomes `role.X` in a TeamOrganizer net and `behavior.X` in a role

@@ -9,8 +9,8 @@
 
 namespace petrel::wisdom::predicates {
 
-/// Motors on and the robot plays (not stopped by a human); NOT_IsRunning sends
-/// TacticBase to RoleStop.
+/// Motors on and the robot plays (not stopped by a human); NOT_IsRunning makes
+/// the tactic stop the robot (its Stop and SendStopped actions).
 bool IsRunning(const WorldModel& world, PredicateMemory* memory);
 /// This robot is the team's goalkeeper (configured, or so its state says).
 bool IsGoalkeeper(const WorldModel& world, PredicateMemory* memory);

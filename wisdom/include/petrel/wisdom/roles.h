@@ -21,7 +21,7 @@ enum class Role : std::uint8_t { kNone, kAttacker, kDefender, kSupporter };
 /// The role net's name, e.g. "RoleAttacker"; "None" for kNone.
 const char* RoleName(Role role);
 /// The role whose net is named @p net_name ("RoleAttacker", ...); kNone for
-/// any other name (RoleStop, RoleKeeper, "").
+/// any other name (RoleKeeper, or "" while no role runs).
 Role RoleOfNet(std::string_view net_name);
 
 /// One evaluation of the role predicates.

@@ -29,10 +29,6 @@
 
 namespace petrel::wisdom {
 
-/// The role name a robot publishes while it does not play (thesis 3.2.1: its
-/// data is not used by its teammates).
-inline constexpr const char* kRoleStop = "RoleStop";
-
 /// The constant part of a robot's world model.
 struct WorldModelConfig {
   std::string team = "petrel";  ///< our team name, as the box and WorldInfo spell it
@@ -127,7 +123,8 @@ class WorldModel {
   const std::map<int, TeammateRecord>& teammates() const { return teammates_; }
   /// Received at most config().teammate_timeout ago.
   bool IsFresh(const TeammateRecord& record) const;
-  /// Fresh, running and not in RoleStop: counts for ClosestToBall and the like.
+  /// Fresh and running: counts for ClosestToBall and the like. A robot that
+  /// does not run (its tactic stops it, thesis 3.2.1) is heard but not used.
   bool IsActive(const TeammateRecord& record) const;
   /// The fresh record of robot @p robot; nullptr if unknown or stale.
   const TeammateRecord* FreshTeammate(int robot) const;
