@@ -14,6 +14,7 @@ petrel_add_library(wisdom
     src/predicates_set_pieces.cpp
     src/predicates_ball.cpp
     src/predicates_positions.cpp
+    src/pass_choice.cpp
     src/predicates_pass.cpp
     src/predicates_commitment.cpp
     src/predicate_table.cpp
@@ -25,7 +26,7 @@ if(PETREL_BUILD_TESTS)
   # One binary per unit, named after the source it tests.
   foreach(unit IN ITEMS referee_state commitment commitment_scenario world_model hysteresis
                         predicates_roles predicates_set_pieces predicates_ball
-                        predicates_positions predicates_pass predicates_commitment
+                        predicates_positions predicates_pass predicates_commitment pass_choice
                         predicate_table)
     petrel_add_test(wisdom_${unit}_test SOURCES test/${unit}_test.cpp DEPS petrel::wisdom
                     LABELS unit)

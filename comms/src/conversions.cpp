@@ -218,6 +218,17 @@ void ToIdl(const wisdom::WorldInfo& in, idl::WorldInfo* out) {
     PutString(in.custom_flags[i], wisdom::kMaxNameLength, &out->custom_flags()[i],
               "WorldInfo.custom_flags[]");
   }
+  const wisdom::PassOutlook& po = in.pass_outlook;
+  idl::PassOutlook& o = out->pass_outlook();
+  o.valid(po.valid);
+  o.choice(static_cast<std::uint8_t>(po.choice));
+  o.policy(static_cast<std::uint8_t>(po.policy));
+  o.p_short(po.p_short);
+  o.p_long(po.p_long);
+  o.taker_cell(static_cast<std::int16_t>(po.taker_cell));
+  o.receiver_cell(static_cast<std::int16_t>(po.receiver_cell));
+  o.receiver(static_cast<std::int16_t>(po.receiver));
+  o.at_ns(po.at.count());
 }
 
 std::optional<Flaw> FromIdl(const idl::WorldInfo& in, const ReceiveLimits& limits,
@@ -243,6 +254,32 @@ std::optional<Flaw> FromIdl(const idl::WorldInfo& in, const ReceiveLimits& limit
                       i)) {
       return c.Result();
     }
+  }
+  const idl::PassOutlook& po = in.pass_outlook();
+  const auto odds = [&](double p, const char* field) {
+    return p == -1.0 || c.InRange(p, 0.0, 1.0, field);
+  };
+  const auto cell = [&](std::int16_t v, bool none_ok, const char* field) {
+    if ((v >= 0 && v < wisdom::kPassCells) || (none_ok && v == -1)) return true;
+    return c.Fail(field, 0, 0, std::to_string(v), none_ok ? "-1..5" : "0..5");
+  };
+  const auto choice = [&](std::uint8_t v) {
+    if (v == static_cast<std::uint8_t>(wisdom::RelationalBehavior::kShortPass) ||
+        v == static_cast<std::uint8_t>(wisdom::RelationalBehavior::kLongPass)) {
+      return true;
+    }
+    return c.Fail("WorldInfo.pass_outlook.choice", 0, 0, std::to_string(v),
+                  "1 (short pass) or 2 (long pass)");
+  };
+  if (po.valid() &&
+      (!choice(po.choice()) || !c.InRange(po.policy(), 0, 2, "WorldInfo.pass_outlook.policy") ||
+       !odds(po.p_short(), "WorldInfo.pass_outlook.p_short") ||
+       !odds(po.p_long(), "WorldInfo.pass_outlook.p_long") ||
+       !cell(po.taker_cell(), false, "WorldInfo.pass_outlook.taker_cell") ||
+       !cell(po.receiver_cell(), true, "WorldInfo.pass_outlook.receiver_cell") ||
+       !c.Robot(po.receiver(), "WorldInfo.pass_outlook.receiver", true) ||
+       !c.Stamp(po.at_ns(), "WorldInfo.pass_outlook.at_ns"))) {
+    return c.Result();
   }
   for (std::size_t i = 0; i < in.obstacles().size(); ++i) {
     const idl::Obstacle& o = in.obstacles()[i];
@@ -281,6 +318,19 @@ std::optional<Flaw> FromIdl(const idl::WorldInfo& in, const ReceiveLimits& limit
   out->behavior = in.behavior().to_string();
   out->sync = wisdom::SyncFlags(in.sync_flags());
   out->custom_flags = in.custom_flags();
+  out->pass_outlook = wisdom::PassOutlook{};
+  if (po.valid()) {
+    wisdom::PassOutlook& o = out->pass_outlook;
+    o.valid = true;
+    o.choice = static_cast<wisdom::RelationalBehavior>(po.choice());
+    o.policy = static_cast<wisdom::PassChoicePolicy>(po.policy());
+    o.p_short = po.p_short();
+    o.p_long = po.p_long();
+    o.taker_cell = po.taker_cell();
+    o.receiver_cell = po.receiver_cell();
+    o.receiver = po.receiver();
+    o.at = wisdom::Time(po.at_ns());
+  }
   return std::nullopt;
 }
 

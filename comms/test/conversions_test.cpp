@@ -268,6 +268,40 @@ TEST(ConversionsTest, EnumsAtEveryValueConvertAndOnePastIsRefused) {
   EXPECT_EQ(FlawOf<wisdom::CameraDetections>(d), "CameraDetections.detections[1].kind|4|0..3");
 }
 
+// A pass outlook is checked only when valid: its choice a dynamic pass, its
+// policy known, its odds probabilities or -1, its squares 0..5.
+TEST(ConversionsTest, APassOutlookOutOfRangeIsRefused) {
+  const idl::WorldInfo good = Wire(Sample<wisdom::WorldInfo>(1));
+  ASSERT_TRUE(good.pass_outlook().valid());
+  idl::WorldInfo w = good;
+  w.pass_outlook().choice(0);  // the static pass is no dynamic pass
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w),
+            "WorldInfo.pass_outlook.choice|0|1 (short pass) or 2 (long pass)");
+  w = good;
+  w.pass_outlook().policy(3);
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w), "WorldInfo.pass_outlook.policy|3|in [0, 2]");
+  w = good;
+  w.pass_outlook().p_long(1.5);
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w), "WorldInfo.pass_outlook.p_long|1.5|in [0, 1]");
+  w.pass_outlook().p_long(kNaN);
+  EXPECT_THAT(FlawOf<wisdom::WorldInfo>(w), HasSubstr("WorldInfo.pass_outlook.p_long|"));
+  w.pass_outlook().p_long(-1.0);  // not read: fine
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w), "");
+  w.pass_outlook().taker_cell(-1);
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w), "WorldInfo.pass_outlook.taker_cell|-1|0..5");
+  w = good;
+  w.pass_outlook().receiver_cell(6);
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w), "WorldInfo.pass_outlook.receiver_cell|6|-1..5");
+  w = good;
+  w.pass_outlook().receiver(300);
+  EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w), "WorldInfo.pass_outlook.receiver|300|-1..255");
+  // Not valid: nothing in it is read, and it arrives as no outlook.
+  w.pass_outlook().valid(false);
+  wisdom::WorldInfo out;
+  EXPECT_FALSE(FromIdl(w, Limits{}, &out));
+  EXPECT_EQ(out.pass_outlook, wisdom::PassOutlook{});
+}
+
 TEST(ConversionsTest, NonFiniteNumbersAreRefused) {
   const idl::WorldInfo good = Wire(Sample<wisdom::WorldInfo>());
   idl::WorldInfo w = good;
@@ -354,6 +388,9 @@ TEST(ConversionsTest, StampsFarAheadOfTheReceiverAreRefused) {
   limits.latest_stamp = wisdom::Seconds(10);
   idl::WorldInfo w = Wire(Sample<wisdom::WorldInfo>());
   w.stamp_ns(wisdom::Seconds(10).count());
+  w.pass_outlook().at_ns(wisdom::Seconds(11).count());
+  EXPECT_THAT(FlawOf<wisdom::WorldInfo>(w, limits), HasSubstr("WorldInfo.pass_outlook.at_ns|"));
+  w.pass_outlook().at_ns(wisdom::Seconds(9).count());
   EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w, limits), "");
   w.stamp_ns(wisdom::Seconds(10).count() + 1);
   EXPECT_EQ(FlawOf<wisdom::WorldInfo>(w, limits),

@@ -78,6 +78,7 @@ run_one() {  # SEED DIR
   local robot_args=()
   [ "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["long_passes"])' "$dir/plan.json")" = True ] &&
     robot_args+=(--long-passes)
+  robot_args+=(--pass-choice "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["pass_choice"])' "$dir/plan.json")")
   "$bin/petrel-record" --domain "$domain" --transport shm --out "$dir/record.mcap" \
     --topic world_info commitment referee ground_truth net_state ball_placement \
     > "$dir/record.out.jsonl" 2> "$dir/record.log" &

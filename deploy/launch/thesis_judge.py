@@ -120,6 +120,19 @@ class Run:
                 return max(t, back), r, partner, self.request_time(r, m["attempt"], behavior)
         return None
 
+    def pass_outlook(self, robot, before):
+        """The pass choice `robot` published last before `before` (WorldInfo's
+        pass_outlook: the pass, the policy and the GSPN's odds), if any."""
+        last = None
+        for t, s in self.info.get(robot, []):
+            if t > before + 1.0:
+                break
+            o = s.get("pass_outlook")
+            if o and o.get("valid"):
+                last = {k: o[k] for k in ("choice", "policy", "p_short", "p_long", "taker_cell",
+                                          "receiver_cell", "receiver")}
+        return last
+
     def request_time(self, requester, attempt, behavior):
         """When the requester asked for the attempt (its REQUEST), if recorded."""
         for t, m in self.commitments:
@@ -305,12 +318,24 @@ def judge(run_dir):
         times["found_s"] = rel(found)
         if found is None:
             return failed("the ball was never found")
-        behavior = "ShortPass" if test == "test02" else "LongPass"
-        out["pass"] = "short" if test == "test02" else "long"
-        pair = run.committed(behavior, t_start)
-        if pair is None:
-            return failed(f"no {out['pass']} pass was committed")
+        # Test02's attacker chooses its pass (issue 16): always the short one
+        # (the thesis' test), or by the GSPN's odds or always the long one for
+        # the measurement of the choice; the first committed pass is judged.
+        choice = plan.get("pass_choice", "short")
+        out["pass_choice"] = choice
+        kinds = ["ShortPass"] if test == "test02" and choice == "short" else \
+            ["ShortPass", "LongPass"] if test == "test02" else ["LongPass"]
+        pairs = [(run.committed(k, t_start), k) for k in kinds]
+        pairs = [(p, k) for p, k in pairs if p is not None]
+        if not pairs:
+            return failed("no %s pass was committed" % " or ".join(
+                k[:-len("Pass")].lower() for k in kinds))
+        pair, behavior = min(pairs, key=lambda pk: pk[0][0])
+        out["pass"] = behavior[:-len("Pass")].lower()
         t_commit, a, b, t_request = pair
+        outlook = run.pass_outlook(a, t_commit)
+        if outlook is not None:
+            out["pass_outlook"] = outlook
         times["request_s"] = rel(t_request)
         # The taker is the one of the two nearer the ball when they committed.
         at = run.truth_at(t_commit)
@@ -318,7 +343,7 @@ def judge(run_dir):
         taker, receiver = (a, b) if near(a) <= near(b) else (b, a)
         checks["taker"], checks["receiver"] = taker, receiver
         times["commit_s"] = rel(t_commit)
-        if test == "test03":
+        if out["pass"] == "long":
             kick = run.kicked(t_commit)
             times["kick_s"] = rel(kick)
             if kick is None:

@@ -118,7 +118,11 @@ def to_team_frame(pose, team):
 def plan(test, seed, out):
     rng = random.Random(f"{test}/{seed}")
     p = {"test": test, "seed": seed, "team": TEAM, "robots": ROBOTS, "keeper": KEEPER,
-         "long_passes": test == "test03", "opponents": []}
+         "long_passes": test == "test03", "opponents": [],
+         # How Test02's attacker chooses its pass: the thesis' test asks for the
+         # short one; PETREL_PASS_CHOICE=model|long measures the choice (issue 16).
+         "pass_choice": os.environ.get("PETREL_PASS_CHOICE", "short") if test == "test02"
+         else "model"}
     t_foul = 1.0
     if test == "test01":
         kind, side = FOULS[seed % len(FOULS)]

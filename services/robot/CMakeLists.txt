@@ -18,7 +18,8 @@ petrel_add_library(robot
 # What petrel-robot is made of besides the Robot: the robot file, the loop,
 # the real and simulated modes. Private to the executable and its tests.
 add_library(petrel_robot_service STATIC
-  service/real_mode.cpp service/robot_file.cpp service/robot_loop.cpp service/sim_mode.cpp)
+  service/pass_choice_file.cpp service/real_mode.cpp service/robot_file.cpp service/robot_loop.cpp
+  service/sim_mode.cpp)
 target_include_directories(petrel_robot_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(petrel_robot_service PUBLIC cxx_std_17)
 target_link_libraries(petrel_robot_service
@@ -28,7 +29,8 @@ petrel_set_warnings(petrel_robot_service)
 
 petrel_add_executable(petrel-robot SOURCES main.cpp DEPS petrel_robot_service)
 target_compile_definitions(petrel-robot PRIVATE
-  PETREL_TEAM_NETS_DIR="${PROJECT_SOURCE_DIR}/cortex/nets/team")
+  PETREL_TEAM_NETS_DIR="${PROJECT_SOURCE_DIR}/cortex/nets/team"
+  PETREL_PASS_CHOICE_TABLE="${PROJECT_SOURCE_DIR}/cortex/nets/analysis/case2/pass_choice.json")
 
 if(PETREL_BUILD_TESTS)
   petrel_add_test(robot_team_actions_test SOURCES test/team_actions_test.cpp
@@ -36,5 +38,7 @@ if(PETREL_BUILD_TESTS)
   petrel_add_test(robot_net_state_collector_test SOURCES test/net_state_collector_test.cpp
                   DEPS petrel::robot LABELS unit)
   petrel_add_test(robot_file_test SOURCES test/robot_file_test.cpp
+                  DEPS petrel_robot_service LABELS unit)
+  petrel_add_test(robot_pass_choice_file_test SOURCES test/pass_choice_file_test.cpp
                   DEPS petrel_robot_service LABELS unit)
 endif()

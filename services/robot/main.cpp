@@ -84,6 +84,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 16));
   app.add_flag("--long-passes", sim_options.long_passes,
                "--sim: the team wants long passes (WeWantLongPass: a free supporter asks for one)");
+  std::string pass_choice = "model";
+  app.add_option("--pass-choice", pass_choice,
+                 "--sim: how an Attacker chooses its dynamic pass: model (the GSPN's odds, "
+                 "--pass-table), short or long (always that pass)")
+      ->check(CLI::IsMember({"model", "short", "long"}));
+  sim_options.pass_table = PETREL_PASS_CHOICE_TABLE;
+  app.add_option("--pass-table", sim_options.pass_table,
+                 "--sim: the GSPN's pass-choice table (default: the repository's, written by "
+                 "cortex/nets/analysis/pass_choice.py)");
   app.add_option("--report", sim_options.report_s, "--sim: a status line every this many s")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
@@ -109,11 +118,13 @@ int main(int argc, char** argv) {
       sim_options.control_hz = rate_hz;
       sim_options.run_s = run_s;
       sim_options.nets = nets;
+      sim_options.pass_choice = *wisdom::ParsePassChoicePolicy(pass_choice);
       return services::RunSimMode(sim_options, &shutdown);
     }
     services::RealModeOptions real;
     real.file = services::ReadRobotFile(config);
     real.default_nets = nets;
+    real.default_pass_table = sim_options.pass_table;
     real.run_s = run_s;
     return services::RunRealMode(real, &shutdown);
   } catch (const cortex::LoadError& e) {

@@ -29,7 +29,7 @@ bool operator==(const WorldInfo& a, const WorldInfo& b) {
          a.running == b.running && a.kicker_operational == b.kicker_operational &&
          a.has_ball == b.has_ball && a.is_goalkeeper == b.is_goalkeeper && a.ball == b.ball &&
          a.obstacles == b.obstacles && a.role == b.role && a.behavior == b.behavior &&
-         a.sync == b.sync && a.custom_flags == b.custom_flags;
+         a.sync == b.sync && a.custom_flags == b.custom_flags && a.pass_outlook == b.pass_outlook;
 }
 
 const char* CommitmentKindName(CommitmentKind kind) {

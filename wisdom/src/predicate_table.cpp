@@ -141,6 +141,10 @@ const std::vector<PredicateInfo>& AllPredicates() {
        &p::LongPassConditionsOK},
       {"DynamicPassConditionsOK", "the pass this robot's role initiates may be requested", "3.4.2",
        &p::DynamicPassConditionsOK},
+      {"ShortPassMoreLikely",
+       "the Attacker's choice: a short pass at least as likely to succeed as a long one (the "
+       "GSPN table, or the configured policy)",
+       "(issue 16)", &p::ShortPassMoreLikely},
       {"DynamicPassAcceptConditionsOK", "the pending dynamic-pass request may be accepted",
        "tables 16-17", &p::DynamicPassAcceptConditionsOK},
       {"DoingShortPass", "this robot or its partner raised DoingShortPass", "3.4.2",

@@ -66,11 +66,32 @@ bool DynamicPassConditionsOK(const WorldModel& world, PredicateMemory* memory) {
   }
 }
 
+bool ShortPassMoreLikely(const WorldModel& world, PredicateMemory* memory) {
+  const Vec2 me = world.own().pose.position();
+  std::optional<std::pair<int, Vec2>> receiver;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const TeammateRecord* mate : world.ActiveTeammates()) {
+    if (world.IsGoalkeeper(mate->info.robot)) continue;
+    const Vec2 at = mate->info.pose.position();
+    const double d = Distance(me, at);
+    if (d < nearest) {
+      nearest = d;
+      receiver = std::make_pair(mate->info.robot, at);
+    }
+  }
+  const WorldModelConfig& config = world.config();
+  memory->pass_outlook = ChoosePass(config.pass_choice_table.get(), config.pass_choice,
+                                    world.field(), me, receiver, world.now());
+  return memory->pass_outlook.choice == RelationalBehavior::kShortPass;
+}
+
 bool DynamicPassAcceptConditionsOK(const WorldModel& world, PredicateMemory* memory) {
   const auto request = PendingDynamicRequest(world);
   if (!request) return false;
   const bool has_ball = HasBall(world, memory);
-  if (request->message.behavior == RelationalBehavior::kShortPass) {
+  const TeammateRecord* holder = internal::TeammateWithBall(world);
+  const bool from_taker = holder != nullptr && holder->info.robot == request->message.sender;
+  if (request->message.behavior == RelationalBehavior::kShortPass || from_taker) {
     return !has_ball && EvaluateRoles(world, memory).second_closest_to_ball;
   }
   if (!has_ball) return false;

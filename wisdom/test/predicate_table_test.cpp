@@ -106,9 +106,11 @@ TEST(PredicateTableTest, EveryPredicateOfTheThesisIsThere) {
 TEST(PredicateTableTest, AFreshWorld) {
   TestTeam team(std::vector<WorldModelConfig>{TestConfig(2)});
   Robot& dut = team.robot(2);
-  const std::set<std::string> kTrue = {"IsRunning",        "AmIDefender",    "ShouldISupport",
-                                       "OnlyRobotRunning", "GameIsStopped",  "StopFoulCommitment",
-                                       "KickerOn",         "StopDynamicPass"};
+  const std::set<std::string> kTrue = {"IsRunning",          "AmIDefender",
+                                       "ShouldISupport",     "OnlyRobotRunning",
+                                       "GameIsStopped",      "StopFoulCommitment",
+                                       "KickerOn",           "StopDynamicPass",
+                                       "ShortPassMoreLikely"};  // no table: the thesis' pass
   for (const PredicateInfo& p : AllPredicates()) {
     EXPECT_EQ(p.evaluate(dut.world, &dut.memory), kTrue.count(p.name) > 0) << p.name;
   }

@@ -172,6 +172,32 @@ TEST_F(PassTest, AcceptConditionsFollowTheTables) {
   EXPECT_FALSE(attacker_.Eval("DynamicPassAcceptConditionsOK"));
 }
 
+// The Attacker's own choice of a long pass (ShortPassMoreLikely false): the
+// request comes from the robot with the ball, so its receiver accepts it as
+// it would a short one (second closest to the ball), and nobody else does.
+TEST_F(PassTest, ALongPassAskedForByTheBallHolderIsAcceptedByItsReceiver) {
+  team_.Referee(RefereeCommandKind::kDropBall);
+  team_.Referee(RefereeCommandKind::kStart);
+  team_.ShareWorldInfo();
+  attacker_.world.mutable_commitment()->SendRequest(RelationalBehavior::kLongPass,
+                                                    team_.clock().Now());
+  team_.DeliverCommitments();
+  EXPECT_TRUE(supporter_.Eval("DynamicPassRequest"));
+  EXPECT_TRUE(supporter_.Eval("DynamicPassAcceptConditionsOK"));       // second closest
+  EXPECT_FALSE(team_.robot(4).Eval("DynamicPassAcceptConditionsOK"));  // third
+  // The same request from a robot without the ball is the Supporter's: only
+  // a ball holder with its way blocked accepts it.
+  attacker_.world.mutable_commitment()->Abandon(team_.clock().Now());
+  attacker_.world.mutable_own()->has_ball = false;
+  team_.Advance(0.5);
+  team_.ShareWorldInfo();
+  attacker_.world.mutable_commitment()->SendRequest(RelationalBehavior::kLongPass,
+                                                    team_.clock().Now());
+  team_.DeliverCommitments();
+  EXPECT_TRUE(supporter_.Eval("DynamicPassRequest"));
+  EXPECT_FALSE(supporter_.Eval("DynamicPassAcceptConditionsOK"));
+}
+
 // A whole short pass after a dropped ball, with its synchronism points; the
 // roles stay as they were while the ball travels to the receiver.
 TEST_F(PassTest, ShortPassFlowWithRolesFixed) {

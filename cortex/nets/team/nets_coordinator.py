@@ -497,7 +497,7 @@ def static_accept():
     return net
 
 
-def dynamic_establishment(name, request, thesis, role, requested, accepted):
+def dynamic_establishment(name, request, thesis, role, requested, accepted, choice=False):
     net = _macro(name, thesis,
                  "The %s's dynamic-pass commitment (3.4.2): it asks for a %s pass when its "
                  "conditions hold, or accepts a pending %s-pass request. No timer while R1 "
@@ -523,18 +523,35 @@ def dynamic_establishment(name, request, thesis, role, requested, accepted):
                   "stopped, set piece, partner gone), then the partner's COMMITTED, then the "
                   "1 s timer.",
                   "The Attacker's and the Supporter's macros are the same net but for the "
-                  "request action (3.4.2: \"the macros are the same\")."])
+                  "request (3.4.2: \"the macros are the same\")."] +
+                 (["The Attacker chooses its pass (issue 16, the thesis' future work: more "
+                   "than one behaviour per situation): the choice place `ChoosePass` goes to "
+                   "the short-pass request on `ShortPassMoreLikely` and to the long-pass "
+                   "request on `NOT_ShortPassMoreLikely`. wisdom sets the predicate from the "
+                   "GSPN of Case 2 solved ahead of time for the taker's and the receiver's "
+                   "squares (docs/gspn.md, \"The pass choice at run time\"), or from the "
+                   "robot's fixed policy."] if choice else []))
     start = net.place("Start", 1)
     send_req, wait_accept = B("Behavior" + request), "WaitAccept"
+    send_reqs = [send_req]
     commit1, wait_commit1 = B("BehaviorSendCommitted"), "WaitCommitted"
     accept, wait_commit2 = B("BehaviorSendDynamicPassAccept"), "WaitCommittedR2"
     commit2, doing = B("BehaviorSendCommitted#2"), B("BehaviorSendDoingPass")
     stopped, abandon = B("BehaviorSendStopped"), B("BehaviorAbandonCommitment")
-    net.t([start], [send_req], ["DynamicPassConditionsOK"], priority=2)
+    if choice:
+        choose, send_long = "ChoosePass", B("BehaviorSendLongPassRequest")
+        net.t([start], [choose], ["DynamicPassConditionsOK"], priority=2)
+        net.t([choose], [send_req], ["ShortPassMoreLikely"])
+        net.t([choose], [send_long], ["!ShortPassMoreLikely"])
+        send_reqs.append(send_long)
+    else:
+        net.t([start], [send_req], ["DynamicPassConditionsOK"], priority=2)
     net.t([start], [accept], ["DynamicPassRequest", "DynamicPassAcceptConditionsOK"], priority=1)
     net.t([start], ["GOAL_NOT_REACHED"], ["!DynamicPassConditionsOK",
                                           "!DynamicPassAcceptConditionsOK"])
-    net.event(request.replace("Send", "") + "Sent", [send_req], [wait_accept])
+    for send in send_reqs:
+        sent = send[len("behavior.Behavior"):].replace("Send", "") + "Sent"
+        net.event(sent, [send], [wait_accept])
     net.t([wait_accept], [stopped], ["!DynamicPassConditionsOK"], priority=2)
     net.t([wait_accept], [commit1], ["AcceptsCollected", "DynamicPassConditionsOK"])
     net.event("CommittedSent", [commit1], [wait_commit1])
@@ -603,7 +620,7 @@ def _all_nets():
             static_request(), static_accept(),
             dynamic_establishment("CommitmentEstablishmentDynamicPassAttacker",
                                   "SendShortPassRequest", "3.4.2, table 16, A.5", "attacker",
-                                  "short", "long"),
+                                  "short or a long", "long", choice=True),
             dynamic_establishment("CommitmentEstablishmentDynamicPassSupporter",
                                   "SendLongPassRequest", "3.4.2, table 17, A.6", "supporter",
                                   "long", "short"),

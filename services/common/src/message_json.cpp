@@ -146,6 +146,41 @@ void from_json(const json& j, Obstacle& v) {
       .Done();
 }
 
+void to_json(json& j, const PassOutlook& v) {
+  j = {{"valid", v.valid},
+       {"choice", RelationalBehaviorName(v.choice)},
+       {"policy", PassChoicePolicyName(v.policy)},
+       {"p_short", v.p_short},
+       {"p_long", v.p_long},
+       {"taker_cell", PassCellName(v.taker_cell)},
+       {"receiver_cell", PassCellName(v.receiver_cell)},
+       {"receiver", v.receiver},
+       {"at_ns", v.at.count()}};
+}
+void from_json(const json& j, PassOutlook& v) {
+  std::string taker = PassCellName(v.taker_cell), receiver = PassCellName(v.receiver_cell);
+  StrictObject(j, "PassOutlook")
+      .Get("valid", &v.valid)
+      .GetEnum("choice", &v.choice, 4, RelationalBehaviorName)
+      .GetEnum("policy", &v.policy, 3, PassChoicePolicyName)
+      .Get("p_short", &v.p_short)
+      .Get("p_long", &v.p_long)
+      .Get("taker_cell", &taker)
+      .Get("receiver_cell", &receiver)
+      .Get("receiver", &v.receiver)
+      .GetNanos("at_ns", &v.at)
+      .Done();
+  const auto cell = [](const std::string& name, const char* key) {
+    for (int c = -1; c < kPassCells; ++c) {
+      if (name == PassCellName(c)) return c;
+    }
+    throw std::invalid_argument(std::string("PassOutlook.") + key + ": unknown square '" + name +
+                                "' (expected X1Y1, X2Y1, X1Y2, X2Y2, X1Y3, X2Y3 or none)");
+  };
+  v.taker_cell = cell(taker, "taker_cell");
+  v.receiver_cell = cell(receiver, "receiver_cell");
+}
+
 void to_json(json& j, const WorldInfo& v) {
   // Known flags by name, flags beyond them as "bit<N>": no raised flag is lost.
   json flags = json::array();
@@ -177,7 +212,8 @@ void to_json(json& j, const WorldInfo& v) {
        {"role", v.role},
        {"behavior", v.behavior},
        {"sync", flags},
-       {"custom_flags", v.custom_flags}};
+       {"custom_flags", v.custom_flags},
+       {"pass_outlook", v.pass_outlook}};
 }
 void from_json(const json& j, WorldInfo& v) {
   std::vector<std::string> flags;
@@ -203,6 +239,7 @@ void from_json(const json& j, WorldInfo& v) {
       .Get("behavior", &v.behavior)
       .Get("sync", &flags)
       .Get("custom_flags", &v.custom_flags)
+      .Get("pass_outlook", &v.pass_outlook)
       .Done();
   std::uint32_t bits = 0;
   for (const std::string& name : flags) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "pass_choice_file.h"
 #include "petrel/atlas/camera_model.h"
 #include "petrel/atlas/serial_boards.h"
 #include "petrel/atlas/video_capture_camera.h"
@@ -53,6 +54,11 @@ int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
   const std::string nets = f.nets.empty() ? o.default_nets : f.nets;
   setup.manifest = nets + (f.robot == f.goalkeeper ? "/keeper.yaml" : "/robot.yaml");
   setup.world_info_period = wisdom::Seconds(1.0 / f.world_info_hz);
+  setup.world.pass_choice = f.pass_choice;
+  if (f.pass_choice == wisdom::PassChoicePolicy::kModel) {
+    setup.world.pass_choice_table =
+        ReadPassChoiceTable(f.pass_table.empty() ? o.default_pass_table : f.pass_table);
+  }
   atlas::RobotDevices d;
   d.motors = &motor;
   d.encoders = &motor;

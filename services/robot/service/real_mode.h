@@ -13,7 +13,8 @@ namespace petrel::services {
 struct RealModeOptions {
   RobotFile file;
   std::string default_nets;  ///< where robot.yaml and keeper.yaml are when the file names none
-  double run_s = 0;          ///< stop after this many seconds (0: at the end of the game)
+  std::string default_pass_table;  ///< the pass-choice table when the file names none
+  double run_s = 0;                ///< stop after this many seconds (0: at the end of the game)
 };
 
 /// Runs the robot until the game ends, run_s passes or @p shutdown. Prints

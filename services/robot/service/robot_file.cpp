@@ -235,6 +235,20 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
              "WorldInfo messages per second at least");
   top.Number("report_s", &out.report_s, false, 0.0, 3600.0,
              "seconds between status lines (0: none)");
+  if (top.Has("pass_choice")) {
+    std::string policy;
+    top.String("pass_choice", &policy, false, "model, short or long");
+    if (const auto p = wisdom::ParsePassChoicePolicy(policy)) {
+      out.pass_choice = *p;
+    } else {
+      top.Error(Line(top.Child("pass_choice")), "pass_choice is '" + policy + "'",
+                "model (the GSPN's table), short or long");
+    }
+  }
+  if (top.Has("pass_table")) {
+    top.String("pass_table", &out.pass_table, false, "the pass-choice table (JSON)");
+    out.pass_table = Resolve(base_directory, out.pass_table);
+  }
 
   if (top.Has("bus")) {
     MapReader bus(top.Child("bus"), "bus", file, &errors, top.line());
@@ -338,7 +352,7 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
     devices.OnlyKnown({"motor_board", "kicker_board", "gyro", "camera"});
   }
   top.OnlyKnown({"team", "robot", "team_size", "goalkeeper", "start_pose", "nets", "control_hz",
-                 "world_info_hz", "report_s", "bus", "devices"});
+                 "world_info_hz", "report_s", "pass_choice", "pass_table", "bus", "devices"});
   if (!errors.empty()) throw cortex::LoadError(std::move(errors));
   out.bus.team = out.team;
   out.bus.robot = out.robot;

@@ -9,6 +9,7 @@
 #include "petrel/atlas/camera_model.h"
 #include "petrel/services/bus_options.h"
 #include "petrel/wisdom/geometry.h"
+#include "petrel/wisdom/pass_choice.h"
 
 namespace petrel::services {
 
@@ -39,7 +40,11 @@ struct RobotFile {
   double control_hz = 50.0;
   double world_info_hz = 20.0;  ///< WorldInfo at least this often (and on change)
   double report_s = 1.0;        ///< a status line every so many seconds (0: none)
-  BusOptions bus;               ///< team and robot copied from above
+  /// How an Attacker chooses its dynamic pass: "model" (the GSPN's table),
+  /// "short" or "long" (wisdom/pass_choice.h).
+  wisdom::PassChoicePolicy pass_choice = wisdom::PassChoicePolicy::kModel;
+  std::string pass_table;  ///< the table; empty: the repository's
+  BusOptions bus;          ///< team and robot copied from above
 
   SerialDeviceConfig motor_board;
   SerialDeviceConfig kicker_board;

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <vector>
 
+#include "petrel/services/message_json.h"
 #include "petrel/wisdom/commitment.h"
 
 namespace petrel::services {
@@ -99,7 +100,8 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
                   {"pose", PoseJson(robot.last_published().pose)},
                   {"has_ball", robot.last_published().has_ball},
                   {"wheels", robot.body().last_wheels()},
-                  {"commitment", wisdom::CommitmentPhaseName(world.commitment().phase())}}
+                  {"commitment", wisdom::CommitmentPhaseName(world.commitment().phase())},
+                  {"pass_choice", robot.last_published().pass_outlook}}
                  .dump()
           << std::endl;
       next_report = now + wisdom::Seconds(o.report_s);
@@ -139,6 +141,7 @@ int RunRobotLoop(robot::Robot& robot, comms::TeamBus& bus, comms::Wakeup& wakeup
               {"kicks", robot.body().kicks()},
               {"commitments", r.commitments},
               {"passes_received", r.passes_received},
+              {"pass_choices", r.pass_choices},
               {"has_ball_s", r.has_ball_s},
               {"action_failures", robot.action_failures()},
               {"body_failures", robot.body_failures().size()},

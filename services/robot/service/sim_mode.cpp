@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "pass_choice_file.h"
 #include "petrel/atlas/dds_devices.h"
 #include "petrel/comms/team_bus.h"
 #include "petrel/comms/wakeup.h"
@@ -84,6 +85,10 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   setup.world.start_positions[o.bus.robot] = o.start;
   setup.placed_at = o.placed_at;
   setup.world.we_want_long_pass = o.long_passes;
+  setup.world.pass_choice = o.pass_choice;
+  if (o.pass_choice == wisdom::PassChoicePolicy::kModel && !o.pass_table.empty()) {
+    setup.world.pass_choice_table = ReadPassChoiceTable(o.pass_table);
+  }
   const bool keeper = o.bus.robot == o.goalkeeper;
   setup.manifest = o.nets + (keeper ? "/keeper.yaml" : "/robot.yaml");
   setup.world_info_period = wisdom::Seconds(1.0 / o.world_info_hz);

@@ -10,6 +10,7 @@
 #include "petrel/services/bus_options.h"
 #include "petrel/services/shutdown_signal.h"
 #include "petrel/wisdom/geometry.h"
+#include "petrel/wisdom/pass_choice.h"
 
 namespace petrel::services {
 
@@ -33,6 +34,11 @@ struct SimModeOptions {
   /// The team wants long passes (WeWantLongPass, thesis 3.3): a supporter
   /// free of the attacker asks for one.
   bool long_passes = false;
+  /// How an Attacker chooses its dynamic pass (wisdom/pass_choice.h).
+  wisdom::PassChoicePolicy pass_choice = wisdom::PassChoicePolicy::kModel;
+  /// The GSPN's pass-choice table (read under kModel); empty: none, the
+  /// short pass.
+  std::string pass_table;
 };
 
 /// Runs the robot until the game ends (END_GAME / GAMEOVER), @p run_s sim

@@ -148,7 +148,8 @@ class Robot::Impl {
     // second at most.)
     const bool news = ticks_ == 1 || world_.OwnSyncFlags().bits() != published_.sync.bits() ||
                       own.role != published_.role || own.behavior != published_.behavior ||
-                      own.running != published_.running || own.has_ball != published_.has_ball;
+                      own.running != published_.running || own.has_ball != published_.has_ball ||
+                      own.pass_outlook != published_.pass_outlook;
     if (news || now - published_at_ >= world_info_period_) {
       published_ = world_.NextWorldInfo();
       channel_->Publish(published_);
@@ -229,6 +230,26 @@ class Robot::Impl {
     FindRoleAndBehavior(&report_.role, &report_.behavior);
     world_.mutable_own()->role = report_.role;
     world_.mutable_own()->behavior = report_.behavior;
+    NotePassChoice(now);
+  }
+
+  // A dynamic pass asked for in this tick after the nets chose it
+  // (ShortPassMoreLikely evaluated in the same tick): its outlook goes into
+  // the record and, with the next WorldInfo, to the bus and the recording.
+  void NotePassChoice(wisdom::Time now) {
+    const wisdom::Commitment& c = world_.commitment();
+    const bool dynamic = c.behavior() == wisdom::RelationalBehavior::kShortPass ||
+                         c.behavior() == wisdom::RelationalBehavior::kLongPass;
+    if (c.role() != wisdom::CommitmentRole::kRequester || !dynamic ||
+        c.attempt_start() == last_request_) {
+      return;
+    }
+    last_request_ = c.attempt_start();
+    wisdom::PassOutlook outlook = memory_.pass_outlook;
+    if (!outlook.valid || outlook.at != now) return;  // not chosen: a Supporter's long pass
+    outlook.choice = c.behavior();                    // what was asked for
+    world_.mutable_own()->pass_outlook = outlook;
+    record_.pass_choices.push_back(outlook);
   }
 
   void StepCommand(wisdom::Time now) {
@@ -336,6 +357,7 @@ class Robot::Impl {
   wisdom::ManualClock tick_clock_;
   wisdom::WorldModel world_;
   wisdom::PredicateMemory memory_;
+  wisdom::Time last_request_{-1};  // attempt_start() of the last request noted
   atlas::Body body_;
   EventRelay relay_;
   std::vector<std::string> team_failures_;

@@ -72,6 +72,20 @@ TEST(RobotFileTest, ReadsEveryKey) {
   EXPECT_EQ(ParseRobotFile(device, "f.yaml", "/etc").camera.source, "/dev/video2");
 }
 
+TEST(RobotFileTest, ReadsThePassChoice) {
+  EXPECT_EQ(ParseRobotFile(kGood, "f.yaml", "/etc").pass_choice, wisdom::PassChoicePolicy::kModel);
+  EXPECT_EQ(ParseRobotFile(kGood, "f.yaml", "/etc").pass_table, "");  // the repository's
+  const RobotFile dut = ParseRobotFile(
+      std::string(kGood) + "pass_choice: long\npass_table: odds.json\n", "f.yaml", "/etc/petrel");
+  EXPECT_EQ(dut.pass_choice, wisdom::PassChoicePolicy::kAlwaysLong);
+  EXPECT_EQ(dut.pass_table, "/etc/petrel/odds.json");
+  EXPECT_THAT(
+      [] { (void)ParseRobotFile(std::string(kGood) + "pass_choice: best\n", "f.yaml", ""); },
+      ThrowsMessage<cortex::LoadError>(
+          HasSubstr("f.yaml:22: error: pass_choice is 'best' (expected model (the "
+                    "GSPN's table), short or long)")));
+}
+
 TEST(RobotFileTest, RefusesEveryProblemWithItsLine) {
   const std::string bad = R"(team: cyan
 robot: 300

@@ -32,6 +32,16 @@ wisdom::WorldInfo SampleWorldInfo(const std::string& team, int robot, int seed) 
   w.sync.set(wisdom::SyncFlag::kDoingLongPass);
   w.sync = wisdom::SyncFlags(w.sync.bits() | (1u << 20));  // a flag beyond the known ones
   w.custom_flags = {"FormationWide", "PressHigh"};
+  if (seed % 2 == 1) {  // odd seeds: a chosen pass; even: none yet
+    w.pass_outlook.valid = true;
+    w.pass_outlook.choice = wisdom::RelationalBehavior::kLongPass;
+    w.pass_outlook.p_short = 0.25;
+    w.pass_outlook.p_long = 0.3125;
+    w.pass_outlook.taker_cell = 3;
+    w.pass_outlook.receiver_cell = 4;
+    w.pass_outlook.receiver = robot + 1;
+    w.pass_outlook.at = wisdom::Seconds(90.0 + seed);
+  }
   return w;
 }
 

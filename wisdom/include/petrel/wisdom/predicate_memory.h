@@ -14,6 +14,7 @@
 
 #include "petrel/wisdom/clock.h"
 #include "petrel/wisdom/geometry.h"
+#include "petrel/wisdom/pass_choice.h"
 #include "petrel/wisdom/roles.h"
 
 namespace petrel::wisdom {
@@ -67,6 +68,9 @@ struct PredicateMemory {
   bool has_ball = false;
   Time has_ball_last_true{0};
   bool long_pass_ok = false;  ///< LongPassConditionsOK, held (long_pass_release)
+  /// ShortPassMoreLikely's last choice and what it was made from (the robot
+  /// publishes it: WorldInfo::pass_outlook).
+  PassOutlook pass_outlook;
   Time long_pass_ok_last_true{0};
   bool has_ball_raw = false;  ///< own().has_ball at the last HasBall evaluation
   Time has_ball_since{0};     ///< ... true since then

@@ -23,9 +23,18 @@ bool LongPassConditionsOK(const WorldModel& world, PredicateMemory* memory);
 /// The conditions of the pass this robot would initiate: the short pass for
 /// the Attacker, the long pass for a Supporter (fixed roles).
 bool DynamicPassConditionsOK(const WorldModel& world, PredicateMemory* memory);
+/// The Attacker's choice when its dynamic pass starts (issue 16: more than one
+/// behaviour per situation): a short pass is at least as likely to succeed as
+/// a long one to the receiver it would have (the nearest active field
+/// teammate), by the GSPN table (pass_choice.h) or the configured policy.
+/// Remembers the choice in PredicateMemory::pass_outlook.
+bool ShortPassMoreLikely(const WorldModel& world, PredicateMemory* memory);
 /// Tables 16 and 17, conditions to accept the pending dynamic-pass request:
-/// short, this robot is SecondClosestToBall; long, it has the ball and an
-/// opponent obstacle lies within goal_blocked_range towards the goal.
+/// short, this robot is SecondClosestToBall; long asked for by a Supporter
+/// (the requester has no ball), this robot has the ball and an opponent
+/// obstacle lies within goal_blocked_range towards the goal; long asked for by
+/// the teammate with the ball (an Attacker that chose it), this robot is
+/// SecondClosestToBall, as for a short one.
 bool DynamicPassAcceptConditionsOK(const WorldModel& world, PredicateMemory* memory);
 /// This robot or its partner raised DoingShortPass in this attempt.
 bool DoingShortPass(const WorldModel& world, PredicateMemory* memory);

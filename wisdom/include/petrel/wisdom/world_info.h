@@ -9,6 +9,7 @@
 
 #include "petrel/wisdom/clock.h"
 #include "petrel/wisdom/geometry.h"
+#include "petrel/wisdom/pass_choice.h"
 
 namespace petrel::wisdom {
 
@@ -121,6 +122,9 @@ struct WorldInfo {
   SyncFlags sync;        ///< synchronism flags raised
   std::vector<std::string>
       custom_flags;  ///< further raised flags by name (at most kMaxCustomFlags)
+  /// The robot's last dynamic-pass choice, made when it asked for the pass
+  /// (ShortPassMoreLikely); not valid before its first.
+  PassOutlook pass_outlook;
 
   friend bool operator==(const WorldInfo& a, const WorldInfo& b);
   friend bool operator!=(const WorldInfo& a, const WorldInfo& b) { return !(a == b); }

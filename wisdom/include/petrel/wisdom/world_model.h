@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "petrel/wisdom/commitment_message.h"
 #include "petrel/wisdom/field_geometry.h"
 #include "petrel/wisdom/geometry.h"
+#include "petrel/wisdom/pass_choice.h"
 #include "petrel/wisdom/predicate_thresholds.h"
 #include "petrel/wisdom/referee_command.h"
 #include "petrel/wisdom/referee_state.h"
@@ -51,6 +53,11 @@ struct WorldModelConfig {
   bool we_want_long_pass = false;
   PredicateThresholds thresholds;
   CommitmentTimers commitment;
+  /// How ShortPassMoreLikely chooses the dynamic pass an Attacker asks for.
+  PassChoicePolicy pass_choice = PassChoicePolicy::kModel;
+  /// The GSPN's odds by situation (pass_choice.h); null: the short pass, the
+  /// thesis' choice, under kModel.
+  std::shared_ptr<const PassChoiceTable> pass_choice_table;
 };
 
 /// The start posture of robot @p robot when the configuration names none: the

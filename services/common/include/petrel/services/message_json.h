@@ -24,6 +24,8 @@ void to_json(nlohmann::json& j, const BallEstimate& v);
 void from_json(const nlohmann::json& j, BallEstimate& v);
 void to_json(nlohmann::json& j, const Obstacle& v);
 void from_json(const nlohmann::json& j, Obstacle& v);
+void to_json(nlohmann::json& j, const PassOutlook& v);
+void from_json(const nlohmann::json& j, PassOutlook& v);
 void to_json(nlohmann::json& j, const WorldInfo& v);
 void from_json(const nlohmann::json& j, WorldInfo& v);
 void to_json(nlohmann::json& j, const CommitmentMessage& v);

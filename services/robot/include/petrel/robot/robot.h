@@ -129,6 +129,9 @@ struct RobotRecord {
   /// goes for the ball once the taker announced the kick and the commitment ends).
   int passes_received = 0;
   double has_ball_s = 0.0;
+  /// Every dynamic pass this robot asked for after choosing it
+  /// (ShortPassMoreLikely in the tick of the request), in order.
+  std::vector<wisdom::PassOutlook> pass_choices;
   std::uint64_t world_infos_sent = 0;
   std::uint64_t net_states_sent = 0;
 };
