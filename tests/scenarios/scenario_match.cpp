@@ -60,6 +60,7 @@ ScenarioMatch::ScenarioMatch(MatchConfig config)
     c.rules = config_.world.rules;
     c.commitment = config_.timers;
     c.we_want_long_pass = config_.we_want_long_pass;
+    c.pass_choice = config_.pass_choice;
     for (const RobotSpec& o : config_.robots) c.start_positions[o.robot] = o.start;
     setup.body = BodyOf(config_.world);
     setup.world_info_period = config_.world_info_period;

@@ -49,6 +49,9 @@ struct MatchConfig {
   /// The team strategy switch WeWantLongPass (thesis 3.3), in every robot's
   /// configuration (WorldModelConfig::we_want_long_pass).
   bool we_want_long_pass = false;
+  /// How an Attacker chooses its dynamic pass (WorldModelConfig::pass_choice;
+  /// no table: kModel is the short pass).
+  wisdom::PassChoicePolicy pass_choice = wisdom::PassChoicePolicy::kModel;
   /// The nets every field player and the keeper run (default: the team's).
   std::string field_manifest = FieldPlayerManifest();
   std::string keeper_manifest = KeeperManifest();

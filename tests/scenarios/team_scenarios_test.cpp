@@ -357,6 +357,45 @@ TEST(DynamicPass, ADroppedBallLeadsToAShortPass) {
   ExpectCleanRun(m);
 }
 
+// The Attacker's choice (issue 16) set to the long pass: after the same
+// dropped ball it asks for a long pass, its receiver accepts, and the taker
+// kicks the ball to it instead of leaving it; the pass is announced as long.
+TEST(DynamicPass, AnAttackerThatChoosesTheLongPassKicksItToItsReceiver) {
+  MatchConfig c = DroppedBallTeam();
+  c.pass_choice = wisdom::PassChoicePolicy::kAlwaysLong;
+  ScenarioMatch m(c);
+  PlayDroppedBall(&m);
+
+  int requests = 0;
+  for (const SentMessage& s : m.sent()) {
+    if (s.message.kind != CommitmentKind::kRequest) continue;
+    ++requests;
+    EXPECT_EQ(s.message.sender, kTaker);
+    EXPECT_EQ(s.message.behavior, RelationalBehavior::kLongPass);
+  }
+  EXPECT_EQ(requests, 1);
+  EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kAccept, kTaker), 1);
+  ASSERT_GT(m.FirstTime(kTaker, Committed), 0) << m.Trace(kTaker);
+  EXPECT_TRUE(m.Ran(kTaker, "SendLongPassRequest"));
+  EXPECT_FALSE(m.Ran(kTaker, "SendShortPassRequest"));
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorDynamicPassTaker")) << m.Trace(kTaker);
+  EXPECT_TRUE(m.RanBehavior(kReceiver, "BehaviorDynamicPassReceiver")) << m.Trace(kReceiver);
+  const double kick = FirstAction(m, kTaker, "Kick");
+  const double caught = FirstAction(m, kReceiver, "SendDynamicPassEnded");
+  ASSERT_GT(kick, 0) << m.Trace(kTaker);
+  ASSERT_GT(caught, kick) << m.Trace(kReceiver);
+  EXPECT_FALSE(m.Ran(kTaker, "MoveAwayFromBall")) << "a long pass is kicked, not left";
+  // The choice is on the bus: the pass asked for, by the fixed policy.
+  const wisdom::PassOutlook& o = m.robot(kTaker).last_published().pass_outlook;
+  EXPECT_TRUE(o.valid);
+  EXPECT_EQ(o.choice, RelationalBehavior::kLongPass);
+  EXPECT_EQ(o.policy, wisdom::PassChoicePolicy::kAlwaysLong);
+  EXPECT_EQ(o.receiver, kReceiver);
+  ASSERT_EQ(m.robot(kTaker).record().pass_choices.size(), 1u);
+  EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
+  ExpectCleanRun(m);
+}
+
 TEST(DynamicPass, RolesStayFixedWhileTheBallChangesHands) {
   ScenarioMatch m(DroppedBallTeam());
   PlayDroppedBall(&m);

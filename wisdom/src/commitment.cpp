@@ -30,12 +30,6 @@ Duration CommitmentTimers::RequestLifetime(RelationalBehavior behavior) const {
   return request_wait;
 }
 
-namespace {
-bool IsDynamicPass(RelationalBehavior b) {
-  return b == RelationalBehavior::kShortPass || b == RelationalBehavior::kLongPass;
-}
-}  // namespace
-
 Commitment::Commitment(std::string team, int robot, CommitmentTimers timers)
     : team_(std::move(team)), robot_(robot), timers_(timers) {}
 

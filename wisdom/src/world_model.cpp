@@ -83,7 +83,7 @@ void WorldModel::OnWorldInfo(const WorldInfo& info) {
     if (TeammateFlagRaisedSince(record, SyncFlag::kCommitted, since)) {
       commitment_.NotePartnerCommittedFlag(t);
     }
-    if (commitment_.behavior() == RelationalBehavior::kShortPass &&
+    if (IsDynamicPass(commitment_.behavior()) &&
         TeammateFlagRaisedSince(record, SyncFlag::kDynamicPassEnded, since)) {
       NoteShortPassEnded();
     }
@@ -198,7 +198,7 @@ void WorldModel::RaiseSyncFlag(SyncFlag flag) {
   if (flag == SyncFlag::kFoulTaken) foul_taken_episode_ = referee_.episode();
   if (flag == SyncFlag::kPenaltyTaken) penalty_taken_episode_ = referee_.episode();
   if (flag == SyncFlag::kDynamicPassEnded && commitment_.active() &&
-      commitment_.behavior() == RelationalBehavior::kShortPass) {
+      IsDynamicPass(commitment_.behavior())) {
     NoteShortPassEnded();
   }
 }

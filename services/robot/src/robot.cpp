@@ -238,9 +238,7 @@ class Robot::Impl {
   // the record and, with the next WorldInfo, to the bus and the recording.
   void NotePassChoice(wisdom::Time now) {
     const wisdom::Commitment& c = world_.commitment();
-    const bool dynamic = c.behavior() == wisdom::RelationalBehavior::kShortPass ||
-                         c.behavior() == wisdom::RelationalBehavior::kLongPass;
-    if (c.role() != wisdom::CommitmentRole::kRequester || !dynamic ||
+    if (c.role() != wisdom::CommitmentRole::kRequester || !wisdom::IsDynamicPass(c.behavior()) ||
         c.attempt_start() == last_request_) {
       return;
     }

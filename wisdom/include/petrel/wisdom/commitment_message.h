@@ -29,6 +29,10 @@ enum class RelationalBehavior : std::uint8_t {
   kCustom,      ///< named by CommitmentMessage::custom_behavior
 };
 const char* RelationalBehaviorName(RelationalBehavior behavior);
+/// kShortPass or kLongPass (thesis 3.4.2).
+constexpr bool IsDynamicPass(RelationalBehavior b) {
+  return b == RelationalBehavior::kShortPass || b == RelationalBehavior::kLongPass;
+}
 
 /// Addressee meaning "every teammate".
 inline constexpr int kBroadcast = 0xFFFF;

@@ -164,7 +164,8 @@ class WorldModel {
   bool foul_taken_noted() const { return NotedInEpisode(foul_taken_episode_); }
   /// The same for PenaltyTaken.
   bool penalty_taken_noted() const { return NotedInEpisode(penalty_taken_episode_); }
-  /// A short pass completed since the last dropped ball (no second one needed).
+  /// A dynamic pass (short, or long as the Attacker may choose) completed
+  /// since the last dropped ball: the restart's pass is made, no second one.
   bool short_pass_done() const { return NotedInEpisode(short_pass_done_episode_); }
 
   //---- commitment ---------------------------------------------------------------------------
