@@ -93,6 +93,15 @@ double FirstAction(const ScenarioMatch& m, int robot, const std::string& action)
   });
 }
 
+// Every REQUEST published, in order.
+std::vector<SentMessage> Requests(const ScenarioMatch& m) {
+  std::vector<SentMessage> out;
+  for (const SentMessage& s : m.sent()) {
+    if (s.message.kind == CommitmentKind::kRequest) out.push_back(s);
+  }
+  return out;
+}
+
 bool Committed(const Sample& s) {
   return s.phase == CommitmentPhase::kCommitted;
 }
@@ -309,15 +318,11 @@ TEST(DynamicPass, ADroppedBallLeadsToAShortPass) {
 
   // The attacker catches the ball after START and asks for a short pass
   // (DynamicPassConditionsOK: last was a dropped ball and it has the ball).
-  int requests = 0;
-  for (const SentMessage& s : m.sent()) {
-    if (s.message.kind != CommitmentKind::kRequest) continue;
-    ++requests;
-    EXPECT_EQ(s.message.sender, kTaker);
-    EXPECT_EQ(s.message.behavior, RelationalBehavior::kShortPass);
-    EXPECT_GE(wisdom::ToSeconds(s.t), 4.0) << "asked before START";
-  }
-  EXPECT_EQ(requests, 1);
+  const std::vector<SentMessage> requests = Requests(m);
+  ASSERT_EQ(requests.size(), 1u);
+  EXPECT_EQ(requests[0].message.sender, kTaker);
+  EXPECT_EQ(requests[0].message.behavior, RelationalBehavior::kShortPass);
+  EXPECT_GE(wisdom::ToSeconds(requests[0].t), 4.0) << "asked before START";
   EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kAccept, kTaker), 1);
   // No CONFIRM in a dynamic pass: R1 commits the chosen partner at once.
   EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm), 0);
@@ -366,14 +371,10 @@ TEST(DynamicPass, AnAttackerThatChoosesTheLongPassKicksItToItsReceiver) {
   ScenarioMatch m(c);
   PlayDroppedBall(&m);
 
-  int requests = 0;
-  for (const SentMessage& s : m.sent()) {
-    if (s.message.kind != CommitmentKind::kRequest) continue;
-    ++requests;
-    EXPECT_EQ(s.message.sender, kTaker);
-    EXPECT_EQ(s.message.behavior, RelationalBehavior::kLongPass);
-  }
-  EXPECT_EQ(requests, 1);
+  const std::vector<SentMessage> requests = Requests(m);
+  ASSERT_EQ(requests.size(), 1u);  // one pass per dropped ball, a long one too
+  EXPECT_EQ(requests[0].message.sender, kTaker);
+  EXPECT_EQ(requests[0].message.behavior, RelationalBehavior::kLongPass);
   EXPECT_EQ(Sent(m, kReceiver, CommitmentKind::kAccept, kTaker), 1);
   ASSERT_GT(m.FirstTime(kTaker, Committed), 0) << m.Trace(kTaker);
   EXPECT_TRUE(m.Ran(kTaker, "SendLongPassRequest"));
