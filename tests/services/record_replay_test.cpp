@@ -221,8 +221,9 @@ TEST(RecordCrashTest, AKilledRecordersFileReadsUpToItsLastCompleteChunk) {
   SimMatch match(testing::domains::kRecordCrash);
   const std::string file = OutDir() + "/killed.mcap";
   auto recorder = Record(testing::domains::kRecordCrash, file, {"--flush-ms", "200"});
-  // Samples flow for a while: wait for more than one chunk's worth.
-  for (int i = 0; i < 200 && std::filesystem::file_size(file) < 64 * 1024; ++i) {
+  // Samples flow for a while: wait for more than one chunk's worth (up to
+  // 60 s: a loaded machine runs the match slower; the wait ends at 64 KB).
+  for (int i = 0; i < 1200 && std::filesystem::file_size(file) < 64 * 1024; ++i) {
     recorder->ReadLine(50ms);  // a bounded wait (the recorder prints nothing meanwhile)
   }
   ASSERT_GE(std::filesystem::file_size(file), 64u * 1024u);
