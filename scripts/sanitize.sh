@@ -70,8 +70,20 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # ASan cannot suppress this by library. Petrel's own code is held to it by
 # -Wdelete-non-virtual-dtor (in -Wall, an error in CI).
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0:fast_unwind_on_malloc=0:new_delete_type_mismatch=0
+# With fast_unwind_on_malloc=0, ASan's malloc unwinds through libgcc; Mesa's
+# llvmpipe JIT allocates while it registers its EH frames under libgcc's
+# unwinder lock, and the unwind inside that allocation waits for the same
+# lock: the renderers (sim-camera-video, simworld's cameras) hang. softpipe
+# renders without a JIT (slower, the same pixels).
+if [[ $kind == address ]]; then export GALLIUM_DRIVER=softpipe; fi
 export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
-export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0
+# ignore_noninstrumented_modules=1: Fast DDS's own threads (started by
+# create_participant) write and read std::string storage through libstdc++'s
+# out-of-line code; uninstrumented, TSan sees only those libstdc++ frames and
+# reports races with no Petrel frame (11 in record_replay_test's robots and
+# recorder). Interceptors called from uninstrumented modules are not checked;
+# Petrel's instrumented code is.
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp:print_suppressions=0:ignore_noninstrumented_modules=1
 cd "$build"
 if [[ ${#targets[@]} -gt 0 && $ctest_given -eq 0 ]]; then
   failed=()
