@@ -12,10 +12,20 @@
 #include "petrel/cortex/net_executor.h"
 #include "test_nets.h"
 
+// Under a sanitizer its allocator owns new and delete: an allocation made in
+// libstdc++ by the sanitizer's operator new and freed here by free() is a
+// mismatch, and the count means nothing. The tests skip there.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define PETREL_COUNTS_ALLOCATIONS 0
+#else
+#define PETREL_COUNTS_ALLOCATIONS 1
+#endif
+
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+#if PETREL_COUNTS_ALLOCATIONS
 // The replacements below pair malloc with free on purpose; GCC cannot see
 // that every delete of this binary comes here too.
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
@@ -40,6 +50,7 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   std::free(p);
 }
+#endif
 
 namespace petrel::cortex {
 namespace {
@@ -62,6 +73,7 @@ class NoOpAction final : public PrimitiveAction {
 };
 
 TEST(AllocationTest, NetExecutorTicksDoNotAllocate) {
+  if (!PETREL_COUNTS_ALLOCATIONS) GTEST_SKIP() << "a sanitizer's allocator: nothing to count";
   NetExecutor dut(BuildNet(R"(
     marking: action.Search predicate.NOT_SeeBall
     T1: action.Search + predicate.SeeBall -> action.Move2Ball + predicate.SeeBall
@@ -84,6 +96,7 @@ TEST(AllocationTest, NetExecutorTicksDoNotAllocate) {
 }
 
 TEST(AllocationTest, HierarchyTicksDoNotAllocateEvenAcrossRoleChanges) {
+  if (!PETREL_COUNTS_ALLOCATIONS) GTEST_SKIP() << "a sanitizer's allocator: nothing to count";
   const Hierarchy hierarchy =
       HierarchyLoader::LoadManifest(ReadHierarchyManifest(kRobot), nullptr, nullptr);
   std::vector<std::uint8_t> values(hierarchy.predicates().size(), 0);
