@@ -51,6 +51,8 @@ function(petrel_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
+  petrel_test_time_factor(factor)
+  math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * ${factor}")
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/tests)
   target_compile_features(${name} PRIVATE cxx_std_17)
@@ -71,4 +73,37 @@ function(petrel_add_test name)
     list(APPEND props RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
+endfunction()
+
+# Under a sanitizer every program runs several times slower (docs/hardening.md:
+# ASan about 3x, TSan about 5-10x), so the tests' time limits grow with it.
+function(petrel_test_time_factor out)
+  if(PETREL_SANITIZE STREQUAL "address")
+    set(${out} 4 PARENT_SCOPE)
+  elseif(PETREL_SANITIZE STREQUAL "thread")
+    set(${out} 8 PARENT_SCOPE)
+  else()
+    set(${out} 1 PARENT_SCOPE)
+  endif()
+endfunction()
+
+# petrel_scale_test_timeouts(): multiplies the TIMEOUT of every test that
+# add_test declared in the current directory by petrel_test_time_factor. A
+# directory with such tests schedules it at its top with
+# `cmake_language(DEFER CALL petrel_scale_test_timeouts)` (CMake 3.25 cannot set
+# another directory's test properties); the GoogleTest tests scale in
+# petrel_add_test.
+function(petrel_scale_test_timeouts)
+  petrel_test_time_factor(factor)
+  if(factor EQUAL 1)
+    return()
+  endif()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    get_test_property(${test} TIMEOUT timeout)
+    if(timeout)
+      math(EXPR timeout "${timeout} * ${factor}")
+      set_tests_properties(${test} PROPERTIES TIMEOUT ${timeout})
+    endif()
+  endforeach()
 endfunction()

@@ -1,5 +1,6 @@
 # tests: multi-process and scenario tests that span components, and the
 # consumer test of the installed package. Unit tests live beside their code.
+cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 
 # Test support: child processes, sample messages. Not installed. The child
 # process helper is a library of its own, without DDS, for tests of tools that

@@ -1,6 +1,7 @@
 # petrel::mcap: MCAP files (https://mcap.dev/spec), written chunked and indexed,
 # read through the summary or, after a crash, by scanning. No DDS, no other
 # Petrel library: zstd and lz4 only.
+cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)

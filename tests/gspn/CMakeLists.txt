@@ -3,6 +3,7 @@
 # (data/: `petrel-record --dump` of NetState, GroundTruth and Commitment, 10.5 s with
 # three short dynamic passes), pass-curve.py on its result, and the calibrated
 # Case 2 overrides accepted by pnet.
+cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME gspn_calibrate
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.py

@@ -11,6 +11,7 @@
 # The baseline opponent's nets (cortex/nets/baseline, docs/baseline.md):
 # baseline_nets_generated, baseline_nets_check and baseline_net_reach_<net>
 # likewise; team_nets_test covers them too.
+cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(team_nets ${PROJECT_SOURCE_DIR}/cortex/nets/team)
 set(baseline_nets ${PROJECT_SOURCE_DIR}/cortex/nets/baseline)

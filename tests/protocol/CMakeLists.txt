@@ -8,11 +8,12 @@
 # - protocol_model_check_catches_one_sided: the same check of a deliberately
 #   broken receiver (it ignores the taker's STOPPED in BehaviorFoulReceiver) must
 #   fail, and on (b).
+cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(model_check ${CMAKE_CURRENT_SOURCE_DIR}/model-check.sh)
 
 add_test(NAME protocol_model_check COMMAND ${model_check} ${PROJECT_BINARY_DIR})
-set_tests_properties(protocol_model_check PROPERTIES LABELS unit TIMEOUT 300
+set_tests_properties(protocol_model_check PROPERTIES LABELS unit TIMEOUT 600
                      ENVIRONMENT "PNET=$<TARGET_FILE:pnet>;PYTHON=${Python3_EXECUTABLE}")
 
 # The exit status is echoed so that the output shows it: the test passes only on

@@ -1,6 +1,7 @@
 # Whole robots (atlas) against the MuJoCo world (simworld) over real DDS on
 # loopback, in lockstep on the sim clock; and simworld as a separate process.
 # Each test uses its own DDS domain (110-129) so parallel tests never meet.
+cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 foreach(t actions_in_sim set_pieces_in_sim vision)
   petrel_add_test(sim_${t}_test SOURCES ${t}_test.cpp DEPS petrel_simworld_harness
                   LABELS sim TIMEOUT 300)

@@ -4,6 +4,7 @@
 # without chromium, node or tests/js/node_modules/puppeteer-core
 # (cd tests/js && npm ci). The executables are built with their targets:
 # petrel-view simworld petrel-robot petrel-refbox petrel-record.
+cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 add_test(NAME view_in_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view-test.sh ${PROJECT_BINARY_DIR} 136
                  ${CMAKE_CURRENT_BINARY_DIR}/view-screenshot.png)
