@@ -11,6 +11,13 @@ const char* PassCellName(int cell) {
   return cell >= 0 && cell < kPassCells ? kNames[static_cast<std::size_t>(cell)] : "none";
 }
 
+std::optional<int> ParsePassCell(std::string_view name) {
+  for (int c = -1; c < kPassCells; ++c) {
+    if (name == PassCellName(c)) return c;
+  }
+  return std::nullopt;
+}
+
 int PassCell(const FieldGeometry& field, const Vec2& p, bool taker_left) {
   const double along = (p.x + field.half_length()) / field.length;  // 0 at our goal line
   const int row = std::clamp(static_cast<int>(std::floor(along * 3.0)), 0, 2);

@@ -70,13 +70,14 @@ bool ShortPassMoreLikely(const WorldModel& world, PredicateMemory* memory) {
   const Vec2 me = world.own().pose.position();
   std::optional<std::pair<int, Vec2>> receiver;
   double nearest = std::numeric_limits<double>::infinity();
-  for (const TeammateRecord* mate : world.ActiveTeammates()) {
-    if (world.IsGoalkeeper(mate->info.robot)) continue;
-    const Vec2 at = mate->info.pose.position();
+  // Evaluated every tick the Attacker may pass: no ActiveTeammates() vector.
+  for (const auto& [robot, mate] : world.teammates()) {
+    if (!world.IsActive(mate) || world.IsGoalkeeper(robot)) continue;
+    const Vec2 at = mate.info.pose.position();
     const double d = Distance(me, at);
     if (d < nearest) {
       nearest = d;
-      receiver = std::make_pair(mate->info.robot, at);
+      receiver = std::make_pair(mate.info.robot, at);
     }
   }
   const WorldModelConfig& config = world.config();

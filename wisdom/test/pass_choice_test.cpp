@@ -26,6 +26,9 @@ TEST(PassChoiceTest, SquaresFollowTheLengthAndTheTakersSide) {
   EXPECT_STREQ(PassCellName(4), "X1Y3");
   EXPECT_STREQ(PassCellName(-1), "none");
   EXPECT_STREQ(PassCellName(6), "none");
+  for (int c = -1; c < kPassCells; ++c) EXPECT_EQ(ParsePassCell(PassCellName(c)), c) << c;
+  EXPECT_EQ(ParsePassCell("X3Y1"), std::nullopt);
+  EXPECT_EQ(ParsePassCell(""), std::nullopt);
   FieldGeometry big;
   big.length = 24.0;
   EXPECT_EQ(PassCell(f, {-3.5, 0.0}, true), 1);    // our third on 18 m ...

@@ -171,9 +171,7 @@ void from_json(const json& j, PassOutlook& v) {
       .GetNanos("at_ns", &v.at)
       .Done();
   const auto cell = [](const std::string& name, const char* key) {
-    for (int c = -1; c < kPassCells; ++c) {
-      if (name == PassCellName(c)) return c;
-    }
+    if (const auto c = ParsePassCell(name)) return *c;
     throw std::invalid_argument(std::string("PassOutlook.") + key + ": unknown square '" + name +
                                 "' (expected X1Y1, X2Y1, X1Y2, X2Y2, X1Y3, X2Y3 or none)");
   };

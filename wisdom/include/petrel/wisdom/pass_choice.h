@@ -26,6 +26,9 @@ namespace petrel::wisdom {
 inline constexpr int kPassCells = 6;
 /// "X1Y1" .. "X2Y3"; "none" outside 0..5.
 const char* PassCellName(int cell);
+/// The inverse of PassCellName: 0..5 for "X1Y1" .. "X2Y3", -1 for "none",
+/// nullopt for any other name.
+std::optional<int> ParsePassCell(std::string_view name);
 
 /// The square of @p p: the length split in thirds from our goal line (Y1..Y3),
 /// the width in halves with X2 on the taker's side: @p taker_left says the
