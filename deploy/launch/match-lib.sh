@@ -156,6 +156,9 @@ match_opponent_nets() {  # ROOT OPPONENT
 match_world_args=()
 match_formation_args=()
 match_playing_teams="cyan magenta"
+# More petrel-robot options for cyan's robots alone (our team; e.g.
+# --pass-choice short), set by the launcher before match_start_robots.
+match_cyan_robot_args=()
 match_start_robots() {  # BIN PER_TEAM LOGS [more petrel-robot options]
   local bin=$1 per_team=$2 logs=$3 team robot pose placed
   shift 3
@@ -169,6 +172,7 @@ match_start_robots() {  # BIN PER_TEAM LOGS [more petrel-robot options]
     [ "$placed" = "$pose" ] || where=(--placed-at "$placed")
     # magenta on match_magenta_nets when set (match_opponent_nets).
     [ "$team" != magenta ] || [ -z "$match_magenta_nets" ] || nets=(--nets "$match_magenta_nets")
+    [ "$team" != cyan ] || nets+=("${match_cyan_robot_args[@]}")
     "$match_robot_launcher" "$team" "$robot" "$bin/petrel-robot" --sim --team "$team" \
       --robot "$robot" --start-pose "$pose" "${where[@]}" --team-size "$per_team" \
       --goalkeeper 0 --report 5 "${nets[@]}" "$@" > "$logs/$team-$robot.jsonl" \

@@ -36,6 +36,9 @@ parser.add_argument("--build", default=os.environ.get("BUILD_DIR", "build/releas
                     help="the build directory (default $BUILD_DIR, else build/release)")
 parser.add_argument("--domain", type=int, default=int(os.environ.get("PETREL_DOMAIN", "0")),
                     help="the DDS domain of every match (default $PETREL_DOMAIN, else 0)")
+parser.add_argument("--cyan-robot-args", default=os.environ.get("PETREL_CYAN_ROBOT_ARGS", ""),
+                    help="more petrel-robot options for cyan's robots (our team), e.g. "
+                         "'--pass-choice short' (default $PETREL_CYAN_ROBOT_ARGS)")
 parser.add_argument("--logs", type=pathlib.Path,
                     help="the series' logs folder (default: a new temporary one)")
 args = parser.parse_args()
@@ -64,6 +67,7 @@ for k in range(args.matches):
     match_logs = logs / f"match-{k}"
     match_logs.mkdir(exist_ok=True)
     env = dict(os.environ, PETREL_LOGS=str(match_logs), PETREL_OPPONENT=args.opponent,
+               PETREL_CYAN_ROBOT_ARGS=args.cyan_robot_args,
                PETREL_SIMWORLD_ARGS=(os.environ.get("PETREL_SIMWORLD_ARGS", "") +
                                      f" --seed {seed}").strip(),
                PETREL_REFEREE_ARGS=(os.environ.get("PETREL_REFEREE_ARGS", "") +
@@ -128,6 +132,7 @@ print(f"| total | | | {totals['goals_for']}-{totals['goals_against']} | "
       f"{totals['passes_tried']} | {totals['passes_completed']} | {totals['opp_passes_tried']} | "
       f"{totals['opp_passes_completed']} | {totals['kicks']} | {totals['opp_kicks']} | |")
 print(json.dumps({"opponent": args.opponent, "matches": args.matches, "half_s": args.half_s,
-                  "seed": args.seed, "played": len(rows), **totals, "failed": failed,
+                  "seed": args.seed, "cyan_robot_args": args.cyan_robot_args,
+                  "played": len(rows), **totals, "failed": failed,
                   "per_match": rows, "logs": str(logs)}))
 sys.exit(1 if failed else 0)

@@ -25,7 +25,8 @@
 # PETREL_OPPONENT (default ours): magenta's nets, ours (cortex/nets/team) or
 # baseline (cortex/nets/baseline: every field player runs to the ball and
 # shoots, docs/baseline.md). PETREL_REFEREE_ARGS: more petrel-referee options
-# (e.g. --first-kickoff magenta).
+# (e.g. --first-kickoff magenta). PETREL_CYAN_ROBOT_ARGS: more petrel-robot
+# options for cyan's robots (our team), e.g. "--pass-choice short".
 # PETREL_RECORD=FILE.mcap records the whole match (petrel-record, every topic;
 # docs/recording.md) and says how to watch it afterwards. PETREL_LOGS=DIR keeps
 # the logs there (default: a new temporary folder).
@@ -81,6 +82,7 @@ match_pids+=("$world")
 match_start_referee match_run_here "$bin" "$logs" --domain "$domain" \
   --transport "$PETREL_TRANSPORT" --listen 0 --bind 127.0.0.1 ${PETREL_REFEREE_ARGS:-} || exit 1
 
+read -r -a match_cyan_robot_args <<< "${PETREL_CYAN_ROBOT_ARGS:-}"
 match_start_robots "$bin" "$per_team" "$logs" --domain "$domain"
 
 # The referee starts when every robot follows the world's clock.
