@@ -54,6 +54,9 @@ const char* const kThesisActions[] = {"Stop",
                                       "Move2TakeFoulPosition",
                                       "Move2DynamicPassReceivePosition",
                                       "MoveAwayFromBall"};
+// Beyond the thesis' tables: a plain drive (tests) and the set piece's pass
+// after a dribble (issue 16).
+const char* const kOtherActions[] = {"Move2Pose", "Dribble2PassLane"};
 
 ActionContext Context() {
   ActionContext c;
@@ -92,16 +95,19 @@ wisdom::WorldInfo Mate(int robot, const wisdom::Pose2D& pose) {
 
 TEST(PrimitiveActionsTest, EveryThesisActionIsRegisteredAndSteps) {
   Actions lib;
-  EXPECT_EQ(lib.registry.size(), std::size(kThesisActions) + 1);  // + Move2Pose
+  EXPECT_EQ(lib.registry.size(), std::size(kThesisActions) + std::size(kOtherActions));
   EXPECT_EQ(PrimitiveActionNames().size(), lib.registry.size());
-  for (const char* name : kThesisActions) {
+  std::vector<const char*> names(std::begin(kThesisActions), std::end(kThesisActions));
+  names.insert(names.end(), std::begin(kOtherActions), std::end(kOtherActions));
+  for (const char* name : names) {
     ASSERT_TRUE(lib.registry.Contains(name)) << name;
     auto action = lib.Make(name);
     EXPECT_EQ(action->host(), &lib.host);
     ActionContext c = Context();
     // The dribbling actions need the ball (without it they fail: "lost the ball").
     const std::string n = name;
-    if (n == "Dribble2Goal" || n == "Dribble2Score" || n == "Aim2Score") {
+    if (n == "Dribble2Goal" || n == "Dribble2Score" || n == "Aim2Score" ||
+        n == "Dribble2PassLane") {
       ActionOutput out;
       EXPECT_EQ(action->Act(c, &out), ActionStatus::kFailed) << name;
       c.has_ball = true;
@@ -297,6 +303,43 @@ TEST(Kick2FoulTest, PassStrengthGrowsWithDistance) {
                 1e-9);
   }
   EXPECT_GT(strengths[1], strengths[0]);
+}
+
+// The pass after a dribble: an opponent on the line to the receiver, on its
+// left, sends the taker to the right of that line, across it, facing the
+// receiver, and no further than `distance`; the receiver (a teammate, also an
+// obstacle) does not count as the blocker.
+TEST(Dribble2PassLaneTest, CarriesTheBallAcrossTheLaneAwayFromTheBlockerFacingThePartner) {
+  Actions lib;
+  for (const double blocker_y : {0.3, -0.3}) {
+    ActionContext c = Context();
+    c.has_ball = true;
+    c.pose = {0.0, 0.0, 0.0};
+    c.ball.position = {c.hold_distance, 0.0};
+    c.team.partner = 3;
+    c.team.teammates = {Mate(3, {4.0, 0.0, 3.14})};
+    c.obstacles = {{{4.0, 0.0}, {}, 0.25}, {{2.0, blocker_y}, {}, 0.25}};
+    auto dut = lib.Make("Dribble2PassLane", {{"distance", 1.0}});
+    dut->OnStart(c);
+    ActionOutput out;
+    ASSERT_EQ(dut->Act(c, &out), ActionStatus::kRunning);
+    ASSERT_EQ(out.motion, MotionKind::kNavigate);
+    ASSERT_TRUE(out.handler);
+    EXPECT_TRUE(out.handler->engaged);
+    EXPECT_NEAR(out.goal.target.x, 0.0, 1e-9);
+    EXPECT_NEAR(out.goal.target.y, blocker_y > 0 ? -1.0 : 1.0, 1e-9) << blocker_y;
+    EXPECT_NEAR(out.goal.target.theta, 0.0, 1e-9);  // facing the partner
+    // Once `distance` away from where it started it succeeds and keeps the ball.
+    c.pose = {0.0, blocker_y > 0 ? -1.0 : 1.0, 0.0};
+    ActionOutput there;
+    EXPECT_EQ(dut->Act(c, &there), ActionStatus::kSucceeded);
+    ASSERT_TRUE(there.handler);
+    EXPECT_TRUE(there.handler->engaged);
+    // Without the ball it fails.
+    c.has_ball = false;
+    ActionOutput lost;
+    EXPECT_EQ(dut->Act(c, &lost), ActionStatus::kFailed);
+  }
 }
 
 }  // namespace

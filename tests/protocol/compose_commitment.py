@@ -267,6 +267,7 @@ def components(mode):
     comps["V2"] = views
     comps["K1"] = [0, 1]
     comps["BALL"] = ["spot", "held", "kicked"]
+    comps["LANE"] = ["clear", "blocked"]
     if mode == "lossy":
         comps["WORLD"] = ["live", "frozen"]
     return comps
@@ -274,7 +275,7 @@ def components(mode):
 
 INITIAL = {"W1": W0, "W2": W0, "S1": "fresh", "S2": "fresh", "REF": "announced",
            "V1": ("none", 0, 0), "V2": ("none", 0, 0), "K1": 0, "BALL": "spot",
-           "WORLD": "live"}
+           "LANE": "clear", "WORLD": "live"}
 
 
 class Fields:
@@ -326,7 +327,7 @@ def pred_deps(robot, name):
     w, s, v = "W%d" % robot, "S%d" % robot, "V%d" % robot
     table = {
         "GameIsStarted": {"REF"}, "GameIsStopped": {"REF"}, "FoulTimeExpiring": {"REF"},
-        "HasBall": {"BALL"},
+        "HasBall": {"BALL"}, "FoulPassLaneClear": {"LANE"},
         "OurFoulTaken": {"K1", "REF"} if robot == 1 else {"V2", "REF"},
         "Ready2ReceiveFoul": {w, v},
         "AcceptReceived": {w}, "RequestTimeExpired": {w, s, "REF"}, "CommittedReceived": {w},
@@ -355,6 +356,8 @@ def pred(robot, name, env):
         return env["REF"] == "expiring"
     if name == "HasBall":
         return env["BALL"] == "held"
+    if name == "FoulPassLaneClear":
+        return env["LANE"] == "clear"
     if name == "OurFoulTaken":  # the set piece is over after a STOP
         if env["REF"] == "stopped":
             return False
@@ -792,8 +795,15 @@ def world(c, r1, r2):
         for ref in ("announced", "started", "expiring"):
             c.add("WORLD:STOP@" + ref, ["REF=" + ref] + live, ["REF=stopped"] + live)
     taker = [i for i in all_instances(r1) if i.net.name == "BehaviorFoulTaker"][0]
-    c.add("WORLD:ball_caught", [taker.p("action.CatchBall"), "BALL=spot"] + live,
-          [taker.p("action.CatchBall"), "BALL=held"] + live)
+    for k, catch in enumerate(("action.CatchBall", "action.CatchBall#2")):
+        c.add("WORLD:ball_caught" + ("#%d" % (k + 1) if k else ""),
+              [taker.p(catch), "BALL=spot"] + live, [taker.p(catch), "BALL=held"] + live)
+    # The lane to the receiver (FoulPassLaneClear, BehaviorFoulTaker's choice):
+    # an opponent may block it when the taker chooses, and the dribble may open it.
+    choose = taker.p("ChooseFoulPlay")
+    c.add("WORLD:lane_blocked", [choose, "LANE=clear"] + live, [choose, "LANE=blocked"] + live)
+    dribble = taker.p("action.Dribble2PassLane")
+    c.add("WORLD:lane_opens", [dribble, "LANE=blocked"] + live, [dribble, "LANE=clear"] + live)
     c.add("WORLD:ball_kicked", [taker.p("action.Kick2Foul"), "BALL=held"] + live,
           [taker.p("action.Kick2Foul"), "BALL=kicked"] + live)
     # BehaviorFoulTakerAlone, abstracted: after START the taker kicks alone
@@ -893,7 +903,7 @@ def overview_dot(c):
                        % (n, n[3:].replace(":", "\\n")))
     out.append("  }")
     for n in sorted(nodes):
-        if n in ("K1", "BALL", "REF"):
+        if n in ("K1", "BALL", "LANE", "REF"):
             out.append('  "%s" [shape=ellipse style=filled fillcolor="#fff3d6"];' % n)
         elif n in ("SAMPLE", "STALE", "TIMER", "world"):
             out.append('  "%s" [shape=box style="rounded,filled" fillcolor="#eeeeee"];' % n)
@@ -998,7 +1008,8 @@ def classify(c, r1, r2, result):
 
 def short(m):
     """A deadlock marking without the fields at their initial, idle values."""
-    boring = {"W1.role=none", "W2.role=none", "V1.stale=0", "V2.stale=0", "BALL=spot"}
+    boring = {"W1.role=none", "W2.role=none", "V1.stale=0", "V2.stale=0", "BALL=spot",
+              "LANE=clear"}
     return {p: n for p, n in sorted(m.items())
             if n and p not in boring and not p.endswith("=0") and not p.endswith("~ok")}
 

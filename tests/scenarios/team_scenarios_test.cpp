@@ -187,6 +187,8 @@ TEST(StaticPass, TheCommitmentSucceedsAndTheTakerPassesToTheReceiver) {
   ASSERT_GT(kick, 0) << m.Trace(kTaker);
   EXPECT_LT(ready, kick);
   EXPECT_GE(kick, 6.0) << "kicked before START";
+  // Nobody on the lane to the receiver: the direct pass (ChooseFoulPlay).
+  EXPECT_LT(FirstAction(m, kTaker, "Dribble2PassLane"), 0) << m.Trace(kTaker);
   EXPECT_GT(FirstAction(m, kTaker, "SendFoulTaken"), kick);
   // The ball reached the receiver, and it counted the pass completed (the
   // match series' passes_completed); the taker held the ball but received none.
@@ -204,6 +206,43 @@ TEST(StaticPass, TheCommitmentSucceedsAndTheTakerPassesToTheReceiver) {
 
   ExpectRolesFixedDuringAttempts(m, kTaker);
   ExpectRolesFixedDuringAttempts(m, kReceiver);
+  EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
+  ExpectCleanRun(m);
+}
+
+// The second behaviour for our set piece (issue 16): an opponent stands on the
+// lane from the ball to where the receiver waits, so when the set piece starts
+// the taker chooses the pass after a dribble (BehaviorFoulTaker's
+// ChooseFoulPlay on NOT_FoulPassLaneClear): it carries the ball across the lane
+// until it is clear, then passes, and the receiver gets the ball.
+TEST(StaticPass, ABlockedLaneIsOpenedByADribbleBeforeThePass) {
+  ScenarioMatch m(Team());
+  // 0.9 m from the ball (2, -3) towards the receive position (2 m towards the
+  // field's centre), 0.1 m to its side.
+  m.world().AddOpponent({1.42, -2.32});
+  PlayOurFreeKick(&m, 10.0);
+
+  ASSERT_GT(m.FirstTime(kTaker, Committed), 0) << m.Trace(kTaker);
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorFoulTaker"));
+  EXPECT_FALSE(m.RanBehavior(kTaker, "BehaviorFoulTakerAlone")) << m.Trace(kTaker);
+  const double dribble = FirstAction(m, kTaker, "Dribble2PassLane");
+  const double kick = FirstAction(m, kTaker, "Kick2Foul");
+  ASSERT_GT(dribble, 6.0) << "no dribble after START\n" << m.Trace(kTaker);
+  ASSERT_GT(kick, dribble) << m.Trace(kTaker);
+  // The ball was carried away from the spot before the kick, and the kick
+  // reached the receiver, who counted the pass completed.
+  double carried = 0.0;
+  for (const auto& [t, ball] : m.ball_track()) {
+    if (wisdom::ToSeconds(t) <= kick)
+      carried = std::max(carried, wisdom::Distance(ball, {2.0, -3.0}));
+  }
+  EXPECT_GT(carried, 0.5);
+  // Kick2Foul turns to the receiver before it kicks; SendFoulTaken follows the kick.
+  const double kicked = FirstAction(m, kTaker, "SendFoulTaken");
+  ASSERT_GT(kicked, kick);
+  EXPECT_LT(m.ClosestBallApproach(kReceiver, Seconds(kicked), Seconds(kicked + 4.0)), 0.5)
+      << m.Trace(kReceiver);
+  EXPECT_EQ(m.robot(kReceiver).record().passes_received, 1) << m.Trace(kReceiver);
   EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
   ExpectCleanRun(m);
 }

@@ -76,6 +76,10 @@ const std::vector<PredicateInfo>& AllPredicates() {
        "nobody knows the ball in a searched set piece; this robot searches", "3.2.2",
        &p::ShouldIFindFoulPosition},
       {"Ready2ReceiveFoul", "the receiver raised Ready2Receive", "3.4.1", &p::Ready2ReceiveFoul},
+      {"FoulPassLaneClear",
+       "the lane from the ball to the static-pass partner is clear: pass at once, else dribble "
+       "first (issue 16)",
+       "(issue 16)", &p::FoulPassLaneClear},
       {"StopFoulCommitment", "stop the static pass: stopped, time out, partner gone", "3.4.1",
        &p::StopFoulCommitment},
 

@@ -1,5 +1,7 @@
 #include "petrel/wisdom/predicates_set_pieces.h"
 
+#include <algorithm>
+
 #include "petrel/wisdom/predicates_commitment.h"
 #include "petrel/wisdom/roles.h"
 #include "predicate_helpers.h"
@@ -201,6 +203,20 @@ bool Ready2ReceiveFoul(const WorldModel& world, PredicateMemory* /*memory*/) {
     }
   }
   return false;
+}
+
+bool FoulPassLaneClear(const WorldModel& world, PredicateMemory* /*memory*/) {
+  const TeammateRecord* partner = world.Partner();
+  const auto ball = world.BallOfTeam();
+  if (partner == nullptr || !ball) return false;
+  // The ball is caught in front of the receiver: an opponent behind it does
+  // not block the pass.
+  const Vec2 receiver = partner->info.pose.position();
+  const Vec2 to_ball = ball->position - receiver;
+  const double d = to_ball.norm();
+  const double catch_at = std::min(d, world.thresholds().teammate_obstacle_radius);
+  const Vec2 end = d > 0.0 ? receiver + (catch_at / d) * to_ball : receiver;
+  return internal::SegmentClear(world, ball->position, end);
 }
 
 bool StopFoulCommitment(const WorldModel& world, PredicateMemory* memory) {

@@ -325,6 +325,55 @@ TEST(SetPiecesTeamTest, Ready2ReceiveFoulAndStopFoulCommitment) {
   EXPECT_TRUE(receiver.Eval("StopFoulCommitment"));
 }
 
+// The taker's choice when the set piece starts (BehaviorFoulTaker's
+// ChooseFoulPlay): the direct pass while no opponent is near the line from the
+// ball to the committed receiver; the receiver itself, seen as an obstacle,
+// does not block it; no partner, no clear lane.
+TEST(SetPiecesTeamTest, FoulPassLaneClearReadsTheOpponentsOnTheLineToThePartner) {
+  TestTeam team(3);
+  Robot& taker = team.robot(2);
+  Robot& receiver = team.robot(3);
+  const Vec2 ball{2.0, -3.0};
+  taker.Place({2.4, -3.0, 3.14});
+  receiver.Place({0.0, -1.0, 0.0});
+  taker.See(ball);
+  team.Referee(RefereeCommandKind::kFreeKick, kOurTeam);
+  team.ShareWorldInfo();
+  EXPECT_FALSE(taker.Eval("FoulPassLaneClear"));  // no partner yet
+  team.Advance(0.1);
+  taker.world.mutable_commitment()->SendRequest(RelationalBehavior::kStaticPass,
+                                                team.clock().Now());
+  team.DeliverCommitments();
+  receiver.world.mutable_commitment()->SendAccept(team.clock().Now());
+  team.DeliverCommitments();
+  taker.world.mutable_commitment()->SendConfirm(3, team.clock().Now());
+  team.DeliverCommitments();
+  receiver.world.mutable_commitment()->SendCommitted(team.clock().Now());
+  team.DeliverCommitments();
+  taker.world.mutable_commitment()->SendCommitted(team.clock().Now());
+  team.DeliverCommitments();
+  team.ShareWorldInfo();
+  ASSERT_TRUE(taker.world.commitment().committed());
+
+  auto obstacle = [](Vec2 p) {
+    Obstacle o;
+    o.position = p;
+    o.confidence = 1.0;
+    return o;
+  };
+  taker.world.mutable_own()->obstacles = {obstacle({0.0, -1.0})};  // the receiver
+  EXPECT_TRUE(taker.Eval("FoulPassLaneClear"));
+  // An opponent 0.5 m off the middle of the lane (radius 0.25 + 0.35 clearance) blocks it.
+  taker.world.mutable_own()->obstacles.push_back(obstacle({1.35, -1.65}));
+  EXPECT_FALSE(taker.Eval("FoulPassLaneClear"));
+  // 0.8 m off it does not.
+  taker.world.mutable_own()->obstacles.back() = obstacle({1.57, -1.43});
+  EXPECT_TRUE(taker.Eval("FoulPassLaneClear"));
+  // Nor one 0.6 m behind the receiver: the ball is caught in front of it.
+  taker.world.mutable_own()->obstacles.back() = obstacle({-0.42, -0.58});
+  EXPECT_TRUE(taker.Eval("FoulPassLaneClear"));
+}
+
 TEST(SetPiecesTeamTest, StopFoulCommitmentWhenTheTimeRunsOutOrTheSituationChanges) {
   TestTeam team(3);
   Robot& taker = team.robot(2);

@@ -1,5 +1,5 @@
 // Attacking primitive actions: Move2DribblePosition, Dribble2Goal,
-// Dribble2Score, Aim2Score, Move2OppPenaltyArea, Move2Midfield,
+// Dribble2Score, Aim2Score, Dribble2PassLane, Move2OppPenaltyArea, Move2Midfield,
 // FindPassPosition, Move2DynamicPassReceivePosition.
 #include <algorithm>
 #include <cmath>
@@ -120,6 +120,80 @@ class Aim2Score final : public Action {
 
  private:
   double side_ = 1.0;
+};
+
+// The pass after a dribble (issue 16, BehaviorFoulTaker's alternative to the
+// direct pass): the lane to the receiver is blocked, so the taker carries the
+// ball sideways, across that lane and away from the opponent that blocks it,
+// facing the receiver all the way, until the lane clears (FoulPassLaneClear
+// ends it in the net) or it has gone `distance`, where it waits with the ball.
+class Dribble2PassLane final : public Action {
+ public:
+  explicit Dribble2PassLane(const ActionArgs& a) : distance_(a.Number("distance")) {}
+  static ArgList ProvidedArgs() {
+    return {InputArg<double>("distance", 1.5, "how far sideways to carry the ball at most [m]")};
+  }
+  static const char* Doc() {
+    return "Holding the ball, dribbles across the line to the partner, away from the opponent "
+           "nearest to that line, facing the partner, up to `distance` from where it started; "
+           "succeeds there (FoulPassLaneClear ends it earlier in the net).";
+  }
+  void OnStart(const ActionContext& /*c*/) override { started_ = false; }
+  ActionStatus Act(const ActionContext& c, ActionOutput* out) override {
+    if (!c.has_ball) return LostBall(out);
+    HoldBall(out);
+    const auto partner = c.team.PartnerPose();
+    const Vec2 aim = partner ? partner->position() : Vec2{0.0, 0.0};
+    if (!started_) {
+      started_ = true;
+      from_ = c.pose.position();
+      target_ = SideStep(c, aim);
+    }
+    NavigationGoal& g = Navigate(out, Facing(target_, aim));
+    g.target.theta = AngleOf(aim - c.pose.position());
+    DribbleLimits(&g);
+    out->note = "dribbling to open the lane to the partner";
+    return wisdom::Distance(c.pose.position(), from_) >= distance_ - kArrivedDistance
+               ? ActionStatus::kSucceeded
+               : ActionStatus::kRunning;
+  }
+
+ private:
+  // `distance` across the line from the robot to @p aim, on the side away from
+  // the opponent nearest to that line (teammates are not opponents), inside
+  // the field by a robot's width.
+  Vec2 SideStep(const ActionContext& c, const Vec2& aim) const {
+    const Vec2 me = c.pose.position();
+    const Vec2 along = Unit(aim - me);
+    const Vec2 across{-along.y, along.x};
+    double nearest = 1e9, side = 1.0;
+    for (const wisdom::Obstacle& o : c.obstacles) {
+      bool teammate = false;
+      for (const wisdom::WorldInfo& t : c.team.teammates) {
+        teammate = teammate || wisdom::Distance(o.position, t.pose.position()) <=
+                                   c.team.thresholds.teammate_obstacle_radius;
+      }
+      const double d = wisdom::DistanceToSegment(o.position, me, aim);
+      if (teammate || d >= nearest) continue;
+      nearest = d;
+      const Vec2 rel = o.position - me;
+      side = rel.x * across.x + rel.y * across.y > 0.0 ? -1.0 : 1.0;
+    }
+    // Prefer the side that stays inside the field.
+    const double mx = c.field.half_length() - 2.0 * c.robot_radius;
+    const double my = c.field.half_width() - 2.0 * c.robot_radius;
+    Vec2 t = me + (side * distance_) * across;
+    if (std::abs(t.x) > mx || std::abs(t.y) > my) {
+      const Vec2 other = me - (side * distance_) * across;
+      if (std::abs(other.x) <= mx && std::abs(other.y) <= my) t = other;
+    }
+    return {std::clamp(t.x, -mx, mx), std::clamp(t.y, -my, my)};
+  }
+
+  double distance_;
+  bool started_ = false;
+  Vec2 from_;
+  Vec2 target_;
 };
 
 class Move2OppPenaltyArea final : public Action {
@@ -266,6 +340,7 @@ void RegisterAttackActions(const Registrar& r) {
   r.Add<Dribble2Goal>("Dribble2Goal");
   r.Add<Dribble2Score>("Dribble2Score");
   r.Add<Aim2Score>("Aim2Score");
+  r.Add<Dribble2PassLane>("Dribble2PassLane");
   r.Add<Move2OppPenaltyArea>("Move2OppPenaltyArea");
   r.Add<Move2Midfield>("Move2Midfield");
   r.Add<FindPassPosition>("FindPassPosition");

@@ -216,6 +216,28 @@ action. The nets now say it:
   a model to its place in either convention.
 """
 
+ALTERNATIVES = """## Several behaviours for one situation (issue 16)
+
+The thesis' chapter 6 asks for more than one behaviour per situation, chosen
+at run time. In Petrel the rule is in the net, not in C++: a **choice place**
+(a plain place that runs nothing) whose transitions read a predicate and its
+negation, so exactly one fires, in the tick the situation starts (the engine
+fires to quiescence, so the place is passed in that tick). wisdom sets the
+predicate; the recording shows which way the token went.
+
+| situation | net, choice place | alternatives | rule (wisdom) |
+|---|---|---|---|
+| the Attacker may start a dynamic pass (after a dropped ball) | CommitmentEstablishmentDynamicPassAttacker, `ChoosePass` | the short pass (BehaviorSendShortPassRequest) or the long pass (BehaviorSendLongPassRequest) | `ShortPassMoreLikely`: the GSPN of Case 2 solved ahead of time for the taker's and the receiver's squares (docs/gspn.md, "The pass choice at run time"), or the robot's fixed policy |
+| our set piece starts (START, the receiver ready) | BehaviorFoulTaker, `ChooseFoulPlay` | the direct pass from the spot (CatchBall, Kick2Foul) or the pass after a dribble (CatchBall#2, Dribble2PassLane until the lane is clear, Kick2Foul) | `FoulPassLaneClear`: no opponent near the line from the ball to where the receiver catches it |
+
+Both alternatives of a choice end the way the single behaviour did (the same
+events, the same goals), so the nets above them did not change. A new
+alternative is a new branch from the choice place and a predicate; the
+reachability checks, `pnet check` and the exhaustive protocol check
+(docs/protocol-model-check.md: the lane may be blocked when the taker chooses
+and may open while it dribbles) cover the branches like any other.
+"""
+
 CHOICES = """## Choices where the thesis is silent or ambiguous (all nets)
 
 1. **Every net restarts from its initial marking** when selected (3.1.2), so no
@@ -282,7 +304,7 @@ def _section(net):
 
 
 def document(nets):
-    out = [HEADER, METHOD, PREFIXES, EVENTS, PROTOCOL, CHOICES]
+    out = [HEADER, METHOD, PREFIXES, ALTERNATIVES, EVENTS, PROTOCOL, CHOICES]
     out.append("## Exceptions to the reachability checks\n")
     out.append("| net | exception | reason |")
     out.append("|---|---|---|")

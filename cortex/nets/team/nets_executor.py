@@ -324,18 +324,37 @@ def foul_taker():
     net = Net("BehaviorFoulTaker", "behavior_executor", "behaviour", "3.4.1, A.18",
               "The taker's part of the static pass: to the take-foul position facing the "
               "receiver, wait for START and the receiver's Ready2ReceiveFoul (second "
-              "synchronism point), catch, pass with Kick2Foul, announce the foul taken.",
+              "synchronism point), then pass straight from the spot or, with the lane to the "
+              "receiver blocked, after a dribble that opens it; announce the foul taken.",
               ["`Stop` goes back to `Move2TakeFoulPosition` if the robot is pushed off the "
                "position before START.",
+               "Two behaviours for one situation (issue 16, the thesis' future work): when the "
+               "set piece starts, the choice place `ChooseFoulPlay` goes to the direct pass "
+               "(`CatchBall`, `Kick2Foul`) on `FoulPassLaneClear` and to the pass after a "
+               "dribble (`CatchBall#2`, `Dribble2PassLane`, then `Kick2Foul` once "
+               "`FoulPassLaneClear` holds) on `NOT_FoulPassLaneClear`. wisdom's predicate "
+               "reads the opponents near the line from the ball to the receiver; "
+               "Dribble2PassLane carries the ball across that line, away from the nearest "
+               "opponent. A lane that never clears leaves the taker holding the ball at "
+               "the dribble's end until the set-piece timer breaks the commitment "
+               "(StopFoulCommitment) and TakeFoul goes on alone.",
+               "A ball lost while dribbling is caught again (`CatchBall#2`).",
                "The thesis' T6 (back to the initial marking, for running alone) is the "
                "transition out of `Stop#2` when the game is no longer started."])
     m, st, c, k = A("Move2TakeFoulPosition"), A("Stop"), A("CatchBall"), A("Kick2Foul")
+    c2, dribble = A("CatchBall#2"), A("Dribble2PassLane")
     send, done = A("SendFoulTaken"), A("Stop#2")
+    choose = "ChooseFoulPlay"
     net.place(m, 1)
     net.t([m], [st], ["IsAtTakeFoulPosition"])
     net.t([st], [m], ["!IsAtTakeFoulPosition", "!GameIsStarted"])
-    net.t([st], [c], ["GameIsStarted", "Ready2ReceiveFoul"])
+    net.t([st], [choose], ["GameIsStarted", "Ready2ReceiveFoul"])
+    net.t([choose], [c], ["FoulPassLaneClear"])
+    net.t([choose], [c2], ["!FoulPassLaneClear"])
     net.t([c], [k], ["HasBall"])
+    net.t([c2], [dribble], ["HasBall"])
+    net.t([dribble], [k], ["HasBall", "FoulPassLaneClear"])
+    net.t([dribble], [c2], ["!HasBall"])
     net.t([k], [send], ["!HasBall"])
     net.event("FoulTakenSent", [send], [done])
     net.t([done], [m], ["!GameIsStarted"])

@@ -79,6 +79,14 @@ bool ShouldIFindFoulPosition(const WorldModel& world, PredicateMemory* memory);
 /// The receiver raised Ready2Receive: the partner in this commitment, or,
 /// without a commitment, any fresh teammate in this episode.
 bool Ready2ReceiveFoul(const WorldModel& world, PredicateMemory* memory);
+/// The taker's choice when our set piece starts (issue 16: more than one
+/// behaviour per situation): the commitment partner is fresh and no opponent
+/// obstacle comes within its radius plus lane_clearance of the segment from the
+/// team's ball to where the partner catches it (teammate_obstacle_radius in
+/// front of it), so the ball is passed straight from the spot;
+/// otherwise BehaviorFoulTaker dribbles first (Dribble2PassLane) until it holds.
+/// False without a fresh partner or a known ball.
+bool FoulPassLaneClear(const WorldModel& world, PredicateMemory* memory);
 /// The static-pass relational behaviour must stop: GameIsStopped,
 /// FoulTimeExpiring, the referee changed the situation since the attempt
 /// began, the partner stopped or is not committed (NotCommittedPartner).
