@@ -32,6 +32,14 @@ void AddCommonOptions(CLI::App* app, GspnCliOptions* o) {
                   "(relative) and ||pi Q||_inf <= this * the largest exit rate");
   app->add_option("--omega", o->omega, "SOR relaxation factor in (0, 2) (with --method sor)");
   app->add_option("--max-iterations", o->max_iterations, "iterative solvers: most sweeps");
+  app->add_option("--sweep-threads", o->sweep_threads,
+                  "steady state: threads sweeping chains of 100 000 states or more, each its "
+                  "block of states (default 1; 0: two, or one on a single core)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--sweep-order", o->sweep_order,
+                  "steady state: the order of the sweeps: auto (by marking where the chain "
+                  "leads forward in it), explored or marking")
+      ->check(CLI::IsMember({"auto", "explored", "marking"}));
   app->add_option("--epsilon", o->epsilon,
                   "transient: bound on the 1-norm truncation error of each pi(t)");
   app->add_option("--max-states", o->max_states, "fail beyond this many tangible markings");
@@ -90,6 +98,9 @@ cortex::GspnAnalysisRequest MakeRequest(const GspnCliOptions& o) {
   r.steady_options.tolerance = o.tolerance;
   r.steady_options.omega = o.method == "sor" && o.omega == 1.0 ? 1.2 : o.omega;
   r.steady_options.max_iterations = o.max_iterations;
+  r.steady_options.threads = o.sweep_threads;
+  if (o.sweep_order == "explored") r.sweep_order = cortex::SweepOrderChoice::kExplored;
+  if (o.sweep_order == "marking") r.sweep_order = cortex::SweepOrderChoice::kMarking;
   r.transient_options.epsilon = o.epsilon;
   // A method that stalls or is abandoned is said even under --quiet.
   r.steady_options.notice = [](const std::string& what) { spdlog::warn("steady state: {}", what); };

@@ -26,6 +26,8 @@ struct GspnCliOptions {
   double tolerance = 1e-10;
   double omega = 1.0;
   long long max_iterations = 100000;
+  int sweep_threads = 1;
+  std::string sweep_order = "auto";
   double epsilon = 1e-10;
   unsigned long long max_states = 0;
 };

@@ -86,11 +86,16 @@ namespace gspn_internal {
 void CheckShape(const Ctmc& ctmc) {
   const RateMatrix& q = ctmc.rates;
   const std::size_t n = ctmc.exit_rates.size();
-  const std::size_t rates = q.coded() ? q.code.size() : q.value.size();
-  bool codes_fit = true;
-  if (q.coded()) {
-    const std::uint16_t largest = *std::max_element(q.code.begin(), q.code.end());
-    codes_fit = largest < q.table.size();
+  const std::size_t rates = !q.code8.empty()    ? q.code8.size()
+                            : !q.code16.empty() ? q.code16.size()
+                                                : q.value.size();
+  // At most one of the three holds the rates.
+  const int stores = int{!q.value.empty()} + int{!q.code8.empty()} + int{!q.code16.empty()};
+  bool codes_fit = stores <= 1;
+  if (!q.code8.empty()) {
+    codes_fit = codes_fit && *std::max_element(q.code8.begin(), q.code8.end()) < q.table.size();
+  } else if (!q.code16.empty()) {
+    codes_fit = codes_fit && *std::max_element(q.code16.begin(), q.code16.end()) < q.table.size();
   }
   const bool fits = !q.col_starts.empty() && q.col_starts.size() == n + 1 &&
                     ctmc.initial.size() == n && q.col_starts.front() == 0 &&
@@ -102,8 +107,9 @@ void CheckShape(const Ctmc& ctmc) {
         std::to_string(ctmc.initial.size()) + " initial probabilities, " +
         std::to_string(q.col_starts.size()) + " column starts, " +
         std::to_string(q.row_index.size()) + " row indices, " + std::to_string(q.value.size()) +
-        " rates, " + std::to_string(q.code.size()) + " rate codes into a table of " +
-        std::to_string(q.table.size()) + (codes_fit ? "" : " (a code beyond the table)"));
+        " rates, " + std::to_string(q.code8.size() + q.code16.size()) +
+        " rate codes into a table of " + std::to_string(q.table.size()) +
+        (codes_fit ? "" : " (a code beyond the table, or rates kept twice)"));
   }
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // Private to the GSPN analysis: the dictionary of distinct rates that codes a
-// chain's rates in 16 bits (RateDictionary, used by the state space's edges
-// and matrix), and the inner loops over a Ctmc's columns (RateCodes), which
-// read one-byte codes when the chain has at most 256 distinct rates, else the
-// matrix's own codes or values. The codes cut the bytes read per edge from 12
-// to 5 (or 6), and the sweeps are limited by memory traffic.
+// chain's rates in 8 or 16 bits (RateDictionary, used by the state space's
+// edges and matrix), and the inner loops over a Ctmc's columns (RateCodes),
+// which read the matrix's codes, or codes of their own for a matrix of values
+// with few distinct rates, else the values. The codes cut the bytes read per
+// edge from 12 to 5 (or 6), and the sweeps are limited by memory traffic.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -53,23 +54,40 @@ class RateDictionary {
   bool have_last_ = false;
 };
 
+/// How much of the jump chain's probability leads against an order of the
+/// states, per state, estimated from every (n / 65 536)-th column: the mean
+/// over those columns j of the sum of rate(i, j) / exit(i) over the edges
+/// i -> j with @p after(i, j) (i comes after j). Gauss-Seidel reads the
+/// previous sweep's values along those edges: the less, the fewer sweeps.
+template <class After>
+double FlowAgainst(const Ctmc& ctmc, After&& after) {
+  const int n = ctmc.num_states();
+  const int stride = std::max(1, n / 65536);
+  const int* outer = ctmc.rates.col_starts.data();
+  const int* inner = ctmc.rates.row_index.data();
+  double against = 0.0;
+  int columns = 0;
+  for (int j = 0; j < n; j += stride, ++columns) {
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      const int i = inner[k];
+      if (after(i, j)) against += ctmc.rates.rate(k) / ctmc.exit_rates[static_cast<std::size_t>(i)];
+    }
+  }
+  return columns > 0 ? against / columns : 0.0;
+}
+
 class RateCodes {
  public:
-  /// Reads @p ctmc's rates as stored, after coding them when it pays: one-byte
-  /// codes for at most 256 distinct rates, and (with @p compress) 16-bit codes
-  /// for a matrix stored as values with at most 65 536. @p ctmc must outlive this.
+  /// Reads @p ctmc's rates as stored; a matrix of values (with @p compress)
+  /// coded here when it has at most 65 536 distinct rates, in one byte for at
+  /// most 256. @p ctmc must outlive this.
   explicit RateCodes(const Ctmc& ctmc, bool compress = true) {
     const RateMatrix& q = ctmc.rates;
     const auto nnz = static_cast<std::size_t>(q.non_zeros());
     if (q.coded()) {
       table_ = q.table;
-      if (table_.size() <= 256) {
-        codes8_.assign(q.code.begin(), q.code.end());
-        width_ = 1;
-      } else {
-        codes16_ = q.code.data();
-        width_ = 2;
-      }
+      codes8_ = q.code8.empty() ? nullptr : q.code8.data();
+      codes16_ = q.code16.empty() ? nullptr : q.code16.data();
       return;
     }
     if (!compress) return;
@@ -82,66 +100,123 @@ class RateCodes {
     }
     table_ = dictionary.TakeTable();
     if (table_.size() <= 256) {
-      codes8_.assign(codes.begin(), codes.end());
-      width_ = 1;
+      owned8_.assign(codes.begin(), codes.end());
+      codes8_ = owned8_.data();
     } else {
       owned16_ = std::move(codes);
       codes16_ = owned16_.data();
-      width_ = 2;
     }
   }
 
-  /// ||x Q||_inf: the largest |sum_i x[i] rate(i, j) - x[j] exit[j]|.
-  double Residual(const Ctmc& ctmc, const double* x) const {
+  /// ||x Q||_inf over columns [first, last) (all by default): the largest
+  /// |sum_i x[i] rate(i, j) - x[j] exit[j]|.
+  double Residual(const Ctmc& ctmc, const double* x, int first = 0, int last = -1) const {
     const double* exit = ctmc.exit_rates.data();
     double worst = 0.0;
-    Columns(ctmc, x, [&](int j, double flow) {
-      const double r = flow - x[j] * exit[j];
-      worst = std::max(worst, r < 0 ? -r : r);
-    });
+    Columns(
+        ctmc, x,
+        [&](int j, double flow) {
+          const double r = flow - x[j] * exit[j];
+          worst = std::max(worst, r < 0 ? -r : r);
+        },
+        first, last);
     return worst;
   }
 
-  /// Calls body(j, flow) for every column j in order, where flow is
-  /// sum_i x[i] * rate(i, j).
+  /// Calls body(j, flow) for every column j of [first, last) (all by default)
+  /// in order, where flow is sum_i x[i] * rate(i, j).
   template <class Body>
-  void Columns(const Ctmc& ctmc, const double* x, Body&& body) const {
-    const auto& q = ctmc.rates;
-    const int n = q.size();
-    const int* outer = q.col_starts.data();
-    const int* inner = q.row_index.data();
-    if (width_ == 1) {
-      const std::uint8_t* c = codes8_.data();
-      const double* t = table_.data();
-      for (int j = 0; j < n; ++j) {
-        double flow = 0.0;
-        for (int k = outer[j]; k < outer[j + 1]; ++k) flow += x[inner[k]] * t[c[k]];
-        body(j, flow);
+  void Columns(const Ctmc& ctmc, const double* x, Body&& body, int first = 0, int last = -1) const {
+    if (last < 0) last = ctmc.num_states();
+    const int* outer = ctmc.rates.col_starts.data();
+    const int* inner = ctmc.rates.row_index.data();
+    WithRates(ctmc, [&](auto rate) {
+      for (int j = first; j < last; ++j) {
+        body(j, Flow<false>(outer, inner, rate, x, x, 0, 0, j));
       }
-    } else if (width_ == 2) {
-      const std::uint16_t* c = codes16_;
-      const double* t = table_.data();
-      for (int j = 0; j < n; ++j) {
-        double flow = 0.0;
-        for (int k = outer[j]; k < outer[j + 1]; ++k) flow += x[inner[k]] * t[c[k]];
-        body(j, flow);
-      }
-    } else {
-      const double* v = q.value.data();
-      for (int j = 0; j < n; ++j) {
-        double flow = 0.0;
-        for (int k = outer[j]; k < outer[j + 1]; ++k) flow += x[inner[k]] * v[k];
-        body(j, flow);
-      }
-    }
+    });
+  }
+
+  /// What Sweep() did: the largest relative change |new - old| / |new| of a
+  /// value (0 where the new value is 0) and the sum of the new values.
+  struct SweepResult {
+    double change = 0.0;
+    double sum = 0.0;
+  };
+
+  /// One Gauss-Seidel pass (SOR with @p omega) over columns [first, last):
+  /// x[j] = (1 - omega) x[j] + omega flow(j) / exit(j) in order, in place,
+  /// where flow(j) reads x[i] for the rows i in [first, last) (the values of
+  /// this pass where i < j) and @p outside[i] for the others (@p outside may
+  /// be x: the plain Gauss-Seidel sweep of the whole chain).
+  SweepResult Sweep(const Ctmc& ctmc, double* x, const double* outside, double omega, int first,
+                    int last) const {
+    const int* outer = ctmc.rates.col_starts.data();
+    const int* inner = ctmc.rates.row_index.data();
+    const double* exit = ctmc.exit_rates.data();
+    SweepResult r;
+    WithRates(ctmc, [&](auto rate) {
+      r = outside == x ? SweepWith<false>(outer, inner, rate, exit, x, outside, omega, first, last)
+                       : SweepWith<true>(outer, inner, rate, exit, x, outside, omega, first, last);
+    });
+    return r;
   }
 
  private:
+  /// sum_i x[i] * rate(i, j), with kSplit x[i] read from @p outside for the
+  /// rows i outside [first, last).
+  template <bool kSplit, class Rate>
+  static double Flow(const int* outer, const int* inner, const Rate& rate, const double* x,
+                     const double* outside, int first, int last, int j) {
+    double flow = 0.0;
+    for (int k = outer[j]; k < outer[j + 1]; ++k) {
+      const int i = inner[k];
+      flow += (!kSplit || (i >= first && i < last) ? x[i] : outside[i]) * rate(k);
+    }
+    return flow;
+  }
+
+  template <bool kSplit, class Rate>
+  static SweepResult SweepWith(const int* outer, const int* inner, const Rate& rate,
+                               const double* exit, double* x, const double* outside, double omega,
+                               int first, int last) {
+    // Locals, not the caller's: they stay in registers.
+    double change = 0.0;
+    double sum = 0.0;
+    for (int j = first; j < last; ++j) {
+      double v = Flow<kSplit>(outer, inner, rate, x, outside, first, last, j) / exit[j];
+      if (omega != 1.0) v = (1.0 - omega) * x[j] + omega * v;
+      // Relative to the new value; over-relaxation can make it negative for a
+      // sweep, which must count as a change (not as none).
+      if (v != 0.0) change = std::max(change, std::abs(v - x[j]) / std::abs(v));
+      x[j] = v;
+      sum += v;
+    }
+    return {change, sum};
+  }
+
+  /// Calls f(rate) with rate(k) the rate of edge k, read as stored here.
+  template <class F>
+  void WithRates(const Ctmc& ctmc, F&& f) const {
+    const double* t = table_.data();
+    if (codes8_ != nullptr) {
+      const std::uint8_t* c = codes8_;
+      f([t, c](int k) { return t[c[k]]; });
+    } else if (codes16_ != nullptr) {
+      const std::uint16_t* c = codes16_;
+      f([t, c](int k) { return t[c[k]]; });
+    } else {
+      const double* v = ctmc.rates.value.data();
+      f([v](int k) { return v[k]; });
+    }
+  }
+
   std::vector<double> table_;
-  std::vector<std::uint8_t> codes8_;
-  const std::uint16_t* codes16_ = nullptr;  // the matrix's codes or owned16_
+  // The matrix's codes or the owned ones; neither: read the matrix's values.
+  const std::uint8_t* codes8_ = nullptr;
+  const std::uint16_t* codes16_ = nullptr;
+  std::vector<std::uint8_t> owned8_;
   std::vector<std::uint16_t> owned16_;
-  int width_ = 0;  // 0: read the matrix's values
 };
 
 }  // namespace petrel::cortex::gspn_internal

@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <utility>
 
 #include <Eigen/IterativeLinearSolvers>
@@ -20,6 +22,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kAutoOmega = 1.2;
+// kAuto starts with Gauss-Seidel when less jump probability per state than
+// this leads against the state order (FlowAgainst()): 0.04 on the polling
+// system in its marking order, 0.25 in its explored one, 0.27 on Kanban.
+constexpr double kNearlyForward = 0.1;
 
 class ProgressTimer {
  public:
@@ -103,7 +109,8 @@ class IterativeSolve {
         codes_(ctmc),
         timer_(options),
         max_exit_(*std::max_element(ctmc.exit_rates.begin(), ctmc.exit_rates.end())),
-        x_(Eigen::VectorXd::Constant(ctmc.num_states(), 1.0 / ctmc.num_states())) {}
+        x_(Eigen::VectorXd::Constant(ctmc.num_states(), 1.0 / ctmc.num_states())),
+        bounds_(Blocks(ctmc, options)) {}
 
   /// Gauss-Seidel (SOR with @p omega) from the current vector. With
   /// @p may_give_up, returns kDiverged as soon as a sweep changes the
@@ -115,8 +122,7 @@ class IterativeSolve {
     const std::string name = SorName(omega);
     method_ = name;
     const int n = ctmc_.num_states();
-    const double* exit = ctmc_.exit_rates.data();
-    double* xs = x_.data();
+    if (bounds_.size() > 2) old_ = x_;
     double best_change = std::numeric_limits<double>::infinity();
     // best[k]: the best residual after k * kCheckEvery sweeps of this attempt;
     // residual: the last one computed (what progress reports between checks).
@@ -125,19 +131,7 @@ class IterativeSolve {
     bool told = false;
     for (long long sweep = 1; iterations_ < options_.max_iterations; ++sweep) {
       ++iterations_;
-      double change = 0.0;
-      double sum = 0.0;
-      // Gauss-Seidel: column j reads the x[i] already updated in this sweep.
-      codes_.Columns(ctmc_, xs, [&](int j, double flow) {
-        double v = flow / exit[j];
-        if (omega != 1.0) v = (1.0 - omega) * xs[j] + omega * v;
-        // Relative to the new value; over-relaxation can make it negative for a
-        // sweep, which must count as a change (not as none).
-        if (v != 0.0) change = std::max(change, std::abs(v - xs[j]) / std::abs(v));
-        xs[j] = v;
-        sum += v;
-      });
-      x_ /= sum;
+      const double change = SweepOnce(omega);
       if (may_give_up && omega != 1.0 && sweep > 10 && !(change <= 10.0 * best_change)) {
         Notice(name + " diverges (a sweep changed the solution " + Scientific(change) +
                " against " + Scientific(best_change) + " at best) after " + std::to_string(sweep) +
@@ -265,7 +259,88 @@ class IterativeSolve {
  private:
   static constexpr int kCheckEvery = 10;
 
-  double Residual() const { return codes_.Residual(ctmc_, x_.data()) / max_exit_; }
+  /// The block boundaries: bounds_[b] to bounds_[b + 1] for block b, each
+  /// with about the same number of edges, one block per thread.
+  static std::vector<int> Blocks(const Ctmc& ctmc, const SteadyStateOptions& options) {
+    const int n = ctmc.num_states();
+    int threads = options.threads;
+    if (threads <= 0) threads = std::min(2, static_cast<int>(std::thread::hardware_concurrency()));
+    if (n < options.parallel_states) threads = 1;
+    threads = std::max(1, std::min(threads, n));
+    std::vector<int> bounds{0};
+    const int* outer = ctmc.rates.col_starts.data();
+    for (int b = 1; b < threads; ++b) {
+      const long long edges = ctmc.num_edges() * b / threads;
+      const int j = static_cast<int>(std::lower_bound(outer, outer + n, edges) - outer);
+      if (j > bounds.back() && j < n) bounds.push_back(j);
+    }
+    bounds.push_back(n);
+    return bounds;
+  }
+
+  /// Runs body(b) for every block b, block 0 on this thread, the others each
+  /// on a thread of its own (or here, if no thread can be started).
+  template <class Body>
+  void OnBlocks(Body&& body) const {
+    const int blocks = static_cast<int>(bounds_.size()) - 1;
+    std::vector<std::thread> others;
+    int b = 1;
+    try {
+      for (; b < blocks; ++b) others.emplace_back([&body, b] { body(b); });
+    } catch (const std::system_error&) {
+      for (; b < blocks; ++b) body(b);
+    }
+    body(0);
+    for (std::thread& t : others) t.join();
+  }
+
+  /// One sweep of the current vector, normalized after it; returns its
+  /// largest relative change. With several blocks, each is swept on its own
+  /// thread in Gauss-Seidel order and reads the other blocks' values of the
+  /// previous sweep (old_): Jacobi between the blocks.
+  double SweepOnce(double omega) {
+    double* x = x_.data();
+    const int blocks = static_cast<int>(bounds_.size()) - 1;
+    if (blocks == 1) {
+      const RateCodes::SweepResult r = codes_.Sweep(ctmc_, x, x, omega, 0, ctmc_.num_states());
+      x_ /= r.sum;
+      return r.change;
+    }
+    std::vector<RateCodes::SweepResult> parts(static_cast<std::size_t>(blocks));
+    const double* old = old_.data();
+    OnBlocks([&](int b) {
+      parts[static_cast<std::size_t>(b)] =
+          codes_.Sweep(ctmc_, x, old, omega, bounds_[static_cast<std::size_t>(b)],
+                       bounds_[static_cast<std::size_t>(b) + 1]);
+    });
+    double sum = 0.0;
+    double change = 0.0;
+    for (const RateCodes::SweepResult& r : parts) {
+      sum += r.sum;
+      change = std::max(change, r.change);
+    }
+    double* keep = old_.data();
+    OnBlocks([&](int b) {
+      for (int i = bounds_[static_cast<std::size_t>(b)];
+           i < bounds_[static_cast<std::size_t>(b) + 1]; ++i) {
+        keep[i] = x[i] /= sum;
+      }
+    });
+    return change;
+  }
+
+  /// ||x Q||_inf / max exit of the current vector (by blocks, in parallel).
+  double Residual() const {
+    const int blocks = static_cast<int>(bounds_.size()) - 1;
+    if (blocks == 1) return codes_.Residual(ctmc_, x_.data()) / max_exit_;
+    std::vector<double> parts(static_cast<std::size_t>(blocks));
+    OnBlocks([&](int b) {
+      parts[static_cast<std::size_t>(b)] =
+          codes_.Residual(ctmc_, x_.data(), bounds_[static_cast<std::size_t>(b)],
+                          bounds_[static_cast<std::size_t>(b) + 1]);
+    });
+    return *std::max_element(parts.begin(), parts.end()) / max_exit_;
+  }
   void Notice(const std::string& what) const {
     if (options_.notice) options_.notice(what);
   }
@@ -276,6 +351,8 @@ class IterativeSolve {
   ProgressTimer timer_;
   const double max_exit_;
   Eigen::VectorXd x_;
+  const std::vector<int> bounds_;
+  Eigen::VectorXd old_;  // with several blocks: x_ as the last sweep left it
   long long iterations_ = 0;
   std::string method_;
   std::string path_;
@@ -386,9 +463,16 @@ StationaryResult SolveIrreducible(const Ctmc& ctmc, const SteadyStateOptions& op
   }
   // kAuto: SOR(1.2) halves the sweeps on Kanban; Gauss-Seidel contracts where
   // over-relaxation does not; BiCGSTAB holds on stiff chains where both stall;
-  // the last Gauss-Seidel polishes the best vector until it converges.
-  if (solve.GaussSeidel(kAutoOmega, true) == Ending::kConverged) return solve.Result();
-  solve.Abandon();
+  // the last Gauss-Seidel polishes the best vector until it converges. In an
+  // order that nearly no jump leads against, Gauss-Seidel is close to a
+  // forward substitution and over-relaxing it overshoots (the polling system
+  // in its marking order: SOR(1.2) stalls for 50 sweeps, Gauss-Seidel
+  // converges in 47), so it goes first.
+  const bool forward = FlowAgainst(ctmc, [](int i, int j) { return i > j; }) < kNearlyForward;
+  if (!forward) {
+    if (solve.GaussSeidel(kAutoOmega, true) == Ending::kConverged) return solve.Result();
+    solve.Abandon();
+  }
   if (solve.GaussSeidel(1.0, true) == Ending::kConverged) return solve.Result();
   solve.Abandon();
   // BiCGSTAB stops on the residual alone; Gauss-Seidel then checks the change
@@ -474,29 +558,45 @@ Ctmc SubChain(const Ctmc& ctmc, const std::vector<int>& states) {
   std::vector<int> local(static_cast<std::size_t>(ctmc.num_states()), -1);
   for (int k = 0; k < m; ++k)
     local[static_cast<std::size_t>(states[static_cast<std::size_t>(k)])] = k;
-  const int* outer = ctmc.rates.col_starts.data();
-  const int* inner = ctmc.rates.row_index.data();
+  const RateMatrix& q = ctmc.rates;
+  const bool coded = q.coded();
   Ctmc sub;
   sub.exit_rates.resize(static_cast<std::size_t>(m));
+  sub.initial.resize(static_cast<std::size_t>(m));
   sub.rates.col_starts.assign(static_cast<std::size_t>(m) + 1, 0);
-  std::vector<std::pair<int, double>> column;
+  if (coded) sub.rates.table = q.table;
+  if (m == ctmc.num_states()) {  // a renumbering: as many edges
+    sub.rates.row_index.reserve(static_cast<std::size_t>(q.non_zeros()));
+    sub.rates.code8.reserve(q.code8.size());
+    sub.rates.code16.reserve(q.code16.size());
+    sub.rates.value.reserve(q.value.size());
+  }
+  std::vector<std::pair<int, int>> column;  // (local row, edge in ctmc)
   for (int lj = 0; lj < m; ++lj) {
     const int j = states[static_cast<std::size_t>(lj)];
     sub.exit_rates[static_cast<std::size_t>(lj)] = ctmc.exit_rates[static_cast<std::size_t>(j)];
+    sub.initial[static_cast<std::size_t>(lj)] = ctmc.initial[static_cast<std::size_t>(j)];
     column.clear();
-    for (int k = outer[j]; k < outer[j + 1]; ++k) {
-      const int li = local[static_cast<std::size_t>(inner[k])];
-      if (li >= 0) column.emplace_back(li, ctmc.rates.rate(k));
+    for (int k = q.col_starts[static_cast<std::size_t>(j)];
+         k < q.col_starts[static_cast<std::size_t>(j) + 1]; ++k) {
+      const int li = local[static_cast<std::size_t>(q.row_index[static_cast<std::size_t>(k)])];
+      if (li >= 0) column.emplace_back(li, k);
     }
     std::sort(column.begin(), column.end());  // renumbering may reorder the rows
-    for (const auto& [li, rate] : column) {
+    for (const auto& [li, k] : column) {
       sub.rates.row_index.push_back(li);
-      sub.rates.value.push_back(rate);
+      const auto e = static_cast<std::size_t>(k);
+      if (!q.code8.empty()) {
+        sub.rates.code8.push_back(q.code8[e]);
+      } else if (!q.code16.empty()) {
+        sub.rates.code16.push_back(q.code16[e]);
+      } else {
+        sub.rates.value.push_back(q.value[e]);
+      }
     }
     sub.rates.col_starts[static_cast<std::size_t>(lj) + 1] =
-        static_cast<int>(sub.rates.value.size());
+        static_cast<int>(sub.rates.row_index.size());
   }
-  sub.initial.assign(static_cast<std::size_t>(m), 1.0 / m);
   return sub;
 }
 

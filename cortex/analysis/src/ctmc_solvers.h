@@ -27,7 +27,7 @@ struct Components {
 };
 Components FindComponents(const Ctmc& ctmc);
 
-/// Whether every state can reach state 0 (with state 0 the only initial
+/// Whether every state can reach @p target (with target the only initial
 /// state, that means the chain is irreducible).
 bool AllReach(const Ctmc& ctmc, int target);
 
@@ -47,7 +47,9 @@ std::vector<double> SolveSojourn(const Ctmc& ctmc, const std::vector<char>& in_s
                                  const std::vector<double>& start,
                                  const SteadyStateOptions& options, long long* iterations);
 
-/// The sub-chain on @p states (which must be closed), renumbered in that order.
+/// The sub-chain on @p states (which must be closed), renumbered in that
+/// order: states[k] becomes state k, with its initial probability (the
+/// sub-chain's initial vector is not renormalized). Coded rates stay coded.
 Ctmc SubChain(const Ctmc& ctmc, const std::vector<int>& states);
 
 }  // namespace petrel::cortex::gspn_internal

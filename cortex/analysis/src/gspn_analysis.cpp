@@ -94,7 +94,14 @@ GspnAnalysisReport AnalyzeGspn(const ComposedNet& net, const GspnAnalysisRequest
 
   if (request.steady || request.absorption) {
     start = std::chrono::steady_clock::now();
-    const AbsorptionResult a = AnalyzeAbsorption(space.ctmc(), request.steady_options);
+    SteadyStateOptions options = request.steady_options;
+    const bool iterative =
+        options.method == SteadyStateMethod::kGaussSeidel ||
+        (options.method == SteadyStateMethod::kAuto && space.num_tangible() > options.direct_limit);
+    if (iterative && options.order.empty() && request.sweep_order != SweepOrderChoice::kExplored) {
+      options.order = space.SweepOrder(request.sweep_order == SweepOrderChoice::kMarking);
+    }
+    const AbsorptionResult a = AnalyzeAbsorption(space.ctmc(), options);
     report.steady_seconds = Seconds(start);
     report.has_steady = request.steady;
     const auto n = static_cast<Eigen::Index>(a.long_run.probabilities.size());

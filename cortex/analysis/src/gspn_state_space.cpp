@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 
@@ -21,11 +22,11 @@ using gspn_internal::MarkingTable;
 using gspn_internal::VanishingResolver;
 
 // Forward edges, row by row, in chunks that can be freed one by one while
-// the column-major matrix is assembled. A rate is kept as a 16-bit code
-// (RateDictionary) while there are at most 65 536 distinct rates, else as
-// itself; the matrix is coded the same way. 6 bytes per edge instead of 12,
-// in the exploration's edges and in the matrix, which coexist at the peak
-// of memory (Kanban N = 6: 111 M edges).
+// the column-major matrix is assembled. A rate is kept as a one-byte code
+// (RateDictionary) while there are at most 256 distinct rates, then as a
+// 16-bit code up to 65 536, else as itself; the matrix is coded the same way.
+// 5 bytes per edge instead of 12, in the exploration's edges and in the
+// matrix, which coexist at the peak of memory (Kanban N = 6: 111 M edges).
 class EdgeStore {
  public:
   static constexpr std::size_t kChunk = std::size_t{1} << 20;
@@ -34,34 +35,37 @@ class EdgeStore {
     if (targets_.empty() || targets_.back().size() == kChunk) {
       targets_.emplace_back();
       targets_.back().reserve(kChunk);
-      if (coded()) {
-        codes_.emplace_back();
-        codes_.back().reserve(kChunk);
-      } else {
-        rates_.emplace_back();
-        rates_.back().reserve(kChunk);
-      }
+      rates_.emplace_back();
+      rates_.back().reserve(kChunk * static_cast<std::size_t>(width_));
     }
     targets_.back().push_back(target);
-    if (coded()) {
-      if (const std::optional<std::uint16_t> code = dictionary_.Code(rate)) {
-        codes_.back().push_back(*code);
+    std::uint64_t word = 0;
+    if (width_ < 8) {
+      const std::optional<std::uint16_t> code = dictionary_.Code(rate);
+      if (!code) {
+        Widen(8);
       } else {
-        Decode();
-        rates_.back().push_back(rate);
+        if (*code >= 256 && width_ == 1) Widen(2);
+        word = *code;
       }
-    } else {
-      rates_.back().push_back(rate);
     }
-    ++size_;
+    if (width_ == 8) std::memcpy(&word, &rate, sizeof word);
+    std::vector<std::uint8_t>& chunk = rates_.back();
+    if (width_ == 1) {
+      chunk.push_back(static_cast<std::uint8_t>(word));
+    } else {
+      const std::size_t at = chunk.size();
+      chunk.resize(at + static_cast<std::size_t>(width_));
+      std::memcpy(chunk.data() + at, &word, static_cast<std::size_t>(width_));  // little-endian
+    }
+    if (++size_ > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
+      throw GspnError("more than 2^31 - 1 CTMC edges");
+    }
   }
   std::uint64_t size() const { return size_; }
 
   /// Column-major rates(i, j) from rows whose entries end at row_end[i].
-  RateMatrix Assemble(int n, const std::vector<std::uint64_t>& row_end) {
-    if (size_ > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
-      throw GspnError("more than 2^31 - 1 CTMC edges");
-    }
+  RateMatrix Assemble(int n, const std::vector<std::uint32_t>& row_end) {
     std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
     for (const auto& chunk : targets_) {
       for (std::uint32_t j : chunk) ++start[j + 1];
@@ -69,57 +73,110 @@ class EdgeStore {
     for (int j = 0; j < n; ++j) start[static_cast<std::size_t>(j) + 1] += start[j];
     RateMatrix m;
     m.col_starts = start;
-    m.row_index.resize(static_cast<std::size_t>(size_));
-    if (coded()) {
-      m.code.resize(static_cast<std::size_t>(size_));
-      m.table = dictionary_.table();
+    const auto edges = static_cast<std::size_t>(size_);
+    m.row_index.resize(edges);
+    if (width_ == 1) {
+      m.code8.resize(edges);
+    } else if (width_ == 2) {
+      m.code16.resize(edges);
     } else {
-      m.value.resize(static_cast<std::size_t>(size_));
+      m.value.resize(edges);
     }
+    if (width_ < 8) m.table = dictionary_.table();
     int* inner = m.row_index.data();
-    std::uint64_t e = 0;
+    std::uint32_t e = 0;
     int row = 0;
     for (std::size_t c = 0; c < targets_.size(); ++c) {
+      const std::uint8_t* bytes = rates_[c].data();
       for (std::size_t k = 0; k < targets_[c].size(); ++k, ++e) {
         while (row_end[static_cast<std::size_t>(row)] <= e) ++row;
-        const int pos = start[targets_[c][k]]++;
+        const auto pos = static_cast<std::size_t>(start[targets_[c][k]]++);
         inner[pos] = row;
-        if (coded()) {
-          m.code[static_cast<std::size_t>(pos)] = codes_[c][k];
+        if (width_ == 1) {
+          m.code8[pos] = bytes[k];
+        } else if (width_ == 2) {
+          std::memcpy(&m.code16[pos], bytes + 2 * k, 2);
         } else {
-          m.value[static_cast<std::size_t>(pos)] = rates_[c][k];
+          std::memcpy(&m.value[pos], bytes + 8 * k, 8);
         }
       }
       std::vector<std::uint32_t>().swap(targets_[c]);
-      if (coded()) {
-        std::vector<std::uint16_t>().swap(codes_[c]);
-      } else {
-        std::vector<double>().swap(rates_[c]);
-      }
+      std::vector<std::uint8_t>().swap(rates_[c]);
     }
     return m;
   }
 
  private:
-  bool coded() const { return !decoded_; }
-
-  // Too many distinct rates: every code so far becomes its rate.
-  void Decode() {
-    for (const auto& chunk : codes_) {
-      rates_.emplace_back();
-      rates_.back().reserve(kChunk);
-      for (std::uint16_t c : chunk) rates_.back().push_back(dictionary_.table()[c]);
+  // Re-encodes every rate so far in @p width bytes: 2 (a 16-bit code) or 8
+  // (the rate itself, when a code no longer fits in 16 bits).
+  void Widen(int width) {
+    for (std::vector<std::uint8_t>& chunk : rates_) {
+      const std::size_t count = chunk.size() / static_cast<std::size_t>(width_);
+      std::vector<std::uint8_t> wider;
+      wider.reserve(kChunk * static_cast<std::size_t>(width));
+      wider.resize(count * static_cast<std::size_t>(width));
+      for (std::size_t k = 0; k < count; ++k) {
+        std::uint64_t code = 0;
+        std::memcpy(&code, chunk.data() + k * static_cast<std::size_t>(width_),
+                    static_cast<std::size_t>(width_));
+        std::uint64_t word = code;
+        if (width == 8) std::memcpy(&word, &dictionary_.table()[code], sizeof word);
+        std::memcpy(wider.data() + k * static_cast<std::size_t>(width), &word,
+                    static_cast<std::size_t>(width));
+      }
+      chunk.swap(wider);
     }
-    std::vector<std::vector<std::uint16_t>>().swap(codes_);
-    decoded_ = true;
+    width_ = width;
   }
 
   std::vector<std::vector<std::uint32_t>> targets_;
-  std::vector<std::vector<std::uint16_t>> codes_;  // while coded()
-  std::vector<std::vector<double>> rates_;         // once decoded
+  std::vector<std::vector<std::uint8_t>> rates_;  // width_ bytes per edge
   gspn_internal::RateDictionary dictionary_;
-  bool decoded_ = false;
+  int width_ = 1;
   std::uint64_t size_ = 0;
+};
+
+// A key whose lexicographic order (word 0 first, unsigned) is the order of
+// the markings by place, place 0 most significant: place 0 in the top bits
+// of word 0, the next places below it, a place that does not fit in the rest
+// of a word starting the next one.
+class MarkingKeys {
+ public:
+  explicit MarkingKeys(const std::vector<int>& bits) : bits_(bits) {
+    int free = 64;
+    for (int b : bits_) {
+      if (b > free) {
+        ++words_;
+        free = 64;
+      }
+      free -= b;
+    }
+  }
+  int words() const { return words_; }
+  void Make(const int* tokens, std::uint64_t* key) const {
+    std::fill(key, key + words_, std::uint64_t{0});
+    int word = 0;
+    int free = 64;
+    for (std::size_t p = 0; p < bits_.size(); ++p) {
+      if (bits_[p] > free) {
+        ++word;
+        free = 64;
+      }
+      free -= bits_[p];
+      key[word] |= static_cast<std::uint64_t>(tokens[p]) << free;
+    }
+  }
+  /// Whether key @p a comes before key @p b (larger counts first).
+  bool Before(const std::uint64_t* a, const std::uint64_t* b) const {
+    for (int w = 0; w < words_; ++w) {
+      if (a[w] != b[w]) return a[w] > b[w];
+    }
+    return false;
+  }
+
+ private:
+  std::vector<int> bits_;
+  int words_ = 1;
 };
 
 int BitsFor(int value) {
@@ -172,7 +229,7 @@ GspnStateSpace GspnStateSpace::Build(const PetriNet& net, const StateSpaceOption
   }
 
   EdgeStore edges;
-  std::vector<std::uint64_t> row_end;
+  std::vector<std::uint32_t> row_end;  // edges are at most 2^31 - 1 (EdgeStore::Push())
   std::vector<double> exit;
   std::vector<int> tokens(static_cast<std::size_t>(places));
   std::vector<int> next(static_cast<std::size_t>(places));
@@ -252,7 +309,7 @@ GspnStateSpace GspnStateSpace::Build(const PetriNet& net, const StateSpaceOption
       edges.Push(out[k].first, rate);
       sum += rate;
     }
-    row_end.push_back(edges.size());
+    row_end.push_back(static_cast<std::uint32_t>(edges.size()));
     exit.push_back(sum);
     if (options.progress && (s & 1023u) == 0) {
       const auto now = std::chrono::steady_clock::now();
@@ -326,11 +383,48 @@ std::vector<double> GspnStateSpace::TransitionRates(TransitionId id) const {
   return rates;
 }
 
+std::vector<int> GspnStateSpace::SweepOrder(bool always) const {
+  const Ctmc& c = impl_->ctmc;
+  const int n = c.num_states();
+  if (n < 2) return {};
+  const MarkingKeys keys(impl_->codec.all_bits());
+  const auto words = static_cast<std::size_t>(keys.words());
+  std::vector<int> tokens(static_cast<std::size_t>(num_places()));
+  auto key_of = [&](int s, std::uint64_t* key) {
+    Tokens(s, tokens.data());
+    keys.Make(tokens.data(), key);
+  };
+  std::vector<std::uint64_t> ki(words);
+  std::vector<std::uint64_t> kj(words);
+  if (!always) {
+    const double against_explored =
+        gspn_internal::FlowAgainst(c, [](int i, int j) { return i > j; });
+    const double against_marking = gspn_internal::FlowAgainst(c, [&](int i, int j) {
+      key_of(i, ki.data());
+      key_of(j, kj.data());
+      return keys.Before(kj.data(), ki.data());
+    });
+    if (!(against_marking < 0.5 * against_explored)) return {};
+  }
+  std::vector<std::uint64_t> all(static_cast<std::size_t>(n) * words);
+  for (int s = 0; s < n; ++s) key_of(s, all.data() + static_cast<std::size_t>(s) * words);
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int s = 0; s < n; ++s) order[static_cast<std::size_t>(s)] = s;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return keys.Before(all.data() + static_cast<std::size_t>(a) * words,
+                       all.data() + static_cast<std::size_t>(b) * words);
+  });
+  return order;
+}
+
 std::size_t GspnStateSpace::memory_bytes() const {
   const Ctmc& c = impl_->ctmc;
   return impl_->states.capacity() * sizeof(std::uint64_t) +
          static_cast<std::size_t>(c.rates.non_zeros()) *
-             ((c.rates.coded() ? sizeof(std::uint16_t) : sizeof(double)) + sizeof(int)) +
+             ((!c.rates.code8.empty()    ? sizeof(std::uint8_t)
+               : !c.rates.code16.empty() ? sizeof(std::uint16_t)
+                                         : sizeof(double)) +
+              sizeof(int)) +
          static_cast<std::size_t>(c.num_states()) * (3 * sizeof(double) + sizeof(int));
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -16,11 +18,42 @@ SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& o
   gspn_internal::CheckShape(ctmc);
   const int n = ctmc.num_states();
   if (n == 0) throw std::invalid_argument("a chain without states has no steady state");
+  const bool iterative = options.method == SteadyStateMethod::kGaussSeidel ||
+                         (options.method == SteadyStateMethod::kAuto && n > options.direct_limit);
+  if (!options.order.empty()) {
+    const std::vector<int>& order = options.order;
+    std::vector<char> seen(static_cast<std::size_t>(n), 0);
+    bool permutation = order.size() == static_cast<std::size_t>(n);
+    for (std::size_t k = 0; permutation && k < order.size(); ++k) {
+      permutation = order[k] >= 0 && order[k] < n && !seen[static_cast<std::size_t>(order[k])];
+      if (permutation) seen[static_cast<std::size_t>(order[k])] = 1;
+    }
+    if (!permutation) {
+      throw std::invalid_argument("the sweep order is not a permutation of the " +
+                                  std::to_string(n) + " states");
+    }
+    // The direct solver does not sweep: no copy for it.
+    if (iterative) {
+      SteadyStateOptions unordered = options;
+      unordered.order.clear();
+      SteadyStateResult r = SolveSteadyState(gspn_internal::SubChain(ctmc, order), unordered);
+      std::vector<double> probabilities(order.size());
+      std::vector<double> sojourn(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        probabilities[static_cast<std::size_t>(order[k])] = r.probabilities[k];
+        sojourn[static_cast<std::size_t>(order[k])] = r.sojourn[k];
+      }
+      r.probabilities = std::move(probabilities);
+      r.sojourn = std::move(sojourn);
+      return r;
+    }
+  }
   SteadyStateResult out;
   out.sojourn.assign(static_cast<std::size_t>(n), 0.0);
-  // The usual case: the initial state is state 0 and every state reaches it.
-  const bool single_start = ctmc.initial[0] == 1.0;
-  if (single_start && gspn_internal::AllReach(ctmc, 0)) {
+  // The usual case: one initial state, which every state reaches.
+  const auto first = std::find(ctmc.initial.begin(), ctmc.initial.end(), 1.0);
+  const int start = static_cast<int>(first - ctmc.initial.begin());
+  if (first != ctmc.initial.end() && gspn_internal::AllReach(ctmc, start)) {
     gspn_internal::StationaryResult r = gspn_internal::SolveIrreducible(ctmc, options);
     out.probabilities.assign(r.pi.data(), r.pi.data() + r.pi.size());
     out.residual = r.residual;

@@ -183,6 +183,38 @@ TEST(GspnStateSpaceTest, WidensPackedMarkings) {
   EXPECT_EQ(largest, 1000);
 }
 
+// A birth-death chain 0..k whose deaths are infinite-server (rate n in state
+// n): k + 1 distinct rates, kept in one-byte codes up to 256, in two bytes up
+// to 65 536, as values beyond.
+TEST(GspnStateSpaceTest, CodesRatesInOneOrTwoBytesOrKeepsThem) {
+  for (const int k : {100, 1000, 70000}) {
+    PetriNet net("birth-death");
+    const PlaceId p = net.AddPlace("p", 0);
+    const TransitionId birth = Timed(&net, "birth", 0.5);
+    net.AddArc(birth, p);
+    net.AddInhibitorArc(p, birth, k);
+    Transition death;
+    death.name = "death";
+    death.timed = true;
+    death.infinite_server = true;
+    const TransitionId d = net.AddTransition(death);
+    net.AddArc(p, d);
+    const GspnStateSpace dut = GspnStateSpace::Build(net);
+    ASSERT_EQ(dut.num_tangible(), k + 1);
+    const RateMatrix& q = dut.ctmc().rates;
+    EXPECT_EQ(!q.code8.empty(), k < 256) << k;
+    EXPECT_EQ(!q.code16.empty(), k >= 256 && k < 65536) << k;
+    EXPECT_EQ(!q.value.empty(), k >= 65536) << k;
+    for (int s = 0; s < dut.num_tangible(); ++s) {
+      const int n = dut.marking(s)[p];
+      for (int e = q.col_starts[s]; e < q.col_starts[s + 1]; ++e) {
+        const int from = dut.marking(q.row_index[e])[p];
+        ASSERT_EQ(q.rate(e), from < n ? 0.5 : static_cast<double>(from)) << k;
+      }
+    }
+  }
+}
+
 TEST(GspnStateSpaceTest, StopsAtMaxStates) {
   PetriNet net("unbounded");
   const PlaceId p = net.AddPlace("p", 0);

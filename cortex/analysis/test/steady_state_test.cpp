@@ -268,6 +268,78 @@ TEST(SteadyStateTest, IterativeAndDirectAgreeOnKanban) {
   }
 }
 
+// The polling system's places follow PRISM's variables, and its fast switches
+// lead forward in the marking order: SweepOrder() proposes that order, and
+// the sweeps in it (on a renumbered copy) give the direct solver's answer in
+// the chain's own numbering, in fewer sweeps than the explored order. Kanban's
+// explored order is better than its marking order: none is proposed.
+TEST(SteadyStateTest, SweepsInTheMarkingOrderWhereItLeadsForward) {
+  const PetriNet net = Load("polling/polling-10.pnml");
+  const GspnStateSpace space = GspnStateSpace::Build(net);
+  const std::vector<int> order = space.SweepOrder();
+  ASSERT_EQ(order.size(), static_cast<std::size_t>(space.num_tangible()));
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int s = 0; s < space.num_tangible(); ++s) ASSERT_EQ(sorted[s], s);
+  // First the markings with the server polling station 1 (place 0 marked).
+  EXPECT_EQ(space.marking(order.front())[PlaceId(0)], 1);
+  EXPECT_EQ(space.marking(order.back())[PlaceId(0)], 0);
+
+  SteadyStateOptions direct;
+  direct.method = SteadyStateMethod::kDirect;
+  const SteadyStateResult exact = SolveSteadyState(space.ctmc(), direct);
+  SteadyStateOptions explored;
+  explored.direct_limit = 0;
+  const SteadyStateResult plain = SolveSteadyState(space.ctmc(), explored);
+  SteadyStateOptions ordered = explored;
+  ordered.order = order;
+  const SteadyStateResult dut = SolveSteadyState(space.ctmc(), ordered);
+  EXPECT_EQ(dut.method, "gauss-seidel");  // nearly forward: no over-relaxation
+  EXPECT_LT(dut.iterations, plain.iterations / 2);
+  EXPECT_LT(Distance(dut.probabilities, exact.probabilities), 1e-9);
+  EXPECT_NEAR(Sum(dut.probabilities), 1.0, 1e-12);
+
+  const GspnStateSpace kanban = GspnStateSpace::Build(Load("kanban/kanban-2.pnml"));
+  EXPECT_TRUE(kanban.SweepOrder().empty());
+}
+
+TEST(SteadyStateTest, RejectsAnOrderThatIsNotAPermutation) {
+  const Ctmc c = ChainOf(3, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 0, 1.0}});
+  SteadyStateOptions options;
+  for (const std::vector<int>& order :
+       {std::vector<int>{0, 1}, std::vector<int>{0, 1, 1}, std::vector<int>{0, 1, 3}}) {
+    options.order = order;
+    EXPECT_THROW(SolveSteadyState(c, options), std::invalid_argument);
+  }
+  options.order = {2, 0, 1};  // the direct solver ignores it
+  EXPECT_NEAR(SolveSteadyState(c, options).probabilities[1], 1.0 / 3.0, 1e-14);
+}
+
+// Two blocks swept on two threads, Jacobi between them: the same answer as the
+// direct solver on Kanban N = 2, and on the stiff coupled rings kAuto still
+// reaches it through its fallbacks.
+TEST(SteadyStateTest, BlockSweepsOnTwoThreadsGetTheDirectAnswer) {
+  SteadyStateOptions direct;
+  direct.method = SteadyStateMethod::kDirect;
+  SteadyStateOptions blocks;
+  blocks.direct_limit = 0;
+  blocks.threads = 2;
+  blocks.parallel_states = 0;
+  const PetriNet net = Load("kanban/kanban-2.pnml");
+  const GspnStateSpace space = GspnStateSpace::Build(net);
+  const SteadyStateResult exact = SolveSteadyState(space.ctmc(), direct);
+  const SteadyStateResult dut = SolveSteadyState(space.ctmc(), blocks);
+  EXPECT_EQ(dut.method, "sor(1.2)");
+  EXPECT_LT(Distance(exact.probabilities, dut.probabilities, true), 1e-9);
+  EXPECT_NEAR(Throughput(net, space, dut, "in1"), 0.17387170617784758, 1e-10);
+  EXPECT_NEAR(Throughput(net, space, dut, "exit4"), Throughput(net, space, dut, "in1"), 1e-10);
+
+  const Ctmc rings = TwoWeaklyCoupledRings();
+  const SteadyStateResult stiff = SolveSteadyState(rings, blocks);
+  EXPECT_LE(stiff.residual, 1e-10 * 2.0);
+  EXPECT_LT(Distance(stiff.probabilities, SolveSteadyState(rings, direct).probabilities), 1e-6);
+}
+
 // M/M/c/K: p_n = p_0 (l/m)^n / n! for n <= c, p_0 (l/m)^n / (c! c^(n-c)) above.
 TEST(SteadyStateTest, MatchesMmckClosedForm) {
   const PetriNet net = Load("queues/mmck.pnml");

@@ -234,14 +234,24 @@ TEST(PnetConvertTest, RewritesADialectKeepingTheNet) {
 TEST(PnetSolveTest, SaysWhyItLeavesAMethodEvenWhenQuiet) {
   const std::string net =
       std::string(PETREL_SOURCE_DIR) + "/cortex/nets/analysis/polling/polling-10.pnml";
-  const Result r =
-      Pnet("solve " + net + " --steady --quiet --json --measure 'w=prob(full1 && serve1==0)'");
+  const std::string args =
+      "solve " + net + " --steady --quiet --json --measure 'w=prob(full1 && serve1==0)'";
+  const Result r = Pnet(args + " --sweep-order explored");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["method"], "sor(1.2) > gauss-seidel");
   EXPECT_LE(j["residual"].get<double>(), 1e-10 * j["max_exit_rate"].get<double>());
   EXPECT_NEAR(j["steady"]["w"].get<double>(), 0.1402132815, 1e-9);
   EXPECT_THAT(r.err, HasSubstr("pnet: warning: steady state: sor(1.2) diverges"));
+  // By default it sweeps in the marking order, where Gauss-Seidel goes first
+  // and converges: nothing to say.
+  const Result ordered = Pnet(args);
+  ASSERT_EQ(ordered.status, 0) << ordered.err;
+  const nlohmann::json k = nlohmann::json::parse(ordered.out);
+  EXPECT_EQ(k["method"], "gauss-seidel");
+  EXPECT_LT(k["iterations"].get<int>(), j["iterations"].get<int>() / 2);
+  EXPECT_NEAR(k["steady"]["w"].get<double>(), 0.1402132815, 1e-9);
+  EXPECT_EQ(ordered.err, "");
 }
 
 // `pnet simulate`: intervals in JSON, the same answer for the same seed, a

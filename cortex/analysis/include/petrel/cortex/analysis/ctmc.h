@@ -25,24 +25,27 @@ namespace petrel::cortex {
 ///
 /// The rates are stored either as `value` (one double per edge) or, when the
 /// chain has at most 65 536 distinct rates, coded: `value` is empty and the
-/// rate of edge k is table[code[k]]. A GSPN's state space is coded (6 bytes
-/// per edge instead of 12: Kanban N = 6 has 111 M edges); read a rate with
-/// rate(k) to serve both.
+/// rate of edge k is table[code8[k]] (at most 256 distinct rates) or
+/// table[code16[k]]. A GSPN's state space is coded (5 or 6 bytes per edge
+/// instead of 12: Kanban N = 6 has 111 M edges, 13 distinct rates); read a
+/// rate with rate(k) to serve all three.
 struct RateMatrix {
-  std::vector<int> col_starts{0};   ///< n + 1 offsets into row_index (and value or code)
-  std::vector<int> row_index;       ///< source state of each edge
-  std::vector<double> value;        ///< rate of each edge; empty when coded
-  std::vector<std::uint16_t> code;  ///< when coded: index into table of each edge's rate
-  std::vector<double> table;        ///< when coded: the distinct rates
+  std::vector<int> col_starts{0};     ///< n + 1 offsets into row_index (and value or code)
+  std::vector<int> row_index;         ///< source state of each edge
+  std::vector<double> value;          ///< rate of each edge; empty when coded
+  std::vector<std::uint8_t> code8;    ///< when coded in a byte: index into table per edge
+  std::vector<std::uint16_t> code16;  ///< when coded in two bytes: index into table per edge
+  std::vector<double> table;          ///< when coded: the distinct rates
 
   /// n, the number of rows and of columns.
   int size() const { return static_cast<int>(col_starts.size()) - 1; }
   long long non_zeros() const { return static_cast<long long>(row_index.size()); }
-  bool coded() const { return value.empty() && !code.empty(); }
+  bool coded() const { return value.empty() && (!code8.empty() || !code16.empty()); }
   /// The rate of edge @p k. @pre 0 <= k < non_zeros().
   double rate(long long k) const {
     const auto i = static_cast<std::size_t>(k);
-    return coded() ? table[code[i]] : value[i];
+    if (!code8.empty()) return table[code8[i]];
+    return code16.empty() ? value[i] : table[code16[i]];
   }
   /// The rate from state @p i to state @p j, 0 if there is no such edge
   /// (searches column j). @pre 0 <= i, j < size().

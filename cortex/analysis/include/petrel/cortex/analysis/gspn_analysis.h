@@ -17,13 +17,23 @@
 
 namespace petrel::cortex {
 
+/// The order of the steady-state sweeps (GspnStateSpace::SweepOrder()).
+enum class SweepOrderChoice {
+  kAuto,      ///< the marking order where the chain leads forward in it, else the explored one
+  kExplored,  ///< breadth-first, as explored
+  kMarking,   ///< by marking, the first place most significant
+};
+
 struct GspnAnalysisRequest {
   bool steady = false;
   std::vector<double> times;  ///< transient analysis at these times (none: skipped)
   bool absorption = false;
   std::vector<std::string> measures;  ///< `NAME=EXPR` (see ParseMeasure())
   StateSpaceOptions space;
+  /// Without an `order` of its own, the steady state is swept in the order
+  /// `sweep_order` picks when the chain is solved iteratively.
   SteadyStateOptions steady_options;
+  SweepOrderChoice sweep_order = SweepOrderChoice::kAuto;
   TransientOptions transient_options;
 };
 

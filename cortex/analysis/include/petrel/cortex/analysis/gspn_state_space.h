@@ -81,6 +81,16 @@ class GspnStateSpace {
   /// Bytes held by the chain and the stored markings.
   std::size_t memory_bytes() const;
 
+  /// An order in which to sweep the states (SteadyStateOptions::order): the
+  /// states sorted by marking, the net's first place most significant and
+  /// larger counts first (PRISM's variable order for nets whose places follow
+  /// its variables), when the chain's jumps lead against that order with less
+  /// than half the probability they lead against the explored (breadth-first)
+  /// one, or with @p always; else empty, the explored order. The comparison
+  /// reads at most about 65 536 states' columns; the sort is made only when
+  /// the marking order is taken.
+  std::vector<int> SweepOrder(bool always = false) const;
+
  private:
   struct Impl;
   explicit GspnStateSpace(std::unique_ptr<Impl> impl);

@@ -53,12 +53,28 @@ struct SteadyStateOptions {
   /// says so (`notice`). Contracting slower than that would take more than
   /// 1 600 sweeps for ten decades.
   int stall_window = 50;
+  /// Threads for the Gauss-Seidel and SOR sweeps of chains of at least
+  /// `parallel_states` states (0: two, or one on a single core). With k > 1
+  /// the states are cut into k blocks of about as many edges each, swept at
+  /// once: Gauss-Seidel within a block, which reads the other blocks' values
+  /// of the previous sweep (Jacobi between blocks). A sweep then takes about
+  /// 1/k of the time on k free cores, and more sweeps are needed (Kanban
+  /// N = 5: 108 instead of 90); on a machine whose cores are busy it is
+  /// slower, hence one by default (docs/measurements-gspn.md).
+  int threads = 1;
+  int parallel_states = 100000;
   /// Called about every `progress_period_ms` while iterating. Nullable.
   std::function<void(const SolverProgress&)> progress;
   int progress_period_ms = 1000;
   /// Called with one sentence when a method stalls, diverges or is abandoned
   /// (whether or not progress is reported). Nullable.
   std::function<void(const std::string&)> notice;
+  /// Empty, or a permutation of the states: the order in which the iterative
+  /// methods sweep them (Gauss-Seidel's speed depends on it: the fewer rates
+  /// lead against the order, the fewer sweeps). The chain is then solved as a
+  /// renumbered copy, order[k] becoming state k; the result is in the chain's
+  /// own numbering. GspnStateSpace::SweepOrder() proposes one.
+  std::vector<int> order;
 };
 
 struct SteadyStateResult {
@@ -82,7 +98,8 @@ struct SteadyStateResult {
 /// distributions, weighted by the probability of reaching each.
 /// @throws std::runtime_error if the iterative method does not converge in
 /// `max_iterations`; std::invalid_argument for an omega outside (0, 2), a
-/// chain without states, or one whose vectors' sizes disagree.
+/// chain without states, one whose vectors' sizes disagree, or an `order`
+/// that is not a permutation of its states.
 SteadyStateResult SolveSteadyState(const Ctmc& ctmc, const SteadyStateOptions& options = {});
 
 }  // namespace petrel::cortex
