@@ -9,7 +9,11 @@
 
 namespace petrel::cortex::gspn_internal {
 
-/// Where each place's count lives in a packed marking.
+/// Where each place's count lives in a packed marking: the places in order,
+/// from the top bits of word 0 down, a place that does not fit in the rest of
+/// a word starting the next one. Packed markings compared word by word (word 0
+/// first, unsigned) are thus in the order of their counts, place 0 most
+/// significant (GspnStateSpace::SweepOrder()).
 class MarkingCodec {
  public:
   MarkingCodec() = default;
@@ -57,7 +61,7 @@ class MarkingCodec {
         used = 0;
       }
       word_[p] = word;
-      shift_[p] = used;
+      shift_[p] = 64 - used - bits[p];
       mask_[p] = (std::uint64_t{1} << bits[p]) - 1;
       used += bits[p];
     }

@@ -136,49 +136,6 @@ class EdgeStore {
   std::uint64_t size_ = 0;
 };
 
-// A key whose lexicographic order (word 0 first, unsigned) is the order of
-// the markings by place, place 0 most significant: place 0 in the top bits
-// of word 0, the next places below it, a place that does not fit in the rest
-// of a word starting the next one.
-class MarkingKeys {
- public:
-  explicit MarkingKeys(const std::vector<int>& bits) : bits_(bits) {
-    int free = 64;
-    for (int b : bits_) {
-      if (b > free) {
-        ++words_;
-        free = 64;
-      }
-      free -= b;
-    }
-  }
-  int words() const { return words_; }
-  void Make(const int* tokens, std::uint64_t* key) const {
-    std::fill(key, key + words_, std::uint64_t{0});
-    int word = 0;
-    int free = 64;
-    for (std::size_t p = 0; p < bits_.size(); ++p) {
-      if (bits_[p] > free) {
-        ++word;
-        free = 64;
-      }
-      free -= bits_[p];
-      key[word] |= static_cast<std::uint64_t>(tokens[p]) << free;
-    }
-  }
-  /// Whether key @p a comes before key @p b (larger counts first).
-  bool Before(const std::uint64_t* a, const std::uint64_t* b) const {
-    for (int w = 0; w < words_; ++w) {
-      if (a[w] != b[w]) return a[w] > b[w];
-    }
-    return false;
-  }
-
- private:
-  std::vector<int> bits_;
-  int words_ = 1;
-};
-
 int BitsFor(int value) {
   int bits = 1;
   while (bits < 31 && (static_cast<std::int64_t>(value) >> bits) != 0) ++bits;
@@ -387,33 +344,28 @@ std::vector<int> GspnStateSpace::SweepOrder(bool always) const {
   const Ctmc& c = impl_->ctmc;
   const int n = c.num_states();
   if (n < 2) return {};
-  const MarkingKeys keys(impl_->codec.all_bits());
-  const auto words = static_cast<std::size_t>(keys.words());
-  std::vector<int> tokens(static_cast<std::size_t>(num_places()));
-  auto key_of = [&](int s, std::uint64_t* key) {
-    Tokens(s, tokens.data());
-    keys.Make(tokens.data(), key);
+  // The packed markings compared word by word are in the marking order
+  // (MarkingCodec): larger counts first.
+  const auto words = static_cast<std::size_t>(impl_->words);
+  const std::uint64_t* packed = impl_->states.data();
+  auto before = [&](int a, int b) {
+    const std::uint64_t* x = packed + static_cast<std::size_t>(a) * words;
+    const std::uint64_t* y = packed + static_cast<std::size_t>(b) * words;
+    for (std::size_t w = 0; w < words; ++w) {
+      if (x[w] != y[w]) return x[w] > y[w];
+    }
+    return false;
   };
-  std::vector<std::uint64_t> ki(words);
-  std::vector<std::uint64_t> kj(words);
   if (!always) {
     const double against_explored =
         gspn_internal::FlowAgainst(c, [](int i, int j) { return i > j; });
-    const double against_marking = gspn_internal::FlowAgainst(c, [&](int i, int j) {
-      key_of(i, ki.data());
-      key_of(j, kj.data());
-      return keys.Before(kj.data(), ki.data());
-    });
+    const double against_marking =
+        gspn_internal::FlowAgainst(c, [&](int i, int j) { return before(j, i); });
     if (!(against_marking < 0.5 * against_explored)) return {};
   }
-  std::vector<std::uint64_t> all(static_cast<std::size_t>(n) * words);
-  for (int s = 0; s < n; ++s) key_of(s, all.data() + static_cast<std::size_t>(s) * words);
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int s = 0; s < n; ++s) order[static_cast<std::size_t>(s)] = s;
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return keys.Before(all.data() + static_cast<std::size_t>(a) * words,
-                       all.data() + static_cast<std::size_t>(b) * words);
-  });
+  std::sort(order.begin(), order.end(), before);
   return order;
 }
 
