@@ -132,7 +132,10 @@ class MarkingTable {
     const std::uint32_t index = size_++;
     states_.insert(states_.end(), key, key + words_);
     slots_[pos] = Slot{tag, index};
-    if (static_cast<std::size_t>(size_) * 10 > slots_.size() * 6) Rehash(slots_.size() * 2);
+    // At most 3/4 full: linear probing then looks at 2.5 slots per hit on
+    // average, mostly in the same cache line, and Kanban N = 6's 11.3 M
+    // markings fit in 2^24 slots (268 MB) instead of 2^25.
+    if (static_cast<std::size_t>(size_) * 4 > slots_.size() * 3) Rehash(slots_.size() * 2);
     *inserted = true;
     return index;
   }
@@ -189,6 +192,9 @@ class MarkingTable {
     return true;
   }
   void Rehash(std::size_t capacity) {
+    // The slots are rebuilt from the states: free the old ones first (the
+    // largest rehash comes at the peak of the exploration's memory).
+    std::vector<Slot>().swap(slots_);
     slots_.assign(capacity, Slot{0, kEmpty});
     const std::size_t mask = capacity - 1;
     for (std::uint32_t i = 0; i < size_; ++i) {

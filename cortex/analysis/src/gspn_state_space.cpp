@@ -66,13 +66,15 @@ class EdgeStore {
 
   /// Column-major rates(i, j) from rows whose entries end at row_end[i].
   RateMatrix Assemble(int n, const std::vector<std::uint32_t>& row_end) {
-    std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
-    for (const auto& chunk : targets_) {
-      for (std::uint32_t j : chunk) ++start[j + 1];
-    }
-    for (int j = 0; j < n; ++j) start[static_cast<std::size_t>(j) + 1] += start[j];
     RateMatrix m;
-    m.col_starts = start;
+    // next[j]: where column j's next entry goes; once filled, the start of
+    // column j + 1, so that shifting it by one gives the column starts.
+    std::vector<int>& next = m.col_starts;
+    next.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (const auto& chunk : targets_) {
+      for (std::uint32_t j : chunk) ++next[j + 1];
+    }
+    for (int j = 0; j < n; ++j) next[static_cast<std::size_t>(j) + 1] += next[j];
     const auto edges = static_cast<std::size_t>(size_);
     m.row_index.resize(edges);
     if (width_ == 1) {
@@ -90,7 +92,7 @@ class EdgeStore {
       const std::uint8_t* bytes = rates_[c].data();
       for (std::size_t k = 0; k < targets_[c].size(); ++k, ++e) {
         while (row_end[static_cast<std::size_t>(row)] <= e) ++row;
-        const auto pos = static_cast<std::size_t>(start[targets_[c][k]]++);
+        const auto pos = static_cast<std::size_t>(next[targets_[c][k]]++);
         inner[pos] = row;
         if (width_ == 1) {
           m.code8[pos] = bytes[k];
@@ -103,6 +105,9 @@ class EdgeStore {
       std::vector<std::uint32_t>().swap(targets_[c]);
       std::vector<std::uint8_t>().swap(rates_[c]);
     }
+    for (int j = n; j > 0; --j)
+      next[static_cast<std::size_t>(j)] = next[static_cast<std::size_t>(j) - 1];
+    next[0] = 0;
     return m;
   }
 
@@ -287,9 +292,10 @@ GspnStateSpace GspnStateSpace::Build(const PetriNet& net, const StateSpaceOption
   impl->states.assign(context.tangible.state(0),
                       context.tangible.state(0) + static_cast<std::size_t>(n) * impl->words);
   context.tangible = MarkingTable(1);
+  exit.shrink_to_fit();  // before the peak of memory, the assembly
+  row_end.shrink_to_fit();
   impl->ctmc.rates = edges.Assemble(n, row_end);
   impl->ctmc.exit_rates = std::move(exit);
-  impl->ctmc.exit_rates.shrink_to_fit();
   impl->ctmc.initial.assign(static_cast<std::size_t>(n), 0.0);
   for (const auto& [state, p] : start) impl->ctmc.initial[state] += p;
   return GspnStateSpace(std::move(impl));
