@@ -122,6 +122,7 @@ class IterativeSolve {
     const std::string name = SorName(omega);
     method_ = name;
     const int n = ctmc_.num_states();
+    Normalize();
     if (bounds_.size() > 2) old_ = x_;
     double best_change = std::numeric_limits<double>::infinity();
     // best[k]: the best residual after k * kCheckEvery sweeps of this attempt;
@@ -183,6 +184,7 @@ class IterativeSolve {
     const int m = n - 1;
     const int* outer = ctmc_.rates.col_starts.data();
     const int* inner = ctmc_.rates.row_index.data();
+    Normalize();
     // Row j - 1 of the reduced system is column j of Q (the flow into j).
     Eigen::SparseMatrix<double, Eigen::RowMajor> a(m, m);
     a.reserve(Eigen::VectorXi::Constant(m, 1) + Eigen::Map<const Eigen::VectorXi>(outer + 2, m) -
@@ -243,6 +245,7 @@ class IterativeSolve {
 
   StationaryResult Result() {
     StationaryResult r;
+    Normalize();
     r.residual = codes_.Residual(ctmc_, x_.data());
     r.pi = std::move(x_);
     r.iterations = iterations_;
@@ -303,7 +306,11 @@ class IterativeSolve {
     const int blocks = static_cast<int>(bounds_.size()) - 1;
     if (blocks == 1) {
       const RateCodes::SweepResult r = codes_.Sweep(ctmc_, x, x, omega, 0, ctmc_.num_states());
-      x_ /= r.sum;
+      // A sweep is linear in x: its relative changes do not depend on the
+      // scale, so x_ is normalized only when it is read (a pass over n values
+      // saved per sweep), or when its scale strays.
+      total_ = r.sum;
+      if (!(std::abs(total_) > 1e-100 && std::abs(total_) < 1e100)) Normalize();
       return r.change;
     }
     std::vector<RateCodes::SweepResult> parts(static_cast<std::size_t>(blocks));
@@ -329,8 +336,16 @@ class IterativeSolve {
     return change;
   }
 
-  /// ||x Q||_inf / max exit of the current vector (by blocks, in parallel).
-  double Residual() const {
+  /// x_ /= its sum, if not done since the last sweep.
+  void Normalize() {
+    if (total_ != 1.0) x_ /= total_;
+    total_ = 1.0;
+  }
+
+  /// ||x Q||_inf / max exit of the current vector, normalized (by blocks, in
+  /// parallel).
+  double Residual() {
+    Normalize();
     const int blocks = static_cast<int>(bounds_.size()) - 1;
     if (blocks == 1) return codes_.Residual(ctmc_, x_.data()) / max_exit_;
     std::vector<double> parts(static_cast<std::size_t>(blocks));
@@ -351,6 +366,7 @@ class IterativeSolve {
   ProgressTimer timer_;
   const double max_exit_;
   Eigen::VectorXd x_;
+  double total_ = 1.0;  // the sum of x_: 1 once normalized
   const std::vector<int> bounds_;
   Eigen::VectorXd old_;  // with several blocks: x_ as the last sweep left it
   long long iterations_ = 0;
