@@ -377,6 +377,18 @@ TEST(SteadyStateTest, MixesBottomComponentsByReachProbability) {
   EXPECT_NEAR(dut.probabilities[3], 0.75 / 3.0, 1e-12);
   EXPECT_NEAR(dut.absorption_probability, 0.25, 1e-14);
   EXPECT_NEAR(dut.sojourn[0], 0.25, 1e-14);
+
+  // Swept in another order (the initial state last), iteratively: the same
+  // answer, in the chain's own numbering.
+  SteadyStateOptions ordered;
+  ordered.direct_limit = 0;
+  ordered.order = {3, 2, 1, 0};
+  const SteadyStateResult swept = SolveSteadyState(c, ordered);
+  EXPECT_EQ(swept.bottom_components, 2);
+  EXPECT_NEAR(swept.probabilities[1], 0.25, 1e-9);
+  EXPECT_NEAR(swept.probabilities[2], 0.75 * 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(swept.probabilities[3], 0.75 / 3.0, 1e-9);
+  EXPECT_NEAR(swept.sojourn[0], 0.25, 1e-9);
 }
 
 TEST(SteadyStateTest, RejectsBadOmega) {
