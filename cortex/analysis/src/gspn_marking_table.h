@@ -9,7 +9,11 @@
 
 namespace petrel::cortex::gspn_internal {
 
-/// Where each place's count lives in a packed marking.
+/// Where each place's count lives in a packed marking: the places in order,
+/// from the top bits of word 0 down, a place that does not fit in the rest of
+/// a word starting the next one. Packed markings compared word by word (word 0
+/// first, unsigned) are thus in the order of their counts, place 0 most
+/// significant (GspnStateSpace::SweepOrder()).
 class MarkingCodec {
  public:
   MarkingCodec() = default;
@@ -57,7 +61,7 @@ class MarkingCodec {
         used = 0;
       }
       word_[p] = word;
-      shift_[p] = used;
+      shift_[p] = 64 - used - bits[p];
       mask_[p] = (std::uint64_t{1} << bits[p]) - 1;
       used += bits[p];
     }
@@ -128,7 +132,10 @@ class MarkingTable {
     const std::uint32_t index = size_++;
     states_.insert(states_.end(), key, key + words_);
     slots_[pos] = Slot{tag, index};
-    if (static_cast<std::size_t>(size_) * 10 > slots_.size() * 6) Rehash(slots_.size() * 2);
+    // At most 3/4 full: linear probing then looks at 2.5 slots per hit on
+    // average, mostly in the same cache line, and Kanban N = 6's 11.3 M
+    // markings fit in 2^24 slots (268 MB) instead of 2^25.
+    if (static_cast<std::size_t>(size_) * 4 > slots_.size() * 3) Rehash(slots_.size() * 2);
     *inserted = true;
     return index;
   }
@@ -185,6 +192,9 @@ class MarkingTable {
     return true;
   }
   void Rehash(std::size_t capacity) {
+    // The slots are rebuilt from the states: free the old ones first (the
+    // largest rehash comes at the peak of the exploration's memory).
+    std::vector<Slot>().swap(slots_);
     slots_.assign(capacity, Slot{0, kEmpty});
     const std::size_t mask = capacity - 1;
     for (std::uint32_t i = 0; i < size_; ++i) {
