@@ -599,6 +599,37 @@ TEST(DynamicPass, TheSupporterAsksForALongPassAndTheAttackerKicksItToIt) {
 // The opponents' set pieces (thesis 3.3, table 9)
 //---------------------------------------------------------------------------------------------
 
+// The goalkeeper (BehaviorKeepGoal): a ball rolling at the goal mouth is
+// intercepted (BallShotAtOwnGoal, InterceptBall) and kept out, not covered
+// from a distance that lets the navigator step around it.
+TEST(Keeper, InterceptsAShotAtTheGoalMouth) {
+  MatchConfig c;
+  c.robots = {{kKeeper, {-8.6, 0.0, 0.0}, {-8.6, 0.0, 0.0}, true},
+              {kTaker, {4.0, -2.0, 0.0}, {-1.0, -2.0, 0.0}},
+              {kReceiver, {4.0, 2.0, 0.0}, {-1.0, 2.0, 0.0}}};
+  ScenarioMatch m(c);
+  m.world().PlaceBall({6.0, 0.0});
+  m.Referee(RefereeCommandKind::kStart);
+  m.RunFor(2.0);  // the keeper covers the goal from the ball far away
+  const double shot = m.seconds();
+  m.world().PlaceBall({-4.5, 0.6}, {-4.0, -0.3});
+  m.RunFor(3.0);
+  const double intercept = FirstAction(m, kKeeper, "InterceptBall");
+  EXPECT_GT(intercept, shot) << m.Trace(kKeeper);
+  EXPECT_LT(intercept, shot + 0.3) << m.Trace(kKeeper);
+  // The ball never crosses our goal line between the posts.
+  const wisdom::FieldGeometry& field = m.world().params().field;
+  for (const auto& [t, ball] : m.ball_track()) {
+    if (wisdom::ToSeconds(t) < shot || ball.x > -field.half_length()) continue;
+    ASSERT_GT(std::abs(ball.y), 0.5 * field.goal_width)
+        << "the shot went in at t = " << wisdom::ToSeconds(t) << "\n"
+        << m.Trace(kKeeper);
+  }
+  EXPECT_LT(m.ClosestBallApproach(kKeeper, Seconds(shot), Seconds(shot + 3.0)), 0.5)
+      << m.Trace(kKeeper);
+  ExpectCleanRun(m);
+}
+
 // The referee's STOP halts every robot in the tick it arrives, whatever the
 // robot is doing: positioning, inside the static pass (taking, receiving,
 // committed), in a dynamic pass, or playing on.

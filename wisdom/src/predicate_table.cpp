@@ -101,6 +101,8 @@ const std::vector<PredicateInfo>& AllPredicates() {
        &p::BallInOppGoalArea},
       {"BallCloseToOwnGoal", "the ball is near our goal: the supporter engages it", "3.3",
        &p::BallCloseToOwnGoal},
+      {"BallShotAtOwnGoal", "the ball rolls at our goal mouth: the keeper intercepts it",
+       "(new: the goalkeeper)", &p::BallShotAtOwnGoal},
       {"AttackerHasBall", "an active teammate holds the ball", "3.3", &p::AttackerHasBall},
       {"BallInOurPossession", "this robot or a teammate holds the ball", "table 17",
        &p::BallInOurPossession},

@@ -138,6 +138,30 @@ bool BallCloseToOwnGoal(const WorldModel& world, PredicateMemory* memory) {
                              &memory->ball_close_to_own_goal);
 }
 
+bool BallShotAtOwnGoal(const WorldModel& world, PredicateMemory* memory) {
+  const auto ball = world.BallOfTeam();
+  bool& shot = memory->ball_shot_at_own_goal;
+  if (!ball) {
+    shot = false;
+    return false;
+  }
+  const PredicateThresholds& t = world.thresholds();
+  const double line = -world.field().half_length();
+  const Vec2& p = ball->position;
+  const Vec2& v = ball->velocity;
+  const double speed = v.norm();
+  const double min_speed = shot ? t.shot_speed_off : t.shot_speed_on;
+  const double margin = shot ? t.shot_post_margin_off : t.shot_post_margin_on;
+  if (v.x >= 0.0 || speed < min_speed || p.x - line > t.shot_range) {
+    shot = false;
+    return false;
+  }
+  // Where the straight path meets our goal line.
+  const double y_at_line = p.y + v.y * (line - p.x) / v.x;
+  shot = std::abs(y_at_line) <= 0.5 * world.field().goal_width + margin;
+  return shot;
+}
+
 bool AttackerHasBall(const WorldModel& world, PredicateMemory* /*memory*/) {
   return internal::TeammateWithBall(world) != nullptr;
 }

@@ -237,6 +237,30 @@ TEST_F(BallTest, BallCloseToOwnGoalWithHysteresis) {
   EXPECT_FALSE(dut_.Eval("BallCloseToOwnGoal"));
 }
 
+// Our goal line is at x = -9, the posts at y = +-1.
+TEST_F(BallTest, BallShotAtOwnGoalWhenItRollsAtTheMouth) {
+  const auto shot = [&](Vec2 at, Vec2 velocity) {
+    own().ball = BallAt(at);
+    own().ball.velocity = velocity;
+    return dut_.Eval("BallShotAtOwnGoal");
+  };
+  EXPECT_FALSE(shot({-4.0, 0.0}, {0.0, 0.0}));   // lying still
+  EXPECT_TRUE(shot({-4.0, 0.0}, {-2.0, 0.0}));   // straight at the goal
+  EXPECT_FALSE(shot({-4.0, 0.0}, {2.0, 0.0}));   // away from it
+  EXPECT_FALSE(shot({-4.0, 0.0}, {-2.0, 1.0}));  // meets the line at y = 2.5
+  EXPECT_TRUE(shot({-4.0, 0.0}, {-2.0, 0.5}));   // at y = 1.25: within the 0.3 m margin
+  EXPECT_TRUE(shot({-4.0, 0.0}, {-2.0, 0.6}));   // at y = 1.5: held within 0.6 m
+  EXPECT_FALSE(shot({-4.0, 0.0}, {-2.0, 0.7}));  // at y = 1.75: off
+  EXPECT_FALSE(shot({-4.0, 0.0}, {-2.0, 0.6}));  // and not again at 1.5 before 1.3
+  EXPECT_TRUE(shot({-4.0, 0.0}, {-1.1, 0.0}));   // faster than 1 m/s starts it
+  EXPECT_TRUE(shot({-4.0, 0.0}, {-0.7, 0.0}));   // held above 0.6 m/s
+  EXPECT_FALSE(shot({-4.0, 0.0}, {-0.5, 0.0}));  // slower: over
+  EXPECT_FALSE(shot({-4.0, 0.0}, {-0.8, 0.0}));  // and 0.8 does not start it again
+  EXPECT_FALSE(shot({2.5, 0.0}, {-3.0, 0.0}));   // more than 9 m from our goal line
+  own().ball.confidence = 0.0;                   // nobody knows the ball
+  EXPECT_FALSE(dut_.Eval("BallShotAtOwnGoal"));
+}
+
 TEST_F(BallTest, PossessionAndLongPassWish) {
   EXPECT_FALSE(dut_.Eval("AttackerHasBall"));
   EXPECT_FALSE(dut_.Eval("BallInOurPossession"));

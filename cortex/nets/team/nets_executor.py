@@ -461,12 +461,18 @@ def keep_goal():
                "(`Move2StartPosition` is the keeper's place on the goal line).",
                "Holding the ball, the keeper kicks at once, whichever way it faces: turning "
                "first to the opponent goal (`TurnAroundBallToOppGoal`) lost the ball in front "
-               "of the goal to the baseline's swarm (docs/measurements-sim.md)."])
+               "of the goal to the baseline's swarm (docs/measurements-sim.md).",
+               "A ball rolling at the goal mouth (`BallShotAtOwnGoal`) is intercepted "
+               "(`InterceptBall`: the earliest point of its path the keeper reaches first, "
+               "then caught): `CoverGoal` keeps the ball as an obstacle to drive around, so "
+               "a keeper that only covered stepped aside from the shots it stood in front of "
+               "and deflected them in."])
     _dispatch(net, net.place("Select", 1), [
         (A("Kick"), ["HasBall"]),
         (A("Move2StartPosition"), ["!HasBall", "!BallPositionKnown"]),
-        (A("CoverGoal"), ["!HasBall", "BallPositionKnown", "!CloseToBall"]),
-        (A("CatchBall"), ["!HasBall", "BallPositionKnown", "CloseToBall"]),
+        (A("InterceptBall"), ["!HasBall", "BallPositionKnown", "BallShotAtOwnGoal"]),
+        (A("CoverGoal"), ["!HasBall", "BallPositionKnown", "!BallShotAtOwnGoal", "!CloseToBall"]),
+        (A("CatchBall"), ["!HasBall", "BallPositionKnown", "!BallShotAtOwnGoal", "CloseToBall"]),
     ])
     return net
 

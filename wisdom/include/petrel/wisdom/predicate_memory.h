@@ -78,6 +78,7 @@ struct PredicateMemory {
   bool opponent_at_ball = false;
   bool ball_in_opp_goal_area = false;
   bool ball_close_to_own_goal = false;
+  bool ball_shot_at_own_goal = false;
   bool shoot_in_range = false;
   bool shoot_aimed = false;
   bool near_opp_goal = false;

@@ -95,6 +95,15 @@ struct PredicateThresholds {
   /// BallCloseToOwnGoal: the supporter engages the ball inside this distance.
   double ball_near_own_goal_on = 4.0;
   double ball_near_own_goal_off = 4.5;
+  /// BallShotAtOwnGoal: the ball rolls at least this fast (on) / this fast
+  /// (off), within shot_range of our goal line, on a straight path that
+  /// crosses the line between the posts widened by shot_post_margin_on (on) /
+  /// _off (off): a shot the keeper must intercept rather than cover.
+  double shot_speed_on = 1.0;
+  double shot_speed_off = 0.6;
+  double shot_range = 9.0;
+  double shot_post_margin_on = 0.3;
+  double shot_post_margin_off = 0.6;
   /// BallInOppGoalArea: inside the area shrunk by this on entry, outside the
   /// area grown by this to leave; the robot may not enter the area.
   double goal_area_margin = 0.10;

@@ -48,6 +48,12 @@ bool BallInOppGoalArea(const WorldModel& world, PredicateMemory* memory);
 /// The team's ball is within ball_near_own_goal of our goal: the supporter
 /// engages it (thesis 3.3, BehaviorBaseSupport).
 bool BallCloseToOwnGoal(const WorldModel& world, PredicateMemory* memory);
+/// The team's ball is rolling at our goal: faster than shot_speed_on, within
+/// shot_range of our goal line, moving towards it on a path that crosses the
+/// line between the posts widened by shot_post_margin_on; holds (hysteresis)
+/// until slower than shot_speed_off or off the posts by shot_post_margin_off.
+/// The goalkeeper intercepts such a ball (BehaviorKeepGoal).
+bool BallShotAtOwnGoal(const WorldModel& world, PredicateMemory* memory);
 /// An active teammate holds the ball (the attacker, whoever it is).
 bool AttackerHasBall(const WorldModel& world, PredicateMemory* memory);
 /// HasBall or AttackerHasBall.
