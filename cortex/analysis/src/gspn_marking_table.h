@@ -4,8 +4,14 @@
 // an open-addressing hash set of them that hands out dense indices.
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <vector>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace petrel::cortex::gspn_internal {
 
@@ -73,6 +79,46 @@ class MarkingCodec {
   std::vector<int> shift_;
   std::vector<std::uint64_t> mask_;
   int words_ = 1;
+};
+
+/// Allocates blocks of 4 MB and more on 2 MB boundaries and asks Linux to
+/// back them with huge pages: the marking table's slots are read at random,
+/// and with 4 kB pages nearly every lookup in a table of tens of MB also
+/// misses the TLB.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHuge = std::size_t{2} << 20;
+
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}  // NOLINT(google-explicit-constructor)
+
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < 2 * kHuge) return static_cast<T*>(::operator new(bytes));
+    void* p = std::aligned_alloc(kHuge, (bytes + kHuge - 1) / kHuge * kHuge);
+    if (p == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    madvise(p, (bytes + kHuge - 1) / kHuge * kHuge, MADV_HUGEPAGE);
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < 2 * kHuge) {
+      ::operator delete(p);
+    } else {
+      std::free(p);
+    }
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const {
+    return false;
+  }
 };
 
 /// A set of packed markings with dense indices 0, 1, 2, ... in insertion order.
@@ -174,7 +220,7 @@ class MarkingTable {
 
   /// Frees the hash index (lookups are no longer possible; states stay).
   void DropIndex() {
-    std::vector<Slot>().swap(slots_);
+    std::vector<Slot, HugePageAllocator<Slot>>().swap(slots_);
     states_.shrink_to_fit();
   }
 
@@ -194,7 +240,7 @@ class MarkingTable {
   void Rehash(std::size_t capacity) {
     // The slots are rebuilt from the states: free the old ones first (the
     // largest rehash comes at the peak of the exploration's memory).
-    std::vector<Slot>().swap(slots_);
+    std::vector<Slot, HugePageAllocator<Slot>>().swap(slots_);
     slots_.assign(capacity, Slot{0, kEmpty});
     const std::size_t mask = capacity - 1;
     for (std::uint32_t i = 0; i < size_; ++i) {
@@ -208,7 +254,7 @@ class MarkingTable {
   int words_;
   std::uint32_t size_ = 0;
   std::vector<std::uint64_t> states_;
-  std::vector<Slot> slots_;
+  std::vector<Slot, HugePageAllocator<Slot>> slots_;
 };
 
 }  // namespace petrel::cortex::gspn_internal
