@@ -69,6 +69,15 @@ CompiledGspn::CompiledGspn(const PetriNet& net) : net_(&net), num_places_(net.nu
   for (std::size_t i = 0; i < transitions_.size(); ++i) {
     (transitions_[i].timed ? timed_ : immediates_).push_back(static_cast<int>(i));
   }
+  for (int i : timed_) {
+    const Transition& t = transitions_[static_cast<std::size_t>(i)];
+    std::uint64_t inputs = 0;
+    for (int k = t.in_begin; k < t.in_end; ++k) {
+      const PlaceWeight& in = inputs_[static_cast<std::size_t>(k)];
+      if (in.place < 64 && in.weight > 0) inputs |= std::uint64_t{1} << in.place;
+    }
+    timed_inputs_.push_back(inputs);
+  }
   std::stable_sort(immediates_.begin(), immediates_.end(), [this](int a, int b) {
     return transitions_[static_cast<std::size_t>(a)].priority >
            transitions_[static_cast<std::size_t>(b)].priority;

@@ -39,6 +39,18 @@ class CompiledGspn {
   const std::vector<Transition>& transitions() const { return transitions_; }
   /// Timed transitions (indices into transitions()).
   const std::vector<int>& timed() const { return timed_; }
+  /// Per timed() transition: the bits 1 << p of its input places p < 64. A
+  /// transition can be enabled only where Marked() has all of them.
+  const std::vector<std::uint64_t>& timed_inputs() const { return timed_inputs_; }
+  /// The bits 1 << p of the places p < 64 that hold tokens in @p tokens.
+  std::uint64_t Marked(const int* tokens) const {
+    std::uint64_t marked = 0;
+    const int places = num_places_ < 64 ? num_places_ : 64;
+    for (int p = 0; p < places; ++p) {
+      marked |= static_cast<std::uint64_t>(tokens[p] != 0) << p;
+    }
+    return marked;
+  }
   /// Immediate transitions, highest priority first (indices into transitions()).
   const std::vector<int>& immediates() const { return immediates_; }
   /// Index into transitions() of TransitionId value @p id.
@@ -133,6 +145,7 @@ class CompiledGspn {
   std::vector<int> capacity_;
   std::vector<Transition> transitions_;
   std::vector<int> timed_;
+  std::vector<std::uint64_t> timed_inputs_;
   std::vector<int> immediates_;
   std::vector<int> index_of_;
   std::vector<PlaceWeight> inputs_;

@@ -201,6 +201,8 @@ GspnStateSpace GspnStateSpace::Build(const PetriNet& net, const StateSpaceOption
   auto last_report = t0;
 
   const bool has_immediates = !compiled.immediates().empty();
+  const std::vector<int>& timed = compiled.timed();
+  const std::vector<std::uint64_t>& timed_inputs = compiled.timed_inputs();
   std::vector<std::uint64_t> keys;  // successors found by adding offsets, words each
   std::vector<std::uint64_t> hashes;
   std::vector<double> key_rates;
@@ -217,7 +219,10 @@ GspnStateSpace GspnStateSpace::Build(const PetriNet& net, const StateSpaceOption
     hashes.clear();
     key_rates.clear();
     key_transitions.clear();
-    for (int i : compiled.timed()) {
+    const std::uint64_t marked = compiled.Marked(tokens.data());
+    for (std::size_t u = 0; u < timed.size(); ++u) {
+      if ((timed_inputs[u] & ~marked) != 0) continue;  // an input place is empty
+      const int i = timed[u];
       const CompiledGspn::Transition& t = compiled.transitions()[static_cast<std::size_t>(i)];
       if (!compiled.Enabled(t, tokens.data())) continue;
       const double rate = compiled.FastRate(t, tokens.data());
