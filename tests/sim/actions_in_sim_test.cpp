@@ -131,7 +131,8 @@ TEST(ActionsInSimTest, EveryActionRunsInTheWorld) {
     h.PlaceRobot(0, {-2.0, -1.0, 0.0});
     h.PlaceBall({0.0, 0.0});
     const bool needs_ball = name == "Dribble2Goal" || name == "Dribble2Score" ||
-                            name == "Aim2Score" || name == "Kick" || name == "Kick2Foul";
+                            name == "Aim2Score" || name == "Kick" || name == "Kick2Foul" ||
+                            name == "Dribble2PassLane";
     if (needs_ball) {
       r.Command("CatchBall");
       ASSERT_TRUE(h.AdvanceUntil([&] { return r.body().has_ball(); }, 10.0));
