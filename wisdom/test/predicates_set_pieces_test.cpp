@@ -282,6 +282,23 @@ TEST(SetPiecesTeamTest, SearchOnlyInSearchedSituationsAndNotByTheLastDefender) {
   EXPECT_FALSE(team.robot(2).Eval("ShouldIFindFoulPosition"));
 }
 
+// The static-pass protocol between @p taker and @p receiver, every
+// message delivered at once: both end committed, their WorldInfo shared.
+void CommitStaticPass(TestTeam* team, Robot* taker, Robot* receiver) {
+  const auto now = [&] { return team->clock().Now(); };
+  taker->world.mutable_commitment()->SendRequest(RelationalBehavior::kStaticPass, now());
+  team->DeliverCommitments();
+  receiver->world.mutable_commitment()->SendAccept(now());
+  team->DeliverCommitments();
+  taker->world.mutable_commitment()->SendConfirm(receiver->world.robot(), now());
+  team->DeliverCommitments();
+  receiver->world.mutable_commitment()->SendCommitted(now());
+  team->DeliverCommitments();
+  taker->world.mutable_commitment()->SendCommitted(now());
+  team->DeliverCommitments();
+  team->ShareWorldInfo();
+}
+
 TEST(SetPiecesTeamTest, Ready2ReceiveFoulAndStopFoulCommitment) {
   TestTeam team(3);
   Robot& taker = team.robot(2);
@@ -289,18 +306,7 @@ TEST(SetPiecesTeamTest, Ready2ReceiveFoulAndStopFoulCommitment) {
   team.Referee(RefereeCommandKind::kThrowIn, kOurTeam);
   team.ShareWorldInfo();
   team.Advance(0.1);
-  taker.world.mutable_commitment()->SendRequest(RelationalBehavior::kStaticPass,
-                                                team.clock().Now());
-  team.DeliverCommitments();
-  receiver.world.mutable_commitment()->SendAccept(team.clock().Now());
-  team.DeliverCommitments();
-  taker.world.mutable_commitment()->SendConfirm(3, team.clock().Now());
-  team.DeliverCommitments();
-  receiver.world.mutable_commitment()->SendCommitted(team.clock().Now());
-  team.DeliverCommitments();
-  taker.world.mutable_commitment()->SendCommitted(team.clock().Now());
-  team.DeliverCommitments();
-  team.ShareWorldInfo();
+  CommitStaticPass(&team, &taker, &receiver);
   ASSERT_TRUE(taker.world.commitment().committed());
   EXPECT_FALSE(taker.Eval("Ready2ReceiveFoul"));
   EXPECT_FALSE(taker.Eval("StopFoulCommitment"));
@@ -341,18 +347,7 @@ TEST(SetPiecesTeamTest, FoulPassLaneClearReadsTheOpponentsOnTheLineToThePartner)
   team.ShareWorldInfo();
   EXPECT_FALSE(taker.Eval("FoulPassLaneClear"));  // no partner yet
   team.Advance(0.1);
-  taker.world.mutable_commitment()->SendRequest(RelationalBehavior::kStaticPass,
-                                                team.clock().Now());
-  team.DeliverCommitments();
-  receiver.world.mutable_commitment()->SendAccept(team.clock().Now());
-  team.DeliverCommitments();
-  taker.world.mutable_commitment()->SendConfirm(3, team.clock().Now());
-  team.DeliverCommitments();
-  receiver.world.mutable_commitment()->SendCommitted(team.clock().Now());
-  team.DeliverCommitments();
-  taker.world.mutable_commitment()->SendCommitted(team.clock().Now());
-  team.DeliverCommitments();
-  team.ShareWorldInfo();
+  CommitStaticPass(&team, &taker, &receiver);
   ASSERT_TRUE(taker.world.commitment().committed());
 
   auto obstacle = [](Vec2 p) {
