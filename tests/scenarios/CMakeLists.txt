@@ -11,7 +11,7 @@ target_compile_definitions(petrel_scenario_support PRIVATE PETREL_SOURCE_DIR="${
 target_link_libraries(petrel_scenario_support PUBLIC petrel::robot)
 petrel_set_warnings(petrel_scenario_support)
 
-petrel_add_test(team_scenarios_test SOURCES team_scenarios_test.cpp
+petrel_add_test(team_scenarios_test SOURCES team_scenarios_test.cpp message_loss_scenarios_test.cpp
                 DEPS petrel_scenario_support LABELS scenario TIMEOUT 600)
 
 # The baseline opponent's nets (cortex/nets/baseline) on the same robots.
