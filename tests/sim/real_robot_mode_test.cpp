@@ -360,7 +360,14 @@ TEST_F(RealRobotModeTest, ItDropsBadSamplesFromTheBusSaysSoOnceAndPlaysOn) {
   EXPECT_TRUE(moved) << "after the bad samples the wheels did not take the robot 0.4 m in 20 s";
 
   const json s = StopRobot();
-  EXPECT_EQ(s.at("referee_commands"), 3) << s.dump();  // the unknown one is not among them
+  // The unknown command is not among them: at most the box's STOP, KICKOFF and
+  // START. Its first command may come before the robot's reader has matched
+  // the box's writer on a loaded machine (the box waits for the match on its
+  // side only; volatile samples are not repaired for a reader not yet
+  // matched): that happened once in CI and once beside it, at load average
+  // about 11. The kick-off and START arrived, since the robot moved.
+  EXPECT_LE(s.at("referee_commands").get<int>(), 3) << s.dump();
+  EXPECT_GE(s.at("referee_commands").get<int>(), 2) << s.dump();
   EXPECT_GE(s.at("samples_rejected").get<int>(), 4) << s.dump();
 }
 

@@ -58,9 +58,13 @@ TEST(FeedTest, KeysSamplesByTopicTeamAndRobot) {
 }
 
 // A recording of 2 s (log times 1 to 3 s): a WorldInfo of cyan 1 every 10 ms,
-// a GOAL for cyan at 1 s into it.
+// a GOAL for cyan at 1 s into it. One file per test: ctest runs the tests of
+// this binary in parallel processes, and one must not read the file another
+// is writing.
 std::string WriteRecording() {
-  const std::string path = ::testing::TempDir() + "/view_test.mcap";
+  const std::string path = ::testing::TempDir() + "/view_test_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           ".mcap";
   auto writer = mcap::Writer::Open(path, {});
   const auto info =
       writer->AddChannel(0, "petrel/team/cyan/WorldInfo", "json",
