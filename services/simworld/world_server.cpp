@@ -134,6 +134,7 @@ void WorldServer::TakeCommands() {
     sim::PlaceBall(*model_, p.position, {0.0, 0.0}, state_.get());
     ++stats_.ball_placements;
   }
+  kick_orders_.clear();
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = *robots_[i];
     const int index = static_cast<int>(i);
@@ -150,39 +151,21 @@ void WorldServer::TakeCommands() {
     r.kicks.clear();
     r.kicker->Take(&r.kicks);
     for (const wisdom::KickerCommand& k : r.kicks) {
-      sim::Kick(*model_, index, k.strength, k.lob_angle_rad, state_.get());
+      kick_orders_.push_back({index, k.strength, k.lob_angle_rad});
     }
   }
+  // The step's kicks act together: in a duel neither team's kick overwrites
+  // the other's by coming later in the robots' order.
+  if (!kick_orders_.empty()) sim::KickTogether(*model_, kick_orders_, state_.get());
 }
 
 void WorldServer::Publish() {
   const double t = state_->time();
   const wisdom::Time stamp = wisdom::Seconds(t);
   const double eps = 1e-9;
-  if (t + eps >= next_sensor_) {
-    next_sensor_ += config_.sensor_period;
-    for (std::size_t i = 0; i < robots_.size(); ++i) {
-      Robot& r = *robots_[i];
-      const int index = static_cast<int>(i);
-      // The motor board's ODOMETRY frame: encoders and gyro latched together.
-      wisdom::OdometryReading o;
-      o.sequence = ++r.sequence;
-      o.stamp = stamp;
-      o.ticks = sim::ReadEncoders(*model_, *state_, index);
-      o.gyro_rad_s = sim::ReadGyro(*model_, index, state_.get());
-      o.battery_percent = sim::ReadBattery(*model_, *state_, index);
-      r.odometry->Write(o);
-    }
-    comms::SimClockTick tick;
-    tick.step = state_->step_count();
-    tick.sim_time = stamp;
-    const double wall = Since(started_);
-    tick.real_time_factor = wall > 0 ? t / wall : 0.0;
-    clock_writer_->Write(tick);
-    last_tick_ = tick;
-    last_tick_wall_ = Clock::now();
-    if (config_.lockstep) ungated_.push_back(stamp);
-  }
+  // The cameras' frames go out before the clock's tick: a robot reads its
+  // camera when the tick wakes it, so every robot has its frame by then (after
+  // the tick, the robots of the team written last missed it more often).
   if (config_.camera != CameraMode::kNone && t + eps >= next_camera_) {
     next_camera_ += config_.camera_period;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
@@ -214,6 +197,30 @@ void WorldServer::Publish() {
       }
       ++stats_.frames;
     }
+  }
+  if (t + eps >= next_sensor_) {
+    next_sensor_ += config_.sensor_period;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& r = *robots_[i];
+      const int index = static_cast<int>(i);
+      // The motor board's ODOMETRY frame: encoders and gyro latched together.
+      wisdom::OdometryReading o;
+      o.sequence = ++r.sequence;
+      o.stamp = stamp;
+      o.ticks = sim::ReadEncoders(*model_, *state_, index);
+      o.gyro_rad_s = sim::ReadGyro(*model_, index, state_.get());
+      o.battery_percent = sim::ReadBattery(*model_, *state_, index);
+      r.odometry->Write(o);
+    }
+    comms::SimClockTick tick;
+    tick.step = state_->step_count();
+    tick.sim_time = stamp;
+    const double wall = Since(started_);
+    tick.real_time_factor = wall > 0 ? t / wall : 0.0;
+    clock_writer_->Write(tick);
+    last_tick_ = tick;
+    last_tick_wall_ = Clock::now();
+    if (config_.lockstep) ungated_.push_back(stamp);
   }
   if (t + eps >= next_truth_) {
     next_truth_ += config_.truth_period;

@@ -132,6 +132,7 @@ class WorldServer {
   std::unique_ptr<comms::Writer<comms::GroundTruth>> truth_writer_;
   std::unique_ptr<comms::Reader<comms::BallPlacement>> placement_reader_;
   std::vector<comms::BallPlacement> placements_;
+  std::vector<sim::KickOrder> kick_orders_;  // the step's kicks (TakeCommands)
   comms::SimClockTick last_tick_;
   std::chrono::steady_clock::time_point last_tick_wall_;
   std::deque<wisdom::Time> ungated_;  // clock ticks published, not yet answered by every robot

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "petrel/sim/mjcf.h"
 #include "petrel/sim/model.h"
@@ -202,6 +204,60 @@ TEST(SimulationTest, KickLaunchesBallScaledByStrength) {
   // A kick with no ball in front misses.
   Simulate(*m, 1.0, &s);
   EXPECT_EQ(Kick(*m, 0, 1.0, 0.0, &s), KickResult::kMissed);
+}
+
+// Two robots face each other with the ball between them, both in their
+// kicker zones (a duel): kicked together the changes add, whatever the order
+// of the orders, so the lower index does not decide where the ball goes.
+TEST(SimulationTest, KicksInOneStepAddUpWhateverTheirOrder) {
+  WorldSpec spec = OneRobot();
+  const double rb = spec.ball.radius;
+  const double gap = 2 * (spec.robot.body_radius + rb + 0.04);
+  spec.teams[0].start_poses = {{0.0, 0.0, 0.0}, {gap, 0.0, kPi}};
+  const auto m = Model::Create(spec);
+  auto duel = [&](const std::vector<KickOrder>& orders) {
+    State s(*m);
+    PlaceBall(*m, {gap / 2, 0.0}, {0.0, 0.0}, &s);
+    Step(*m, &s);
+    const std::vector<KickResult> r = KickTogether(*m, orders, &s);
+    Step(*m, &s);
+    return std::make_pair(r, GetBallTruth(*m, s));
+  };
+  // Equal kicks cancel, in either order.
+  for (const auto& orders : {std::vector<KickOrder>{{0, 0.8, 0.0}, {1, 0.8, 0.0}},
+                             std::vector<KickOrder>{{1, 0.8, 0.0}, {0, 0.8, 0.0}}}) {
+    const auto [results, ball] = duel(orders);
+    EXPECT_EQ(results, (std::vector<KickResult>{KickResult::kKicked, KickResult::kKicked}));
+    EXPECT_NEAR(ball.velocity[0], 0.0, 0.05);
+  }
+  // The stronger kick wins by the difference, in either order.
+  const double v = 0.4 * spec.robot.kick_max_speed;
+  for (const auto& orders : {std::vector<KickOrder>{{0, 0.9, 0.0}, {1, 0.5, 0.0}},
+                             std::vector<KickOrder>{{1, 0.5, 0.0}, {0, 0.9, 0.0}}}) {
+    EXPECT_NEAR(duel(orders).second.velocity[0], v, 0.2);
+  }
+  // One kick alone is Kick(); a robot named twice kicks once.
+  const auto [results, ball] = duel({{1, 0.5, 0.0}, {1, 0.5, 0.0}});
+  EXPECT_EQ(results, (std::vector<KickResult>{KickResult::kKicked, KickResult::kRecharging}));
+  EXPECT_NEAR(ball.velocity[0], -0.5 * spec.robot.kick_max_speed, 0.2);
+  State s(*m);
+  EXPECT_THROW(KickTogether(*m, {{7, 1.0, 0.0}}, &s), std::out_of_range);
+}
+
+// Two engaged drums reach the ball in the same step: the mouth it sits
+// better in traps it, not the lower robot index.
+TEST(SimulationTest, TwoMouthsAtTheBallTheBetterPlacedTrapsIt) {
+  WorldSpec spec = OneRobot();
+  const double hold = spec.robot.hold_distance(spec.ball.radius);
+  spec.teams[0].start_poses = {{0.0, 0.0, 0.0}, {2 * hold + 0.02, 0.0, kPi}};
+  const auto m = Model::Create(spec);
+  State s(*m);
+  // At robot 1's hold point (0.01 m off robot 0's, the other side).
+  PlaceBall(*m, {hold + 0.02, 0.0}, {0.0, 0.0}, &s);
+  SetBallHandler(*m, 0, true, 10.0, &s);
+  SetBallHandler(*m, 1, true, 10.0, &s);
+  Step(*m, &s);
+  EXPECT_EQ(GetBallTruth(*m, s).held_by, 1);
 }
 
 TEST(SimulationTest, LobLiftsTheBall) {

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "petrel/sim/model.h"
 #include "petrel/sim/state.h"
@@ -52,6 +53,24 @@ enum class KickResult {
 /// robot's heading, raised by @p lob_angle_rad. A held ball is released.
 /// @p strength is clamped to [0, 1], @p lob_angle_rad to [0, 1.2].
 KickResult Kick(const Model& model, int robot, double strength, double lob_angle_rad, State* state);
+
+/// One robot's kicker firing, for KickTogether.
+struct KickOrder {
+  int robot = 0;
+  double strength = 0.0;
+  double lob_angle_rad = 0.0;
+};
+
+/// Fires the kickers of @p orders at the same instant (the kicks the robots
+/// sent for one step). Each is Kick(), except that a robot's zone is tested
+/// on the ball as it was before any of them, and the velocity changes add
+/// (kick i changes the ball's velocity by what Kick() alone would have, from
+/// the same start): the outcome does not depend on the order of @p orders, so
+/// no team wins a duel by its robot numbers. A robot named twice kicks once
+/// (the second is kRecharging). Returns one result per order, in order.
+/// @throws std::out_of_range if a robot is not a robot index.
+std::vector<KickResult> KickTogether(const Model& model, const std::vector<KickOrder>& orders,
+                                     State* state);
 
 //---------------------------------------- placing -----------------------------------------------
 
