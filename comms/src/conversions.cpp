@@ -343,6 +343,7 @@ void ToIdl(const wisdom::CommitmentMessage& in, idl::CommitmentMessage* out) {
   PutString(in.custom_behavior, &out->custom_behavior(), "CommitmentMessage.custom_behavior");
   out->attempt(in.attempt);
   out->requester(PutRobot(in.requester, "CommitmentMessage.requester"));
+  out->partner_rank(PutRobot(in.partner_rank, "CommitmentMessage.partner_rank"));
   out->sequence_number(in.sequence);
   out->stamp_ns(in.stamp.count());
 }
@@ -354,6 +355,7 @@ std::optional<Flaw> FromIdl(const idl::CommitmentMessage& in, const ReceiveLimit
   if (!c.TeamRobot(out->team, in.sender(), "CommitmentMessage.sender") ||
       !c.TeamRobot(out->team, in.addressee(), "CommitmentMessage.addressee", true) ||
       !c.TeamRobot(out->team, in.requester(), "CommitmentMessage.requester") ||
+      !c.Robot(in.partner_rank(), "CommitmentMessage.partner_rank") ||
       !c.InEnum(in.kind(), idl::COMMITMENT_STOPPED, "CommitmentMessage.kind") ||
       !c.InEnum(in.relational_behavior(), idl::RELATIONAL_CUSTOM,
                 "CommitmentMessage.relational_behavior") ||
@@ -367,6 +369,7 @@ std::optional<Flaw> FromIdl(const idl::CommitmentMessage& in, const ReceiveLimit
   out->custom_behavior = in.custom_behavior().to_string();
   out->attempt = in.attempt();
   out->requester = in.requester();
+  out->partner_rank = in.partner_rank();
   out->sequence = in.sequence_number();
   out->stamp = wisdom::Time(in.stamp_ns());
   return std::nullopt;

@@ -369,6 +369,9 @@ TEST(ConversionsTest, RobotNumbersOutsideTheTeamAreRefused) {
   m.sender(1);
   m.requester(1000);
   EXPECT_EQ(FlawOf<wisdom::CommitmentMessage>(m), "CommitmentMessage.requester|1000|0..255");
+  m.requester(1);
+  m.partner_rank(300);
+  EXPECT_EQ(FlawOf<wisdom::CommitmentMessage>(m), "CommitmentMessage.partner_rank|300|0..255");
 
   idl::RefereeCommand r = Wire(Sample<wisdom::RefereeCommand>());
   r.robot(-1);

@@ -21,7 +21,8 @@
 # temporary folder), PETREL_DOMAIN (default 201), PETREL_RTF (the world's
 # real-time factor, default 0: as fast as it goes), PETREL_LOCKSTEP (default 1:
 # the world waits for every robot's tick, so as fast as the robots keep up)
-# and PETREL_LOCKSTEP_SLACK (default 0), docs/sim.md.
+# and PETREL_LOCKSTEP_SLACK (default 0), docs/sim.md. PETREL_ROBOT_ARGS: more
+# petrel-robot options for every robot (e.g. "--static-pass-receivers 2").
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 usage() {
@@ -79,6 +80,9 @@ run_one() {  # SEED DIR
   [ "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["long_passes"])' "$dir/plan.json")" = True ] &&
     robot_args+=(--long-passes)
   robot_args+=(--pass-choice "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["pass_choice"])' "$dir/plan.json")")
+  local extra_robot_args=()
+  read -r -a extra_robot_args <<< "${PETREL_ROBOT_ARGS:-}"
+  robot_args+=("${extra_robot_args[@]}")
   "$bin/petrel-record" --domain "$domain" --transport shm --out "$dir/record.mcap" \
     --topic world_info commitment referee ground_truth net_state ball_placement \
     > "$dir/record.out.jsonl" 2> "$dir/record.log" &

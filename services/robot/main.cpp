@@ -93,6 +93,10 @@ int main(int argc, char** argv) {
   app.add_option("--pass-table", sim_options.pass_table,
                  "--sim: the GSPN's pass-choice table (default: the repository's, written by "
                  "cortex/nets/analysis/pass_choice.py)");
+  app.add_option("--static-pass-receivers", sim_options.static_pass_receivers,
+                 "--sim: receivers of our static pass: 1, or 2 (a fallback receiver, three "
+                 "robots)")
+      ->check(CLI::Range(1, 2));
   app.add_option("--report", sim_options.report_s, "--sim: a status line every this many s")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);

@@ -61,6 +61,7 @@ ScenarioMatch::ScenarioMatch(MatchConfig config)
     c.commitment = config_.timers;
     c.we_want_long_pass = config_.we_want_long_pass;
     c.pass_choice = config_.pass_choice;
+    c.static_pass_receivers = config_.static_pass_receivers;
     for (const RobotSpec& o : config_.robots) c.start_positions[o.robot] = o.start;
     setup.body = BodyOf(config_.world);
     setup.world_info_period = config_.world_info_period;
@@ -112,6 +113,7 @@ void ScenarioMatch::TickRobot(Robot* r) {
   sample.commitment_role = c.role();
   sample.phase = c.phase();
   sample.partner = c.partner();
+  sample.partners = c.partners();
   sample.requester = c.requester();
   sample.attempt = c.attempt();
   sample.has_ball = world_.holder() == r->number;
@@ -178,15 +180,20 @@ wisdom::Duration ScenarioMatch::LongestOneSidedCommitment() const {
     wisdom::Time since{-1};
     for (std::size_t i = 0; i < mine.size(); ++i) {
       const Sample& s = mine[i];
+      // Committed while one of its partners (R1 may have two) is not.
       bool one_sided = false;
       if (s.phase == wisdom::CommitmentPhase::kCommitted) {
-        one_sided = true;
-        auto it = samples_.find(s.partner);
-        // Samples of every robot are taken at the same ticks, in the same order.
-        if (it != samples_.end() && i < it->second.size()) {
-          const Sample& p = it->second[i];
-          one_sided = !(p.phase == wisdom::CommitmentPhase::kCommitted && p.partner == robot &&
-                        p.requester == s.requester && p.attempt == s.attempt);
+        for (int partner : s.partners) {
+          auto it = samples_.find(partner);
+          // Samples of every robot are taken at the same ticks, in the same order.
+          const auto committed_with_me = [&](const Sample& p) {
+            return p.phase == wisdom::CommitmentPhase::kCommitted &&
+                   std::find(p.partners.begin(), p.partners.end(), robot) != p.partners.end() &&
+                   p.requester == s.requester && p.attempt == s.attempt;
+          };
+          const bool both =
+              it != samples_.end() && i < it->second.size() && committed_with_me(it->second[i]);
+          one_sided = one_sided || !both;
         }
       }
       if (one_sided) {

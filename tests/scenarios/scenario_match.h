@@ -52,6 +52,8 @@ struct MatchConfig {
   /// How an Attacker chooses its dynamic pass (WorldModelConfig::pass_choice;
   /// no table: kModel is the short pass).
   wisdom::PassChoicePolicy pass_choice = wisdom::PassChoicePolicy::kModel;
+  /// Receivers of our static pass (WorldModelConfig::static_pass_receivers).
+  int static_pass_receivers = 1;
   /// The nets every field player and the keeper run (default: the team's).
   std::string field_manifest = FieldPlayerManifest();
   std::string keeper_manifest = KeeperManifest();
@@ -70,6 +72,7 @@ struct Sample {
   wisdom::CommitmentRole commitment_role = wisdom::CommitmentRole::kNone;
   wisdom::CommitmentPhase phase = wisdom::CommitmentPhase::kIdle;
   int partner = -1;
+  std::vector<int> partners;  ///< Commitment::partners(): R1 of a pass of three robots has two
   int requester = 0;
   std::uint32_t attempt = 0;
   bool has_ball = false;

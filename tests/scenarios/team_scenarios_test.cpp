@@ -131,6 +131,122 @@ TEST(StaticPass, ABlockedLaneIsOpenedByADribbleBeforeThePass) {
   ExpectCleanRun(m);
 }
 
+// A static pass of three robots (issue 16, the thesis' "more than two
+// robots"): static_pass_receivers 2. Robot 5 is the third nearest the ball
+// and not the defender nearest our goal: the fallback receiver.
+constexpr int kFallback = 5;
+
+MatchConfig ThreeRobotTeam() {
+  MatchConfig c = Team();
+  c.static_pass_receivers = 2;
+  for (RobotSpec& r : c.robots) {
+    if (r.robot == kFallback) r.pose = r.start = {-3.5, -2.5, 0.0};
+  }
+  return c;
+}
+
+// Our free kick at (2, -3) with time for the fallback to reach its place.
+void PlayOurFreeKickOfThree(ScenarioMatch* m) {
+  m->world().PlaceBall({2.0, -3.0});
+  m->Referee(RefereeCommandKind::kStop);
+  m->RunFor(1.0);
+  m->Referee(RefereeCommandKind::kFreeKick, For::kUs);
+  m->RunFor(9.0);
+  m->Referee(RefereeCommandKind::kStart);
+  m->RunFor(8.0);
+}
+
+// The lane to the first receiver is blocked, the lane to the second is clear:
+// the three commit (R1 confirms two, each COMMITTED to R1, R1's to both), and
+// the taker passes to the fallback (PassToFallbackReceiver), which gets the
+// ball; no dribble.
+TEST(StaticPassOfThree, ABlockedLaneTurnsThePassToTheFallbackReceiver) {
+  ScenarioMatch m(ThreeRobotTeam());
+  m.world().AddOpponent({1.42, -2.32});  // on the lane to the first receiver
+  PlayOurFreeKickOfThree(&m);
+
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm, kFallback), 1) << m.Trace(kFallback);
+  EXPECT_EQ(Sent(m, kFallback, CommitmentKind::kCommitted, kTaker), 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kCommitted, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kCommitted, kFallback), 1);
+  EXPECT_EQ(Sent(m, 4, CommitmentKind::kAccept), 0) << "the last defender answered";
+  const double committed = m.FirstTime(kTaker, Committed);
+  ASSERT_GT(committed, 0) << m.Trace(kTaker);
+  // R1 is committed only once both are: never before either receiver.
+  EXPECT_GE(m.FirstTime(kReceiver, Committed), committed - 0.05);
+  EXPECT_GE(m.FirstTime(kFallback, Committed), committed - 0.05);
+  EXPECT_TRUE(m.RanBehavior(kFallback, "BehaviorFoulReceiver")) << m.Trace(kFallback);
+
+  const double turned = FirstAction(m, kTaker, "PassToFallbackReceiver");
+  const double kick = FirstAction(m, kTaker, "Kick2Foul");
+  ASSERT_GT(turned, 10.0) << m.Trace(kTaker);
+  ASSERT_GT(kick, turned) << m.Trace(kTaker);
+  EXPECT_LT(FirstAction(m, kTaker, "Dribble2PassLane"), 0) << m.Trace(kTaker);
+  const double kicked = FirstAction(m, kTaker, "SendFoulTaken");
+  ASSERT_GT(kicked, kick);
+  EXPECT_LT(m.ClosestBallApproach(kFallback, Seconds(kicked), Seconds(kicked + 4.0)), 0.5)
+      << m.Trace(kFallback);
+  EXPECT_EQ(m.robot(kFallback).record().passes_received, 1) << m.Trace(kFallback);
+  EXPECT_EQ(m.robot(kReceiver).record().passes_received, 0);
+  // Everyone left the commitment afterwards.
+  for (int r : {kTaker, kReceiver, kFallback}) {
+    EXPECT_EQ(m.samples(r).back().commitment_role, CommitmentRole::kNone) << r;
+  }
+  EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
+  ExpectCleanRun(m);
+}
+
+// With both lanes clear the pass goes to the first receiver, as with two
+// robots; the fallback waited at its place and both left the commitment.
+TEST(StaticPassOfThree, AClearLaneKeepsThePassOnTheFirstReceiver) {
+  ScenarioMatch m(ThreeRobotTeam());
+  PlayOurFreeKickOfThree(&m);
+  ASSERT_GT(m.FirstTime(kFallback, Committed), 0) << m.Trace(kFallback);
+  EXPECT_GT(FirstAction(m, kFallback, "SendReady2Receive"), 0) << m.Trace(kFallback);
+  EXPECT_LT(FirstAction(m, kTaker, "PassToFallbackReceiver"), 0) << m.Trace(kTaker);
+  EXPECT_LT(FirstAction(m, kTaker, "Dribble2PassLane"), 0) << m.Trace(kTaker);
+  EXPECT_EQ(m.robot(kReceiver).record().passes_received, 1) << m.Trace(kReceiver);
+  EXPECT_EQ(m.robot(kFallback).record().passes_received, 0)
+      << m.Trace(kTaker) << m.Trace(kFallback);
+  for (int r : {kTaker, kReceiver, kFallback}) {
+    EXPECT_EQ(m.samples(r).back().commitment_role, CommitmentRole::kNone) << r;
+  }
+  EXPECT_LE(m.LongestOneSidedCommitment(), Seconds(0.1));
+  ExpectCleanRun(m);
+}
+
+// Committed only when all are: the fallback's COMMITTED is lost and its
+// WorldInfo flag cannot replace it at R1, so R1's committed timer ends the
+// attempt for all three with STOPPED, and the taker goes alone.
+TEST(StaticPassOfThree, OnePartnersLostCommittedEndsTheAttemptForAll) {
+  MatchConfig c = ThreeRobotTeam();
+  ScenarioMatch m(c);
+  m.channel().set_filter([](const robot::Delivery& e) {
+    return !e.is_world_info && e.commitment.kind == CommitmentKind::kCommitted &&
+           e.commitment.sender == kFallback;
+  });
+  PlayOurFreeKickOfThree(&m);
+
+  ASSERT_EQ(Sent(m, kTaker, CommitmentKind::kConfirm, kFallback), 1) << m.Trace(kFallback);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kCommitted), 0) << m.Trace(kTaker);
+  EXPECT_EQ(m.FirstTime(kTaker, Committed), -1.0);
+  EXPECT_EQ(m.FirstTime(kReceiver, Committed), -1.0);
+  EXPECT_EQ(m.FirstTime(kFallback, Committed), -1.0);
+  const double confirmed = FirstAction(m, kTaker, "SendConfirm");
+  const double stopped = FirstAction(m, kTaker, "SendStopped");
+  ASSERT_GT(stopped, confirmed) << m.Trace(kTaker);
+  EXPECT_NEAR(stopped - confirmed, wisdom::ToSeconds(c.timers.committed_wait), 0.1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kStopped, kReceiver), 1);
+  EXPECT_EQ(Sent(m, kTaker, CommitmentKind::kStopped, kFallback), 1);
+  EXPECT_TRUE(m.RanBehavior(kTaker, "BehaviorFoulTakerAlone")) << m.Trace(kTaker);
+  for (int r : {kReceiver, kFallback}) {
+    EXPECT_FALSE(m.RanBehavior(r, "BehaviorFoulReceiver")) << r;
+    EXPECT_EQ(m.samples(r).back().commitment_role, CommitmentRole::kNone) << r;
+  }
+  ExpectCleanRun(m);
+}
+
 TEST(StaticPass, FailsCleanlyWhenThePartnerNeverAnswersAndTheTakerGoesAlone) {
   ScenarioMatch m(Team());
   // Nothing a teammate says about commitments reaches the taker.

@@ -1,6 +1,7 @@
 #include "petrel/wisdom/commitment.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <stdexcept>
 #include <utility>
 
@@ -51,9 +52,21 @@ bool Commitment::IsAcceptor(int robot) const {
   return std::find(acceptors_.begin(), acceptors_.end(), robot) != acceptors_.end();
 }
 
+bool Commitment::IsPartner(int robot) const {
+  return std::find(partners_.begin(), partners_.end(), robot) != partners_.end();
+}
+
+int Commitment::fallback() const {
+  if (role_ != CommitmentRole::kRequester) return -1;
+  for (int p : partners_) {
+    if (p != partner_) return p;
+  }
+  return -1;
+}
+
 // Queues one message; the actions, not this, move the protocol timers (a
 // late acceptor's automatic REJECT must not restart them).
-void Commitment::Send(CommitmentKind kind, int addressee, Time now) {
+void Commitment::Send(CommitmentKind kind, int addressee, Time now, int partner_rank) {
   CommitmentMessage m;
   m.team = team_;
   m.sender = robot_;
@@ -63,6 +76,7 @@ void Commitment::Send(CommitmentKind kind, int addressee, Time now) {
   m.custom_behavior = custom_behavior_;
   m.attempt = attempt_;
   m.requester = requester_;
+  m.partner_rank = partner_rank;
   m.sequence = next_sequence_++;
   m.stamp = now;
   outbox_.push_back(std::move(m));
@@ -77,6 +91,7 @@ void Commitment::Enter(CommitmentRole role, RelationalBehavior behavior, const s
   requester_ = requester;
   attempt_ = attempt;
   partner_ = role == CommitmentRole::kAccepter ? requester : -1;
+  if (partner_ >= 0) partners_.push_back(partner_);
   attempt_start_ = now;
   last_step_ = now;
 }
@@ -86,10 +101,13 @@ void Commitment::Reset(Time now) {
   requester_ = -1;
   attempt_ = 0;
   partner_ = -1;
+  partners_.clear();
+  committed_partners_.clear();
   sent_confirm_ = false;
   sent_committed_ = false;
   acceptors_.clear();
   confirm_received_ = false;
+  confirm_rank_ = 0;
   reject_received_ = false;
   partner_committed_ = false;
   partner_stopped_ = false;
@@ -115,8 +133,8 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
 
   switch (message.kind) {
     case CommitmentKind::kRequest: {
-      // A new request from the partner means it left our attempt.
-      if (active() && message.sender == partner_ && !this_attempt) partner_stopped_ = true;
+      // A new request from a partner means it left our attempt.
+      if (active() && IsPartner(message.sender) && !this_attempt) StopFrom(message.sender, now);
       // A repeat of a request this robot already answered is not a new one
       // (a restarted requester counts its attempts from 1 again: only recent
       // answers count).
@@ -140,13 +158,14 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
       if (partner_ < 0) {
         if (acceptors_.empty()) first_accept_ = now;
         if (!IsAcceptor(message.sender)) acceptors_.push_back(message.sender);
-      } else if (message.sender != partner_) {
+      } else if (!IsPartner(message.sender)) {
         Send(CommitmentKind::kReject, message.sender, now);  // too late: the partner is chosen
       }
       return;
     case CommitmentKind::kConfirm:
       if (this_attempt && role_ == CommitmentRole::kAccepter && message.sender == partner_) {
         confirm_received_ = true;
+        confirm_rank_ = message.partner_rank;
       }
       return;
     case CommitmentKind::kReject:
@@ -155,8 +174,12 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
       }
       return;
     case CommitmentKind::kCommitted:
-      if (this_attempt && partner_ >= 0 && message.sender == partner_) {
-        partner_committed_ = true;
+      if (this_attempt && IsPartner(message.sender)) {
+        if (std::find(committed_partners_.begin(), committed_partners_.end(), message.sender) ==
+            committed_partners_.end()) {
+          committed_partners_.push_back(message.sender);
+        }
+        partner_committed_ = committed_partners_.size() == partners_.size();
         UpdateCommittedSince(now);
       }
       return;
@@ -164,8 +187,8 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
       const auto it = pending_.find(message.requester);
       if (it != pending_.end() && it->second.message.attempt == message.attempt) pending_.erase(it);
       if (!this_attempt) return;
-      if (message.sender == partner_) {
-        partner_stopped_ = true;
+      if (IsPartner(message.sender)) {
+        StopFrom(message.sender, now);
       } else if (role_ == CommitmentRole::kRequester && partner_ < 0) {
         acceptors_.erase(std::remove(acceptors_.begin(), acceptors_.end(), message.sender),
                          acceptors_.end());
@@ -191,17 +214,51 @@ void Commitment::Update(Time now) {
 }
 
 void Commitment::SendConfirm(int partner, Time now) {
-  if (role_ != CommitmentRole::kRequester || partner_ >= 0 || !IsAcceptor(partner)) {
-    throw std::logic_error("Commitment::SendConfirm: robot " + std::to_string(partner) +
-                           " is not an acceptor of a pending request");
+  SendConfirm(std::vector<int>{partner}, now);
+}
+
+void Commitment::SendConfirm(const std::vector<int>& partners, Time now) {
+  if (role_ != CommitmentRole::kRequester || partner_ >= 0) {
+    throw std::logic_error("Commitment::SendConfirm: not a requester choosing its partners");
   }
-  partner_ = partner;
+  if (partners.empty()) throw std::logic_error("Commitment::SendConfirm: no partner named");
+  for (std::size_t i = 0; i < partners.size(); ++i) {
+    if (!IsAcceptor(partners[i]) ||
+        std::find(partners.begin(), partners.begin() + static_cast<std::ptrdiff_t>(i),
+                  partners[i]) != partners.begin() + static_cast<std::ptrdiff_t>(i)) {
+      throw std::logic_error("Commitment::SendConfirm: robot " + std::to_string(partners[i]) +
+                             " is not an acceptor of a pending request, or is named twice");
+    }
+  }
+  partners_ = partners;
+  partner_ = partners.front();
   sent_confirm_ = true;
-  Send(CommitmentKind::kConfirm, partner, now);
+  for (std::size_t i = 0; i < partners_.size(); ++i) {
+    Send(CommitmentKind::kConfirm, partners_[i], now, static_cast<int>(i));
+  }
   for (int other : acceptors_) {
-    if (other != partner) Send(CommitmentKind::kReject, other, now);
+    if (!IsPartner(other)) Send(CommitmentKind::kReject, other, now);
   }
   last_step_ = now;
+}
+
+void Commitment::ChooseTarget(int partner) {
+  if (!IsPartner(partner)) {
+    throw std::logic_error("Commitment::ChooseTarget: robot " + std::to_string(partner) +
+                           " is not a partner");
+  }
+  partner_ = partner;
+}
+
+// A partner left: with several partners R1 tells the others at once, since
+// they know only R1 (one robot's end is everyone's).
+void Commitment::StopFrom(int sender, Time now) {
+  if (partner_stopped_) return;
+  partner_stopped_ = true;
+  if (role_ != CommitmentRole::kRequester) return;
+  for (int p : partners_) {
+    if (p != sender) Send(CommitmentKind::kStopped, p, now);
+  }
 }
 
 void Commitment::SendAccept(Time now, const std::vector<RelationalBehavior>& behaviors,
@@ -244,12 +301,13 @@ void Commitment::SendCommitted(Time now, int partner) {
                              " is not an acceptor");
     }
     partner_ = partner;
+    partners_ = {partner};
     Send(CommitmentKind::kCommitted, partner_, now);
     for (int other : acceptors_) {
       if (other != partner_) Send(CommitmentKind::kReject, other, now);
     }
   } else {
-    Send(CommitmentKind::kCommitted, partner_, now);
+    for (int p : partners_) Send(CommitmentKind::kCommitted, p, now);
   }
   sent_committed_ = true;
   last_step_ = now;
@@ -258,7 +316,8 @@ void Commitment::SendCommitted(Time now, int partner) {
 
 void Commitment::SendStopped(Time now) {
   if (!active()) return;
-  Send(CommitmentKind::kStopped, partner_ >= 0 ? partner_ : kBroadcast, now);
+  if (partners_.empty()) Send(CommitmentKind::kStopped, kBroadcast, now);
+  for (int p : partners_) Send(CommitmentKind::kStopped, p, now);
   Reset(now);
 }
 

@@ -57,8 +57,8 @@ const char* RelationalBehaviorName(RelationalBehavior behavior) {
 bool operator==(const CommitmentMessage& a, const CommitmentMessage& b) {
   return a.team == b.team && a.sender == b.sender && a.addressee == b.addressee &&
          a.kind == b.kind && a.behavior == b.behavior && a.custom_behavior == b.custom_behavior &&
-         a.attempt == b.attempt && a.requester == b.requester && a.sequence == b.sequence &&
-         a.stamp == b.stamp;
+         a.attempt == b.attempt && a.requester == b.requester && a.partner_rank == b.partner_rank &&
+         a.sequence == b.sequence && a.stamp == b.stamp;
 }
 
 namespace {

@@ -1,7 +1,9 @@
 #include "petrel/wisdom/positions.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "petrel/wisdom/predicates_set_pieces.h"
 #include "petrel/wisdom/roles.h"
 #include "petrel/wisdom/world_model.h"
 #include "predicate_helpers.h"
@@ -45,6 +47,26 @@ std::optional<Pose2D> ReceiveFoulPosition(const WorldModel& world) {
   const Vec2 u = FoulPassDirection(ball->position);
   const Vec2 p = ball->position + world.thresholds().receive_foul_distance * u;
   return Pose2D{p.x, p.y, Heading(-1.0 * u)};
+}
+
+std::optional<Pose2D> FallbackReceiveFoulPosition(const WorldModel& world) {
+  const auto ball = world.BallOfTeam();
+  if (!ball) return std::nullopt;
+  const Vec2 u = FoulPassDirection(ball->position);
+  const double a = world.thresholds().fallback_receive_angle;
+  const double d = world.thresholds().fallback_receive_distance;
+  Vec2 best{};
+  for (const double side : {1.0, -1.0}) {
+    const Vec2 v = UnitVector(Heading(u) + side * a);
+    const Vec2 p = ball->position + d * v;
+    if (side > 0.0 || std::abs(p.y) < std::abs(best.y)) best = p;
+  }
+  return Pose2D{best.x, best.y, Heading(ball->position - best)};
+}
+
+std::optional<Pose2D> OwnReceiveFoulPosition(const WorldModel& world, PredicateMemory* memory) {
+  return predicates::IAmFallbackReceiver(world, memory) ? FallbackReceiveFoulPosition(world)
+                                                        : ReceiveFoulPosition(world);
 }
 
 Pose2D StartPosition(const WorldModel& world) {
@@ -92,7 +114,7 @@ Postures PosturesOf(const WorldModel& world, PredicateMemory* memory) {
   Postures p;
   p.dribble = DribblePosition(world);
   p.take_foul = TakeFoulPosition(world);
-  p.receive_foul = ReceiveFoulPosition(world);
+  p.receive_foul = OwnReceiveFoulPosition(world, memory);
   const int rank = FixedRoles(world, memory).goal_rank;
   p.defender = DefenderPosition(world, rank < 0 ? 0 : rank);
   p.dynamic_pass_receive = DynamicPassReceivePosition(world);

@@ -70,7 +70,9 @@ const std::vector<PredicateInfo>& AllPredicates() {
       {"PenaltyTaken", "at our penalty, PenaltyTaken was raised", "3.4.1", &p::PenaltyTaken},
       {"ShouldITakeFoul", "our set piece and the fixed role is Attacker", "3.2.2",
        &p::ShouldITakeFoul},
-      {"ShouldIReceiveFoul", "our set piece, fixed role Supporter, second closest to the ball",
+      {"ShouldIReceiveFoul",
+       "our set piece, fixed role Supporter, second closest to the ball; or the fallback "
+       "receiver (static_pass_receivers 2)",
        "3.2.2", &p::ShouldIReceiveFoul},
       {"ShouldIFindFoulPosition",
        "nobody knows the ball in a searched set piece; this robot searches", "3.2.2",
@@ -80,6 +82,10 @@ const std::vector<PredicateInfo>& AllPredicates() {
        "the lane from the ball to the static-pass partner is clear: pass at once, else dribble "
        "first (issue 16)",
        "(issue 16)", &p::FoulPassLaneClear},
+      {"FallbackPassLaneClear",
+       "the second receiver of a static pass of three robots is ready and its lane is clear "
+       "(issue 16)",
+       "(issue 16)", &p::FallbackPassLaneClear},
       {"StopFoulCommitment", "stop the static pass: stopped, time out, partner gone", "3.4.1",
        &p::StopFoulCommitment},
 

@@ -90,13 +90,19 @@ bool NotCommittedPartner(const WorldModel& world, PredicateMemory* /*memory*/) {
   if (!c.active()) return false;
   if (c.partner_stopped()) return true;
   if (!c.committed()) return false;
-  const TeammateRecord* partner = world.Partner();
-  if (partner == nullptr || !partner->info.running) return true;
-  // The partner's flag lags our commitment by its publishing period; only a
-  // sample received well after we committed, still without it, means the
-  // partner dropped out (its STOPPED was lost).
-  return !partner->info.sync.test(SyncFlag::kCommitted) &&
-         partner->received >= c.committed_since() + c.timers().committed_wait;
+  // Every partner (R1 of a static pass of three robots has two).
+  for (int robot : c.partners()) {
+    const TeammateRecord* partner = world.FreshTeammate(robot);
+    if (partner == nullptr || !partner->info.running) return true;
+    // The partner's flag lags our commitment by its publishing period; only a
+    // sample received well after we committed, still without it, means the
+    // partner dropped out (its STOPPED was lost).
+    if (!partner->info.sync.test(SyncFlag::kCommitted) &&
+        partner->received >= c.committed_since() + c.timers().committed_wait) {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool EndCommitmentMe(const WorldModel& world, PredicateMemory* memory) {

@@ -20,7 +20,8 @@ bool IsAtTakeFoulPosition(const WorldModel& world, PredicateMemory* memory) {
 }
 
 bool IsAtReceiveFoulPosition(const WorldModel& world, PredicateMemory* memory) {
-  return AtPosture(world, ReceiveFoulPosition(world), true, &memory->receive_foul_position);
+  return AtPosture(world, OwnReceiveFoulPosition(world, memory), true,
+                   &memory->receive_foul_position);
 }
 
 bool IsAtStartPosition(const WorldModel& world, PredicateMemory* memory) {

@@ -176,7 +176,26 @@ bool ShouldITakeFoul(const WorldModel& world, PredicateMemory* memory) {
 bool ShouldIReceiveFoul(const WorldModel& world, PredicateMemory* memory) {
   if (!OurFoul(world, memory)) return false;
   const RoleDecision& d = FixedRoles(world, memory);
-  return d.role == Role::kSupporter && d.second_closest_to_ball;
+  return (d.role == Role::kSupporter && d.second_closest_to_ball) ||
+         IAmFallbackReceiver(world, memory);
+}
+
+bool IAmFallbackReceiver(const WorldModel& world, PredicateMemory* memory) {
+  // Once confirmed, the taker said: the roles may change meanwhile (a ball
+  // found re-ranks them), and two receivers must not pick one place.
+  const Commitment& c = world.commitment();
+  if (c.role() == CommitmentRole::kAccepter && c.behavior() == RelationalBehavior::kStaticPass &&
+      c.confirm_received()) {
+    return c.confirm_rank() >= 1;
+  }
+  // Only with the ball known: before, this defender may have to search it
+  // (ShouldIFindFoulPosition), as the receiver is ranked to a known ball.
+  if (world.config().static_pass_receivers < 2 || world.IsGoalkeeper(world.robot()) ||
+      !world.BallOfTeam()) {
+    return false;
+  }
+  const RoleDecision& d = FixedRoles(world, memory);
+  return d.role == Role::kDefender && d.goal_rank != 0;
 }
 
 bool ShouldIFindFoulPosition(const WorldModel& world, PredicateMemory* memory) {
@@ -205,18 +224,38 @@ bool Ready2ReceiveFoul(const WorldModel& world, PredicateMemory* /*memory*/) {
   return false;
 }
 
-bool FoulPassLaneClear(const WorldModel& world, PredicateMemory* /*memory*/) {
-  const TeammateRecord* partner = world.Partner();
+namespace {
+
+// The lane of a static pass from the team's ball to where @p receiver catches
+// it (foul_catch_distance in front of it: an opponent behind the receiver
+// does not block the pass).
+bool StaticPassLaneClear(const WorldModel& world, const TeammateRecord* receiver) {
   const auto ball = world.BallOfTeam();
-  if (partner == nullptr || !ball) return false;
-  // The ball is caught in front of the receiver: an opponent behind it does
-  // not block the pass.
-  const Vec2 receiver = partner->info.pose.position();
-  const Vec2 to_ball = ball->position - receiver;
+  if (receiver == nullptr || !ball) return false;
+  const Vec2 at = receiver->info.pose.position();
+  const Vec2 to_ball = ball->position - at;
   const double d = to_ball.norm();
-  const double catch_at = std::min(d, world.thresholds().teammate_obstacle_radius);
-  const Vec2 end = d > 0.0 ? receiver + (catch_at / d) * to_ball : receiver;
+  const double catch_at = std::min(d, world.thresholds().foul_catch_distance);
+  const Vec2 end = d > 0.0 ? at + (catch_at / d) * to_ball : at;
   return internal::SegmentClear(world, ball->position, end);
+}
+
+}  // namespace
+
+bool FoulPassLaneClear(const WorldModel& world, PredicateMemory* /*memory*/) {
+  return StaticPassLaneClear(world, world.Partner());
+}
+
+bool FallbackPassLaneClear(const WorldModel& world, PredicateMemory* /*memory*/) {
+  const Commitment& c = world.commitment();
+  const int fallback = c.fallback();
+  if (fallback < 0) return false;
+  const TeammateRecord* record = world.FreshTeammate(fallback);
+  if (record == nullptr ||
+      !WorldModel::TeammateFlagRaisedSince(*record, SyncFlag::kReady2Receive, c.attempt_start())) {
+    return false;
+  }
+  return StaticPassLaneClear(world, record);
 }
 
 bool StopFoulCommitment(const WorldModel& world, PredicateMemory* memory) {

@@ -342,5 +342,134 @@ TEST(CommitmentTest, PhaseNames) {
   EXPECT_STREQ(CommitmentPhaseName(CommitmentPhase::kPartnerStopped), "PartnerStopped");
 }
 
+//---- N partners: a static pass of three robots (issue 16) ---------------------------------
+
+// R1 (2) requests; 3, 4 and 5 accept; R1 confirms 3 and 4 (3 the target) and
+// rejects 5. Returns nothing: the four are left where the step put them.
+void ConfirmTwo(Commitment* dut, Commitment* r2, Commitment* r3, Commitment* r4) {
+  dut->SendRequest(RelationalBehavior::kStaticPass, Seconds(1));
+  Deliver(dut, {r2, r3, r4}, Seconds(1));
+  for (Commitment* r : {r2, r3, r4}) {
+    r->SendAccept(Seconds(1.1));
+    Deliver(r, {dut}, Seconds(1.1));
+  }
+  dut->SendConfirm(std::vector<int>{3, 4}, Seconds(2));
+  Deliver(dut, {r2, r3, r4}, Seconds(2));
+}
+
+TEST(CommitmentTest, ThreeRobotsCommitWhenEveryPartnerHas) {
+  Commitment dut(kTeam, 2);
+  Commitment r2(kTeam, 3), r3(kTeam, 4), r4(kTeam, 5);
+  ConfirmTwo(&dut, &r2, &r3, &r4);
+  EXPECT_EQ(dut.partners(), (std::vector<int>{3, 4}));
+  EXPECT_EQ(dut.partner(), 3);
+  EXPECT_EQ(dut.fallback(), 4);
+  EXPECT_EQ(r2.phase(), CommitmentPhase::kMustCommit);
+  EXPECT_EQ(r3.phase(), CommitmentPhase::kMustCommit);
+  EXPECT_EQ(r4.phase(), CommitmentPhase::kRejected);
+  // Each CONFIRM tells its receiver its place: the target first, the fallback second.
+  EXPECT_EQ(r2.confirm_rank(), 0);
+  EXPECT_EQ(r3.confirm_rank(), 1);
+
+  // One partner's COMMITTED is not enough.
+  r2.SendCommitted(Seconds(2.1));
+  Deliver(&r2, {&dut}, Seconds(2.1));
+  EXPECT_FALSE(dut.partner_committed());
+  EXPECT_EQ(dut.phase(), CommitmentPhase::kAwaitingCommitted);
+  EXPECT_EQ(dut.committed_partners(), (std::vector<int>{3}));
+  r3.SendCommitted(Seconds(2.2));
+  Deliver(&r3, {&dut}, Seconds(2.2));
+  EXPECT_TRUE(dut.partner_committed());
+  EXPECT_EQ(dut.phase(), CommitmentPhase::kMustCommit);
+
+  // R1's COMMITTED goes to both.
+  dut.SendCommitted(Seconds(2.3));
+  const auto out = dut.outgoing();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].kind, CommitmentKind::kCommitted);
+  EXPECT_EQ(out[0].addressee, 3);
+  EXPECT_EQ(out[1].addressee, 4);
+  EXPECT_TRUE(dut.committed());
+  Deliver(&dut, {&r2, &r3}, Seconds(2.3));
+  EXPECT_TRUE(r2.committed());
+  EXPECT_TRUE(r3.committed());
+}
+
+TEST(CommitmentTest, APartnersStoppedIsPassedOnToTheOthers) {
+  Commitment dut(kTeam, 2);
+  Commitment r2(kTeam, 3), r3(kTeam, 4), r4(kTeam, 5);
+  ConfirmTwo(&dut, &r2, &r3, &r4);
+  for (Commitment* r : {&r2, &r3}) {
+    r->SendCommitted(Seconds(2.1));
+    Deliver(r, {&dut}, Seconds(2.1));
+  }
+  dut.SendCommitted(Seconds(2.2));
+  Deliver(&dut, {&r2, &r3}, Seconds(2.2));
+  ASSERT_TRUE(r3.committed());
+
+  // The fallback leaves: R1 tells the first receiver in the same step, so
+  // nobody is left in the pass alone.
+  r3.SendStopped(Seconds(3));
+  Deliver(&r3, {&dut}, Seconds(3));
+  EXPECT_EQ(dut.phase(), CommitmentPhase::kPartnerStopped);
+  const auto relay = dut.outgoing();
+  ASSERT_EQ(relay.size(), 1u);
+  EXPECT_EQ(relay[0].kind, CommitmentKind::kStopped);
+  EXPECT_EQ(relay[0].addressee, 3);
+  Deliver(&dut, {&r2}, Seconds(3));
+  EXPECT_EQ(r2.phase(), CommitmentPhase::kPartnerStopped);
+
+  // A second STOPPED (the net ends R1's side) is not relayed again.
+  CommitmentMessage again;
+  again.team = kTeam;
+  again.sender = 3;
+  again.addressee = 2;
+  again.kind = CommitmentKind::kStopped;
+  again.attempt = dut.attempt();
+  again.requester = 2;
+  again.stamp = Seconds(3.1);
+  dut.Receive(again, Seconds(3.1));
+  EXPECT_TRUE(dut.outgoing().empty());
+}
+
+TEST(CommitmentTest, R1sStoppedGoesToEveryPartner) {
+  Commitment dut(kTeam, 2);
+  Commitment r2(kTeam, 3), r3(kTeam, 4), r4(kTeam, 5);
+  ConfirmTwo(&dut, &r2, &r3, &r4);
+  dut.SendStopped(Seconds(2.5));
+  Deliver(&dut, {&r2, &r3}, Seconds(2.5));
+  EXPECT_FALSE(dut.active());
+  EXPECT_EQ(r2.phase(), CommitmentPhase::kPartnerStopped);
+  EXPECT_EQ(r3.phase(), CommitmentPhase::kPartnerStopped);
+}
+
+TEST(CommitmentTest, TheTargetTurnsToTheFallbackLocally) {
+  Commitment dut(kTeam, 2);
+  Commitment r2(kTeam, 3), r3(kTeam, 4), r4(kTeam, 5);
+  ConfirmTwo(&dut, &r2, &r3, &r4);
+  dut.ChooseTarget(4);
+  EXPECT_EQ(dut.partner(), 4);
+  EXPECT_EQ(dut.fallback(), 3);
+  EXPECT_TRUE(dut.outgoing().empty());
+  EXPECT_THROW(dut.ChooseTarget(5), std::logic_error);
+  // Only R1 has a fallback.
+  EXPECT_EQ(r2.fallback(), -1);
+}
+
+TEST(CommitmentTest, ConfirmRejectsPartnersThatAreNotAcceptors) {
+  Commitment dut(kTeam, 2);
+  Commitment r2(kTeam, 3);
+  dut.SendRequest(RelationalBehavior::kStaticPass, Seconds(1));
+  Deliver(&dut, {&r2}, Seconds(1));
+  r2.SendAccept(Seconds(1.1));
+  Deliver(&r2, {&dut}, Seconds(1.1));
+  EXPECT_THROW(dut.SendConfirm(std::vector<int>{3, 4}, Seconds(2)), std::logic_error);
+  EXPECT_THROW(dut.SendConfirm(std::vector<int>{3, 3}, Seconds(2)), std::logic_error);
+  EXPECT_THROW(dut.SendConfirm(std::vector<int>{}, Seconds(2)), std::logic_error);
+  EXPECT_TRUE(dut.partners().empty());
+  dut.SendConfirm(std::vector<int>{3}, Seconds(2));
+  EXPECT_EQ(dut.fallback(), -1);
+}
+
 }  // namespace
 }  // namespace petrel::wisdom

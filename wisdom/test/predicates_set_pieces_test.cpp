@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
+
+#include "petrel/wisdom/positions.h"
 
 #include "test_team.h"
 
@@ -393,5 +396,163 @@ TEST(SetPiecesTeamTest, StopFoulCommitmentWhenTheTimeRunsOutOrTheSituationChange
   EXPECT_TRUE(taker.Eval("StopFoulCommitment"));
 }
 
+// Issue 16, a static pass of three robots: with static_pass_receivers 2 the
+// defender that does not guard the goal receives too, at its own position.
+TEST(SetPiecesTeamTest, TheFallbackReceiverIsTheDefenderAwayFromOurGoal) {
+  std::vector<WorldModelConfig> configs;
+  for (int i = 1; i <= 5; ++i) {
+    configs.push_back(TestConfig(i));
+    configs.back().static_pass_receivers = 2;
+  }
+  TestTeam team(configs);
+  const Vec2 ball{2.0, 3.0};
+  team.robot(2).Place({1.0, 3.0, 0.0});   // the taker
+  team.robot(3).Place({4.0, 1.0, 0.0});   // the receiver
+  team.robot(4).Place({-6.0, 0.0, 0.0});  // the defender closest to our goal stays
+  team.robot(5).Place({-5.0, 2.0, 0.0});  // the fallback
+  team.robot(1).Place({-8.5, 0.0, 0.0});
+  for (int r = 1; r <= 5; ++r) team.robot(r).See(ball);
+  team.ShareWorldInfo();
+  team.Referee(RefereeCommandKind::kFreeKick, kOurTeam);
+  EXPECT_TRUE(team.robot(3).Eval("ShouldIReceiveFoul"));
+  EXPECT_TRUE(team.robot(5).Eval("ShouldIReceiveFoul"));
+  for (int r : {1, 2, 4}) EXPECT_FALSE(team.robot(r).Eval("ShouldIReceiveFoul")) << r;
+  EXPECT_TRUE(predicates::IAmFallbackReceiver(team.robot(5).world, &team.robot(5).memory));
+  EXPECT_FALSE(predicates::IAmFallbackReceiver(team.robot(3).world, &team.robot(3).memory));
+
+  // Its position: farther from the ball than the receiver's, 60 degrees
+  // aside, on the side nearer the field's long axis.
+  const auto first = ReceiveFoulPosition(team.robot(5).world);
+  const auto second = OwnReceiveFoulPosition(team.robot(5).world, &team.robot(5).memory);
+  ASSERT_TRUE(first && second);
+  const double d = team.robot(5).world.thresholds().fallback_receive_distance;
+  EXPECT_GT(d, team.robot(5).world.thresholds().receive_foul_distance);
+  EXPECT_NEAR(Distance(second->position(), ball), d, 1e-9);
+  const double u = Heading(first->position() - ball);
+  const Vec2 left = ball + d * UnitVector(u + 1.05);
+  const Vec2 right = ball + d * UnitVector(u - 1.05);
+  const Vec2 nearer_axis = std::abs(left.y) <= std::abs(right.y) ? left : right;
+  EXPECT_NEAR(second->x, nearer_axis.x, 1e-3);
+  EXPECT_NEAR(second->y, nearer_axis.y, 1e-3);
+  EXPECT_NEAR(second->theta, Heading(ball - second->position()), 1e-9);  // facing the ball
+  const auto own = OwnReceiveFoulPosition(team.robot(3).world, &team.robot(3).memory);
+  ASSERT_TRUE(own);
+  EXPECT_NEAR(Distance(own->position(), first->position()), 0.0, 1e-12);
+
+  // With one receiver (the default) the defender only defends.
+  TestTeam two(5);
+  for (int r = 1; r <= 5; ++r) {
+    two.robot(r).Place(team.robot(r).world.own().pose);
+    two.robot(r).See(ball);
+  }
+  two.ShareWorldInfo();
+  two.Referee(RefereeCommandKind::kFreeKick, kOurTeam);
+  EXPECT_FALSE(two.robot(5).Eval("ShouldIReceiveFoul"));
+}
+
+// Once confirmed, a receiver's place is the taker's word (the CONFIRM's
+// rank), not its role: a ball found meanwhile re-ranks the roles, and two
+// receivers must not go to one place (thesis Test01, seed 4).
+TEST(SetPiecesTeamTest, AConfirmedReceiverTakesThePlaceItsConfirmGave) {
+  std::vector<WorldModelConfig> configs;
+  for (int i = 1; i <= 4; ++i) {
+    configs.push_back(TestConfig(i));
+    configs.back().static_pass_receivers = 2;
+  }
+  TestTeam team(configs);
+  const Vec2 ball{2.0, -3.0};
+  team.robot(2).Place({2.4, -3.0, 3.14});
+  team.robot(3).Place({0.0, -1.0, 0.0});
+  team.robot(4).Place({0.5, -2.0, 0.0});  // both supporters by their roles
+  for (int r = 1; r <= 4; ++r) team.robot(r).See(ball);
+  team.Referee(RefereeCommandKind::kFreeKick, kOurTeam);
+  team.ShareWorldInfo();
+  team.Advance(0.1);
+  const auto now = [&] { return team.clock().Now(); };
+  team.robot(2).world.mutable_commitment()->SendRequest(RelationalBehavior::kStaticPass, now());
+  team.DeliverCommitments();
+  for (int r : {3, 4}) {
+    team.robot(r).world.mutable_commitment()->SendAccept(now());
+    team.DeliverCommitments();
+  }
+  team.robot(2).world.mutable_commitment()->SendConfirm(std::vector<int>{4, 3}, now());
+  team.DeliverCommitments();
+  EXPECT_TRUE(predicates::IAmFallbackReceiver(team.robot(3).world, &team.robot(3).memory));
+  EXPECT_FALSE(predicates::IAmFallbackReceiver(team.robot(4).world, &team.robot(4).memory));
+  const auto fallback = OwnReceiveFoulPosition(team.robot(3).world, &team.robot(3).memory);
+  const auto first = OwnReceiveFoulPosition(team.robot(4).world, &team.robot(4).memory);
+  ASSERT_TRUE(fallback && first);
+  EXPECT_NEAR(Distance(first->position(), ReceiveFoulPosition(team.robot(4).world)->position()),
+              0.0, 1e-12);
+  EXPECT_NEAR(
+      Distance(fallback->position(), FallbackReceiveFoulPosition(team.robot(3).world)->position()),
+      0.0, 1e-12);
+}
+
+TEST(SetPiecesTeamTest, FallbackPassLaneClearNeedsASecondReadyReceiverWithAClearLane) {
+  TestTeam team(4);
+  Robot& taker = team.robot(2);
+  Robot& first = team.robot(3);
+  Robot& second = team.robot(4);
+  const Vec2 ball{2.0, -3.0};
+  taker.Place({2.4, -3.0, 3.14});
+  first.Place({0.0, -1.0, 0.0});
+  second.Place({0.0, -3.0, 0.0});
+  taker.See(ball);
+  team.Referee(RefereeCommandKind::kFreeKick, kOurTeam);
+  team.ShareWorldInfo();
+  team.Advance(0.1);
+  const auto now = [&] { return team.clock().Now(); };
+  taker.world.mutable_commitment()->SendRequest(RelationalBehavior::kStaticPass, now());
+  team.DeliverCommitments();
+  for (Robot* r : {&first, &second}) {
+    r->world.mutable_commitment()->SendAccept(now());
+    team.DeliverCommitments();
+  }
+  taker.world.mutable_commitment()->SendConfirm(std::vector<int>{3, 4}, now());
+  team.DeliverCommitments();
+  for (Robot* r : {&first, &second}) {
+    r->world.mutable_commitment()->SendCommitted(now());
+    team.DeliverCommitments();
+  }
+  taker.world.mutable_commitment()->SendCommitted(now());
+  team.DeliverCommitments();
+  team.ShareWorldInfo();
+  ASSERT_TRUE(taker.world.commitment().committed());
+  ASSERT_TRUE(second.world.commitment().committed());
+
+  auto obstacle = [](Vec2 p) {
+    Obstacle o;
+    o.position = p;
+    o.confidence = 1.0;
+    return o;
+  };
+  // An opponent on the lane to the first receiver; the second's is clear but
+  // it is not ready yet.
+  taker.world.mutable_own()->obstacles = {obstacle({1.0, -2.0})};
+  EXPECT_FALSE(taker.Eval("FoulPassLaneClear"));
+  EXPECT_FALSE(taker.Eval("FallbackPassLaneClear"));
+  team.Advance(0.2);
+  second.world.RaiseSyncFlag(SyncFlag::kReady2Receive);
+  team.ShareWorldInfo();
+  EXPECT_TRUE(taker.Eval("FallbackPassLaneClear"));
+  // An opponent on its lane too.
+  taker.world.mutable_own()->obstacles.push_back(obstacle({1.0, -3.0}));
+  EXPECT_FALSE(taker.Eval("FallbackPassLaneClear"));
+  taker.world.mutable_own()->obstacles.pop_back();
+
+  // The pass turns to the second: FoulPassLaneClear now reads its lane, and
+  // the first becomes the fallback (whose lane is blocked).
+  taker.world.mutable_commitment()->ChooseTarget(4);
+  EXPECT_TRUE(taker.Eval("FoulPassLaneClear"));
+  EXPECT_FALSE(taker.Eval("FallbackPassLaneClear"));
+
+  // The receivers have no fallback; the fallback going silent ends it for the taker.
+  EXPECT_FALSE(second.Eval("FallbackPassLaneClear"));
+  EXPECT_FALSE(taker.Eval("StopFoulCommitment"));
+  team.Advance(1.2);
+  team.ShareWorldInfo({3});
+  EXPECT_TRUE(taker.Eval("StopFoulCommitment"));
+}
 }  // namespace
 }  // namespace petrel::wisdom

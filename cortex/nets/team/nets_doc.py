@@ -101,7 +101,8 @@ name (the partner's STOPPED arrived): 2.5.3's <Partner>StoppedCommitment.
 | SendLongPassRequest | `SendRequest(kLongPass)` (table 17) | LongPassRequestSent |
 | SendStaticPassAccept | `SendAccept({kStaticPass})` | StaticPassAcceptSent |
 | SendDynamicPassAccept | `SendAccept({kShortPass, kLongPass})` | DynamicPassAcceptSent |
-| SendConfirm | `SendConfirm(partner)`: the acceptor nearest the ball | ConfirmSent |
+| SendConfirm | `SendConfirm(partners)`: the `static_pass_receivers` acceptors nearest the ball (1, or 2 for a pass of three robots) | ConfirmSent |
+| PassToFallbackReceiver | `ChooseTarget(fallback())`: the pass goes to the second receiver, nothing is sent | FallbackReceiverChosen (FallbackReceiverFailed) |
 | SendCommitted | `SendCommitted(now, partner)` (R1 of a dynamic pass chooses as SendConfirm) | CommittedSent |
 | SendStopped | `SendStopped()` | StoppedSent |
 | AbandonCommitment | `Abandon()` | CommitmentAbandoned |
@@ -228,7 +229,7 @@ predicate; the recording shows which way the token went.
 | situation | net, choice place | alternatives | rule (wisdom) |
 |---|---|---|---|
 | the Attacker may start a dynamic pass (after a dropped ball) | CommitmentEstablishmentDynamicPassAttacker, `ChoosePass` | the short pass (BehaviorSendShortPassRequest) or the long pass (BehaviorSendLongPassRequest) | `ShortPassMoreLikely`: the GSPN of Case 2 solved ahead of time for the taker's and the receiver's squares (docs/gspn.md, "The pass choice at run time"), or the robot's fixed policy |
-| our set piece starts (START, the receiver ready) | BehaviorFoulTaker, `ChooseFoulPlay` | the direct pass from the spot (CatchBall, Kick2Foul) or the pass after a dribble (CatchBall#2, Dribble2PassLane until the lane is clear, Kick2Foul) | `FoulPassLaneClear`: no opponent near the line from the ball to where the receiver catches it |
+| our set piece starts (START, the receiver ready) | BehaviorFoulTaker, `ChooseFoulPlay` | the direct pass from the spot (CatchBall, Kick2Foul); with two receivers, the pass to the second (PassToFallbackReceiver, CatchBall, Kick2Foul); or the pass after a dribble (CatchBall#2, Dribble2PassLane until the lane is clear, Kick2Foul) | `FoulPassLaneClear`: no opponent near the line from the ball to where the receiver catches it; `FallbackPassLaneClear`: the same for the second receiver, which raised Ready2Receive |
 
 Both alternatives of a choice end the way the single behaviour did (the same
 events, the same goals), so the nets above them did not change. A new
@@ -236,6 +237,48 @@ alternative is a new branch from the choice place and a predicate; the
 reachability checks, `pnet check` and the exhaustive protocol check
 (docs/protocol-model-check.md: the lane may be blocked when the taker chooses
 and may open while it dribbles) cover the branches like any other.
+"""
+
+THREE_ROBOTS = """## A relational behaviour of three robots (issue 16)
+
+The thesis' relational behaviours have two robots and say they "can be
+extended to include more than two robots". Petrel's first one is **our static
+pass with a fallback receiver**, switched on per robot by
+`static_pass_receivers: 2` (robot file; `--static-pass-receivers 2` in
+simulation; default 1, the thesis' pass):
+
+- **Who.** The taker and the receiver as before; the third is the defender
+  that does not guard the goal (`ShouldIReceiveFoul` is true for it:
+  `IAmFallbackReceiver`). RoleDefender enters ReceiveFoul like RoleSupporter.
+  R1 confirms the two acceptors nearest the ball, and each CONFIRM carries the
+  receiver's place in R1's order (`partner_rank`), since the roles may change
+  meanwhile (a ball found re-ranks them; in Test01 both receivers were
+  Supporters by then and went to one place). The second's BehaviorFoulReceiver
+  goes to `FallbackReceiveFoulPosition`: 3 m
+  from the ball (the first receiver stands at 2 m, so a pass to it never
+  comes nearer the fallback), 60 degrees to the side nearer the field's long
+  axis.
+- **The commitment of N partners** (wisdom `Commitment`). R1 is the hub:
+  SendConfirm CONFIRMs the `static_pass_receivers` acceptors nearest the ball
+  (the first is the pass target) and REJECTs the others; each partner sends
+  COMMITTED to R1 with its own confirm timer; R1's `CommittedReceived` waits
+  for every partner's and its timer ends the attempt for all; R1's COMMITTED
+  goes to every partner. A STOPPED from any partner is passed on by R1 to the
+  others in the same step, and R1's own STOPPED goes to all, so one robot's
+  end is everyone's. A partner knows only R1: its nets and steps are the
+  two-robot ones.
+- **The choice.** BehaviorFoulTaker's `ChooseFoulPlay` gets a third branch:
+  with the first receiver's lane blocked and the second ready with a clear
+  lane (`FallbackPassLaneClear`), the team action `PassToFallbackReceiver`
+  makes the second the target (`Commitment::ChooseTarget`, nothing is sent)
+  and the direct pass follows; the dribble comes only when both lanes are
+  blocked. Both receivers wait for `OurFoulTaken`, so either may get the ball.
+- **Held to the protocol's properties** by the exhaustive check's composition
+  of three robots (docs/protocol-model-check.md) and by the scenarios
+  `StaticPassOfThree.*` (tests/scenarios/team_scenarios_test.cpp).
+
+With one receiver `FallbackPassLaneClear` is false, nobody is the fallback,
+and every net behaves as the two-robot pass.
 """
 
 CHOICES = """## Choices where the thesis is silent or ambiguous (all nets)
@@ -304,7 +347,7 @@ def _section(net):
 
 
 def document(nets):
-    out = [HEADER, METHOD, PREFIXES, ALTERNATIVES, EVENTS, PROTOCOL, CHOICES]
+    out = [HEADER, METHOD, PREFIXES, ALTERNATIVES, THREE_ROBOTS, EVENTS, PROTOCOL, CHOICES]
     out.append("## Exceptions to the reachability checks\n")
     out.append("| net | exception | reason |")
     out.append("|---|---|---|")

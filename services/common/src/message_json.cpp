@@ -274,6 +274,7 @@ void to_json(json& j, const CommitmentMessage& v) {
        {"custom_behavior", v.custom_behavior},
        {"attempt", v.attempt},
        {"requester", v.requester},
+       {"partner_rank", v.partner_rank},
        {"sequence", v.sequence},
        {"stamp_ns", v.stamp.count()}};
 }
@@ -287,6 +288,7 @@ void from_json(const json& j, CommitmentMessage& v) {
       .Get("custom_behavior", &v.custom_behavior)
       .Get("attempt", &v.attempt)
       .Get("requester", &v.requester)
+      .Get("partner_rank", &v.partner_rank)
       .Get("sequence", &v.sequence)
       .GetNanos("stamp_ns", &v.stamp)
       .Done();

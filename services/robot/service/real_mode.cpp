@@ -55,6 +55,7 @@ int RunRealMode(const RealModeOptions& o, ShutdownSignal* shutdown) {
   setup.manifest = nets + (f.robot == f.goalkeeper ? "/keeper.yaml" : "/robot.yaml");
   setup.world_info_period = wisdom::Seconds(1.0 / f.world_info_hz);
   setup.world.pass_choice = f.pass_choice;
+  setup.world.static_pass_receivers = f.static_pass_receivers;
   if (f.pass_choice == wisdom::PassChoicePolicy::kModel) {
     setup.world.pass_choice_table =
         ReadPassChoiceTable(f.pass_table.empty() ? o.default_pass_table : f.pass_table);

@@ -249,6 +249,8 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
     top.String("pass_table", &out.pass_table, false, "the pass-choice table (JSON)");
     out.pass_table = Resolve(base_directory, out.pass_table);
   }
+  top.Int("static_pass_receivers", &out.static_pass_receivers, false, 1, 2,
+          "receivers of our static pass: 1, or 2 for a fallback receiver");
 
   if (top.Has("bus")) {
     MapReader bus(top.Child("bus"), "bus", file, &errors, top.line());
@@ -352,7 +354,8 @@ RobotFile ParseRobotFile(std::string_view text, const std::string& file,
     devices.OnlyKnown({"motor_board", "kicker_board", "gyro", "camera"});
   }
   top.OnlyKnown({"team", "robot", "team_size", "goalkeeper", "start_pose", "nets", "control_hz",
-                 "world_info_hz", "report_s", "pass_choice", "pass_table", "bus", "devices"});
+                 "world_info_hz", "report_s", "pass_choice", "pass_table", "static_pass_receivers",
+                 "bus", "devices"});
   if (!errors.empty()) throw cortex::LoadError(std::move(errors));
   out.bus.team = out.team;
   out.bus.robot = out.robot;

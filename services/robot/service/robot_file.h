@@ -44,7 +44,9 @@ struct RobotFile {
   /// "short" or "long" (wisdom/pass_choice.h).
   wisdom::PassChoicePolicy pass_choice = wisdom::PassChoicePolicy::kModel;
   std::string pass_table;  ///< the table; empty: the repository's
-  BusOptions bus;          ///< team and robot copied from above
+  /// Receivers of our static pass (WorldModelConfig::static_pass_receivers).
+  int static_pass_receivers = 1;
+  BusOptions bus;  ///< team and robot copied from above
 
   SerialDeviceConfig motor_board;
   SerialDeviceConfig kicker_board;

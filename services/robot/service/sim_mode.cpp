@@ -86,6 +86,7 @@ int RunSimMode(const SimModeOptions& o, ShutdownSignal* shutdown) {
   setup.placed_at = o.placed_at;
   setup.world.we_want_long_pass = o.long_passes;
   setup.world.pass_choice = o.pass_choice;
+  setup.world.static_pass_receivers = o.static_pass_receivers;
   if (o.pass_choice == wisdom::PassChoicePolicy::kModel && !o.pass_table.empty()) {
     setup.world.pass_choice_table = ReadPassChoiceTable(o.pass_table);
   }

@@ -39,6 +39,8 @@ struct SimModeOptions {
   /// The GSPN's pass-choice table (read under kModel); empty: none, the
   /// short pass.
   std::string pass_table;
+  /// Receivers of our static pass (WorldModelConfig::static_pass_receivers).
+  int static_pass_receivers = 1;
 };
 
 /// Runs the robot until the game ends (END_GAME / GAMEOVER), @p run_s sim

@@ -1,5 +1,6 @@
 #include "petrel/robot/team_actions.h"
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -124,12 +125,23 @@ const std::vector<TeamActionSpec>& Specs() {
          if (c.role() != CommitmentRole::kRequester || c.partner() >= 0) {
            return std::string("not a requester choosing its partner");
          }
-         const int partner = ChoosePartner(*w);
-         if (partner < 0) return std::string("no acceptor to confirm");
-         w->mutable_commitment()->SendConfirm(partner, w->now());
+         const std::vector<int> partners =
+             ChoosePartners(*w, std::max(1, w->config().static_pass_receivers));
+         if (partners.empty()) return std::string("no acceptor to confirm");
+         w->mutable_commitment()->SendConfirm(partners, w->now());
          return std::string();
        },
        "ConfirmFailed"},
+      {"PassToFallbackReceiver", "FallbackReceiverChosen",
+       "a static pass of three robots: the pass goes to the second receiver "
+       "(Commitment::ChooseTarget(fallback()); nothing is sent)",
+       [](WorldModel* w) {
+         const int fallback = w->commitment().fallback();
+         if (fallback < 0) return std::string("no second receiver");
+         w->mutable_commitment()->ChooseTarget(fallback);
+         return std::string();
+       },
+       "FallbackReceiverFailed"},
       {"SendCommitted", "CommittedSent",
        "2.5.1 steps 5-6 (3.4.2 step 4 for R1: chooses the partner, REJECT to the others): "
        "COMMITTED to the partner",
@@ -207,23 +219,27 @@ const std::vector<std::string>& TeamActionNames() {
   return kNames;
 }
 
-int ChoosePartner(const WorldModel& world) {
-  const std::vector<int>& acceptors = world.commitment().acceptors();
-  if (acceptors.empty()) return -1;
+std::vector<int> ChoosePartners(const WorldModel& world, int count) {
+  std::vector<int> order = world.commitment().acceptors();
   const auto ball = world.BallOfTeam();
-  if (!ball) return acceptors.front();
-  int best = acceptors.front();
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (int robot : acceptors) {
-    const wisdom::TeammateRecord* record = world.FreshTeammate(robot);
-    if (record == nullptr) continue;
-    const double d = wisdom::Distance(record->info.pose.position(), ball->position);
-    if (d < best_distance) {
-      best_distance = d;
-      best = robot;
-    }
+  if (ball) {
+    // Nearest the ball first; acceptors without a fresh WorldInfo after the
+    // others, in order of arrival.
+    auto distance = [&](int robot) {
+      const wisdom::TeammateRecord* record = world.FreshTeammate(robot);
+      return record == nullptr ? std::numeric_limits<double>::infinity()
+                               : wisdom::Distance(record->info.pose.position(), ball->position);
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return distance(a) < distance(b); });
   }
-  return best;
+  if (static_cast<int>(order.size()) > count) order.resize(static_cast<std::size_t>(count));
+  return order;
+}
+
+int ChoosePartner(const WorldModel& world) {
+  const std::vector<int> partners = ChoosePartners(world, 1);
+  return partners.empty() ? -1 : partners.front();
 }
 
 }  // namespace petrel::robot

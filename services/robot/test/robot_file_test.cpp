@@ -86,6 +86,18 @@ TEST(RobotFileTest, ReadsThePassChoice) {
                     "GSPN's table), short or long)")));
 }
 
+TEST(RobotFileTest, ReadsTheStaticPassReceivers) {
+  EXPECT_EQ(ParseRobotFile(kGood, "f.yaml", "/etc").static_pass_receivers, 1);
+  EXPECT_EQ(ParseRobotFile(std::string(kGood) + "static_pass_receivers: 2\n", "f.yaml", "/etc")
+                .static_pass_receivers,
+            2);
+  EXPECT_THAT(
+      [] { (void)ParseRobotFile(std::string(kGood) + "static_pass_receivers: 3\n", "f.yaml", ""); },
+      ThrowsMessage<cortex::LoadError>(
+          HasSubstr("f.yaml:22: error: static_pass_receivers is '3' (expected receivers of our "
+                    "static pass: 1, or 2 for a fallback receiver, an integer in 1..2)")));
+}
+
 TEST(RobotFileTest, RefusesEveryProblemWithItsLine) {
   const std::string bad = R"(team: cyan
 robot: 300

@@ -45,11 +45,12 @@ class FakeContext final : public cortex::ActionContext {
   std::vector<std::string> events_;
 };
 
-wisdom::WorldModelConfig Config(int robot) {
+wisdom::WorldModelConfig Config(int robot, int static_pass_receivers = 1) {
   wisdom::WorldModelConfig c;
   c.team = "cyan";
   c.robot = robot;
   c.goalkeeper = 1;
+  c.static_pass_receivers = static_pass_receivers;
   return c;
 }
 
@@ -66,7 +67,8 @@ wisdom::WorldInfo Mate(int robot, wisdom::Pose2D pose) {
 
 // One robot with its registry of team actions.
 struct Robot {
-  Robot(int number, const wisdom::Clock* clock) : world(Config(number), clock) {
+  Robot(int number, const wisdom::Clock* clock, int static_pass_receivers = 1)
+      : world(Config(number, static_pass_receivers), clock) {
     RegisterTeamActions(TeamActionEnvironment{&world, &relay, &failures}, &registry);
   }
   // Runs action @p name for one tick (Start, Step) and returns the events it raised.
@@ -236,6 +238,47 @@ TEST(TeamActionsTest, ChoosesTheAcceptorNearestTheBall) {
   EXPECT_EQ(ChoosePartner(r1.world), 4);
   r1.world.mutable_own()->ball.confidence = 0.0;  // nobody knows the ball: the first acceptor
   EXPECT_EQ(ChoosePartner(r1.world), 3);
+}
+
+// A static pass of three robots: SendConfirm confirms static_pass_receivers
+// acceptors, nearest the ball first; PassToFallbackReceiver turns the pass to
+// the second and fails without one.
+TEST(TeamActionsTest, ConfirmsTwoReceiversAndTurnsThePassToTheSecond) {
+  wisdom::ManualClock clock;
+  Robot r1(2, &clock, 2), a(3, &clock), b(4, &clock), c(5, &clock);
+  r1.world.mutable_own()->ball.confidence = 1.0;
+  r1.world.mutable_own()->ball.position = {2.0, 2.0};
+  r1.world.OnWorldInfo(Mate(3, {-3.0, 0.0, 0.0}));
+  r1.world.OnWorldInfo(Mate(4, {1.0, 2.5, 0.0}));
+  r1.world.OnWorldInfo(Mate(5, {0.0, 0.0, 0.0}));
+  EXPECT_EQ(r1.Run("PassToFallbackReceiver"),
+            (std::vector<std::string>{"FallbackReceiverFailed"}));  // no attempt
+  r1.Run("SendStaticPassRequest");
+  for (const CommitmentMessage& m : r1.world.TakeOutgoingCommitmentMessages()) {
+    for (Robot* r : {&a, &b, &c}) r->world.OnCommitmentMessage(m);
+  }
+  for (Robot* r : {&a, &b, &c}) {
+    r->world.mutable_commitment()->SendAccept(clock.Now());
+    Deliver(r, &r1);
+  }
+  EXPECT_EQ(ChoosePartners(r1.world, 2), (std::vector<int>{4, 5}));
+  EXPECT_EQ(ChoosePartners(r1.world, 5), (std::vector<int>{4, 5, 3}));
+
+  EXPECT_EQ(r1.Run("SendConfirm"), (std::vector<std::string>{"ConfirmSent"}));
+  EXPECT_EQ(r1.world.commitment().partners(), (std::vector<int>{4, 5}));
+  int confirms = 0, rejects = 0;
+  for (const CommitmentMessage& m : r1.world.TakeOutgoingCommitmentMessages()) {
+    confirms += m.kind == wisdom::CommitmentKind::kConfirm;
+    if (m.kind == wisdom::CommitmentKind::kReject) {
+      ++rejects;
+      EXPECT_EQ(m.addressee, 3);
+    }
+  }
+  EXPECT_EQ(confirms, 2);
+  EXPECT_EQ(rejects, 1);
+  EXPECT_EQ(r1.Run("PassToFallbackReceiver"), (std::vector<std::string>{"FallbackReceiverChosen"}));
+  EXPECT_EQ(r1.world.commitment().partner(), 5);
+  EXPECT_EQ(r1.world.commitment().fallback(), 4);
 }
 
 TEST(EventRelayTest, KeepsEachEventOnceInOrder) {

@@ -61,6 +61,7 @@ wisdom::CommitmentMessage Sample<wisdom::CommitmentMessage>(int seed) {
   m.custom_behavior = "GiveAndGo";
   m.attempt = 77 + seed;
   m.requester = 1;
+  m.partner_rank = 1;
   m.sequence = 5 + seed;
   m.stamp = Time(987654321 + seed);
   return m;

@@ -12,6 +12,14 @@
 /// Dynamic pass (3.4.2): no timer while R1 waits for accepts, no CONFIRM: R1
 /// SendCommitted to the chosen partner (REJECT to the others in the same step)
 /// -> R2 SendCommitted -> both committed.
+///
+/// N partners (issue 16, the thesis' "more than two robots"): a static-pass R1
+/// may CONFIRM several acceptors. R1 is the hub: each partner sends COMMITTED
+/// to R1, R1 answers COMMITTED to all once every partner's has come
+/// (partner_committed() means all of them), and a STOPPED from any partner is
+/// passed on by R1 at once to every other one, so one robot's end is everyone's.
+/// A partner knows only R1; the steps and timers of each partner are the
+/// two-robot ones. R1 passes to one partner at a time, its target (partner()).
 
 #include <cstdint>
 #include <map>
@@ -107,6 +115,15 @@ class Commitment {
   /// @pre role() == kRequester and @p partner is an acceptor.
   /// @throws std::logic_error otherwise.
   void SendConfirm(int partner, Time now);
+  /// Step 4 with N partners: CONFIRM to each of @p partners (the first is the
+  /// pass target), REJECT to every other acceptor.
+  /// @pre role() == kRequester, no partner chosen yet, @p partners not empty,
+  /// each an acceptor and named once. @throws std::logic_error otherwise.
+  void SendConfirm(const std::vector<int>& partners, Time now);
+  /// R1 with several partners: makes @p partner, one of partners(), the one
+  /// the pass goes to (partner()). A local choice: nothing is sent.
+  /// @throws std::logic_error if @p partner is not a partner.
+  void ChooseTarget(int partner);
 
   //---- actions (R2) ---------------------------------------------------------------
   /// Step 2: answers a pending request with ACCEPT and enters that attempt as
@@ -117,13 +134,15 @@ class Commitment {
                   int requester = -1);
 
   //---- actions (both) ---------------------------------------------------------------
-  /// Steps 5-7 (and the dynamic pass's step 4): sends COMMITTED to the partner.
-  /// R1 in a dynamic pass names the partner here (@p partner, an acceptor) and
-  /// REJECT goes to every other acceptor in the same step; otherwise @p partner
-  /// is ignored. @throws std::logic_error when there is no attempt or no partner.
+  /// Steps 5-7 (and the dynamic pass's step 4): sends COMMITTED to the partner
+  /// (R1: to every partner). R1 in a dynamic pass names the partner here
+  /// (@p partner, an acceptor) and REJECT goes to every other acceptor in the
+  /// same step; otherwise @p partner is ignored. @throws std::logic_error when
+  /// there is no attempt or no partner.
   void SendCommitted(Time now, int partner = -1);
-  /// EndCommitment: sends STOPPED to the partner (or, with no partner yet,
-  /// broadcasts it to withdraw the request) and ends the attempt. No-op when idle.
+  /// EndCommitment: sends STOPPED to the partner (R1: to every partner; with
+  /// no partner yet, broadcasts it to withdraw the request) and ends the
+  /// attempt. No-op when idle.
   void SendStopped(Time now);
   /// Ends the attempt without a message (e.g. R2 after a REJECT, R1 after its
   /// request timer expired with no answer).
@@ -144,12 +163,20 @@ class Commitment {
   CommitmentRole role() const { return role_; }
   CommitmentPhase phase() const;
   bool active() const { return role_ != CommitmentRole::kNone; }
-  /// Both robots committed and nobody stopped.
+  /// Every robot of the attempt committed and nobody stopped.
   bool committed() const { return phase() == CommitmentPhase::kCommitted; }
   RelationalBehavior behavior() const { return behavior_; }
   const std::string& custom_behavior() const { return custom_behavior_; }
-  /// The partner: R1's chosen robot, or R2's requester; -1 before R1 chose.
+  /// The partner: R1's chosen robot (with several, the pass target), or R2's
+  /// requester; -1 before R1 chose.
   int partner() const { return partner_; }
+  /// Every partner: R1's confirmed robots in the order it chose them, or R2's
+  /// requester; empty before R1 chose.
+  const std::vector<int>& partners() const { return partners_; }
+  /// R1 with several partners: the first partner that is not the target
+  /// (the receiver the pass may turn to); -1 otherwise.
+  int fallback() const;
+  bool IsPartner(int robot) const;
   std::uint32_t attempt() const { return attempt_; }
   int requester() const { return requester_; }
   /// When the current attempt began (SendRequest / SendAccept).
@@ -178,8 +205,14 @@ class Commitment {
   /// while acceptors() is not empty.
   Time first_accept_time() const { return first_accept_; }
   bool confirm_received() const { return confirm_received_; }
+  /// R2: its place in R1's partners, from the CONFIRM (0: the pass target,
+  /// 1: the fallback of a static pass of three robots); 0 before the CONFIRM.
+  int confirm_rank() const { return confirm_rank_; }
   bool reject_received() const { return reject_received_; }
+  /// The partner's COMMITTED came (R1: every partner's).
   bool partner_committed() const { return partner_committed_; }
+  /// R1: the partners whose COMMITTED came, in order of arrival.
+  const std::vector<int>& committed_partners() const { return committed_partners_; }
   bool partner_stopped() const { return partner_stopped_; }
   /// Marks the partner committed without its message: the world model calls it
   /// when the partner's WorldInfo shows SyncFlag::kCommitted raised in this
@@ -198,12 +231,13 @@ class Commitment {
   int robot() const { return robot_; }
 
  private:
-  void Send(CommitmentKind kind, int addressee, Time now);
+  void Send(CommitmentKind kind, int addressee, Time now, int partner_rank = 0);
   void Enter(CommitmentRole role, RelationalBehavior behavior, const std::string& custom,
              int requester, std::uint32_t attempt, Time now);
   void Reset(Time now);
   void UpdateCommittedSince(Time now);
   bool IsAcceptor(int robot) const;
+  void StopFrom(int sender, Time now);
 
   std::string team_;
   int robot_;
@@ -215,6 +249,8 @@ class Commitment {
   int requester_ = -1;
   std::uint32_t attempt_ = 0;
   int partner_ = -1;
+  std::vector<int> partners_;
+  std::vector<int> committed_partners_;
   Time attempt_start_{0};
   Time last_step_{0};
   Time request_received_{0};
@@ -228,6 +264,7 @@ class Commitment {
   bool sent_committed_ = false;
   std::vector<int> acceptors_;
   bool confirm_received_ = false;
+  int confirm_rank_ = 0;
   bool reject_received_ = false;
   bool partner_committed_ = false;
   bool partner_stopped_ = false;

@@ -48,8 +48,12 @@ struct CommitmentMessage {
   std::string custom_behavior;  ///< the behaviour's name when behavior == kCustom
   std::uint32_t attempt = 0;    ///< id of the attempt, chosen by the requester (R1)
   int requester = 0;            ///< robot number of R1: (requester, attempt) names the attempt
-  std::uint64_t sequence = 0;   ///< incremented by the sender for every message
-  Time stamp{0};                ///< sender's clock when sent
+  /// CONFIRM of a static pass with several receivers: the addressee's place in
+  /// R1's order of partners (0: the pass target, 1: the fallback); 0 otherwise.
+  /// Below 256, like a robot number.
+  int partner_rank = 0;
+  std::uint64_t sequence = 0;  ///< incremented by the sender for every message
+  Time stamp{0};               ///< sender's clock when sent
 
   bool IsFor(int robot) const { return addressee == kBroadcast || addressee == robot; }
   friend bool operator==(const CommitmentMessage& a, const CommitmentMessage& b);

@@ -34,6 +34,14 @@ std::optional<Pose2D> TakeFoulPosition(const WorldModel& world);
 /// Move2ReceiveFoulPosition: receive_foul_distance from the ball towards the
 /// centre of the field, facing the ball (thesis 3.4.1 BehaviorFoulReceiver).
 std::optional<Pose2D> ReceiveFoulPosition(const WorldModel& world);
+/// The fallback receiver's Move2ReceiveFoulPosition (a static pass of three
+/// robots): fallback_receive_distance from the ball, turned fallback_receive_angle
+/// from ReceiveFoulPosition's direction to the side nearer the field's long
+/// axis, facing the ball.
+std::optional<Pose2D> FallbackReceiveFoulPosition(const WorldModel& world);
+/// The receive position of this robot: the fallback's when
+/// predicates::IAmFallbackReceiver, else ReceiveFoulPosition.
+std::optional<Pose2D> OwnReceiveFoulPosition(const WorldModel& world, PredicateMemory* memory);
 /// Move2StartPosition: this robot's configured start posture.
 Pose2D StartPosition(const WorldModel& world);
 /// Move2DefenderPosition: the configured defender posture for @p goal_rank
@@ -54,7 +62,7 @@ std::optional<Pose2D> DynamicPassReceivePosition(const WorldModel& world);
 struct Postures {
   std::optional<Pose2D> dribble;               ///< DribblePosition
   std::optional<Pose2D> take_foul;             ///< TakeFoulPosition
-  std::optional<Pose2D> receive_foul;          ///< ReceiveFoulPosition
+  std::optional<Pose2D> receive_foul;          ///< OwnReceiveFoulPosition
   std::optional<Pose2D> defender;              ///< DefenderPosition of the fixed goal rank
   std::optional<Pose2D> dynamic_pass_receive;  ///< DynamicPassReceivePosition
 };

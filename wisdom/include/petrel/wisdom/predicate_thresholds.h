@@ -137,6 +137,17 @@ struct PredicateThresholds {
   double lane_clearance = 0.35;
   /// An obstacle this close to a fresh teammate's position is that teammate.
   double teammate_obstacle_radius = 0.50;
+  /// A static pass is caught this far in front of the receiver
+  /// (FoulPassLaneClear): an opponent behind it does not block the pass.
+  double foul_catch_distance = 0.50;
+  /// The fallback receiver of a static pass of three robots stands this far
+  /// from the ball, fallback_receive_angle [rad] to the side of the first
+  /// receiver's direction (FallbackReceiveFoulPosition). Farther than the
+  /// first receiver (receive_foul_distance): a ball passed to the first is
+  /// always nearer it, so the fallback does not become the attacker and take
+  /// the pass from it (scenario StaticPassOfThree.AClearLane...).
+  double fallback_receive_distance = 3.0;
+  double fallback_receive_angle = 1.05;  // 60 degrees
   /// LongPassConditionsOK stays true this long after its geometry (distance,
   /// lanes) last held: the lanes flicker with the estimates of opponents near
   /// them, and a requester whose conditions fail for a tick stops its attempt

@@ -69,6 +69,7 @@ bool PenaltyTaken(const WorldModel& world, PredicateMemory* memory);
 bool ShouldITakeFoul(const WorldModel& world, PredicateMemory* memory);
 /// Our set piece, and this robot's fixed role is Supporter and it was second
 /// closest to the ball when the role was fixed: it receives (macro ReceiveFoul).
+/// Also the fallback receiver of a static pass of three robots (IAmFallbackReceiver).
 bool ShouldIReceiveFoul(const WorldModel& world, PredicateMemory* memory);
 /// Nobody in the team knows the ball, the situation is one the team searches
 /// (dropped ball, our kickoff, a corner, our goal kick: thesis table 5; and,
@@ -87,6 +88,16 @@ bool Ready2ReceiveFoul(const WorldModel& world, PredicateMemory* memory);
 /// otherwise BehaviorFoulTaker dribbles first (Dribble2PassLane) until it holds.
 /// False without a fresh partner or a known ball.
 bool FoulPassLaneClear(const WorldModel& world, PredicateMemory* memory);
+/// A static pass of three robots (static_pass_receivers 2): the taker has a
+/// second partner (Commitment::fallback()), fresh, that raised Ready2Receive in
+/// this attempt, and the lane to it is clear as FoulPassLaneClear reads it.
+/// False with one receiver.
+bool FallbackPassLaneClear(const WorldModel& world, PredicateMemory* memory);
+/// This robot is the fallback receiver of our set piece: once confirmed, R1's
+/// CONFIRM ranked it second (Commitment::confirm_rank()); before, with
+/// static_pass_receivers 2 and the team knowing the ball, its fixed role is
+/// Defender, not the one closest to our goal.
+bool IAmFallbackReceiver(const WorldModel& world, PredicateMemory* memory);
 /// The static-pass relational behaviour must stop: GameIsStopped,
 /// FoulTimeExpiring, the referee changed the situation since the attempt
 /// began, the partner stopped or is not committed (NotCommittedPartner).

@@ -53,6 +53,11 @@ struct WorldModelConfig {
   bool we_want_long_pass = false;
   PredicateThresholds thresholds;
   CommitmentTimers commitment;
+  /// Receivers a taker confirms in our static pass: 1 is the thesis' pass of
+  /// two robots; 2 adds a fallback receiver (issue 16: three robots, the
+  /// defender that does not guard the goal), which the pass turns to when the
+  /// first one's lane is blocked (FallbackPassLaneClear).
+  int static_pass_receivers = 1;
   /// How ShortPassMoreLikely chooses the dynamic pass an Attacker asks for.
   PassChoicePolicy pass_choice = PassChoicePolicy::kModel;
   /// The GSPN's odds by situation (pass_choice.h); null: the short pass, the

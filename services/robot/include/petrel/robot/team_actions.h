@@ -14,7 +14,8 @@
 /// | SendLongPassRequest | SendRequest(kLongPass) | LongPassRequestSent |
 /// | SendStaticPassAccept | SendAccept({kStaticPass}) | StaticPassAcceptSent |
 /// | SendDynamicPassAccept | SendAccept({kShortPass, kLongPass}) | DynamicPassAcceptSent |
-/// | SendConfirm | SendConfirm(ChoosePartner()) | ConfirmSent |
+/// | SendConfirm | SendConfirm(ChoosePartners(static_pass_receivers)) | ConfirmSent |
+/// | PassToFallbackReceiver | ChooseTarget(fallback()) | FallbackReceiverChosen |
 /// | SendCommitted | SendCommitted(now, ChoosePartner()) | CommittedSent |
 /// | SendStopped | SendStopped() | StoppedSent |
 /// | AbandonCommitment | Abandon() | CommitmentAbandoned |
@@ -52,5 +53,10 @@ const std::vector<std::string>& TeamActionNames();
 /// first acceptor when nobody knows the ball or no acceptor is fresh; -1 without
 /// acceptors.
 int ChoosePartner(const wisdom::WorldModel& world);
+/// Up to @p count acceptors of R1's request, the most adequate first: nearest
+/// the team's ball by their fresh WorldInfo, then those without one in order of
+/// arrival (in order of arrival when nobody knows the ball). The first is
+/// ChoosePartner(); SendConfirm confirms static_pass_receivers of them.
+std::vector<int> ChoosePartners(const wisdom::WorldModel& world, int count);
 
 }  // namespace petrel::robot
