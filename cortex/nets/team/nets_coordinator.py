@@ -207,15 +207,22 @@ def role_defender():
               ["A found ball (`GOAL_REACHED`) returns to the behaviour the search started "
                "from; `GOAL_NOT_REACHED` (not found before START or STOP) to BehaviorHalt.",
                "There are two FindFoulPosition places (`macro.FindFoulPosition` from the "
-               "dropped ball, `#2` from a set piece) so each knows where to return."])
+               "dropped ball, `#2` from a set piece) so each knows where to return.",
+               "ReceiveFoul (issue 16: a static pass of three robots) is entered when "
+               "wisdom makes this defender the second receiver (`ShouldIReceiveFoul`: "
+               "`static_pass_receivers: 2` and the defender that does not guard the goal); "
+               "with one receiver it never is, and the defender runs BehaviorFoulDefend."])
     stop = net.place(B("BehaviorHalt"), 1)
     fd, _ = _set_pieces(net, stop, finder_from_dropped=True)
     net.t([stop], [B("BehaviorBaseDefend")], RUNNING)
     net.t([B("BehaviorBaseDefend")], [stop], ["!GameIsStarted"])
-    ffp = M("FindFoulPosition#2")
-    net.t([fd], [ffp], ["FoulSituation", "ShouldIFindFoulPosition"])
+    receive, ffp = M("ReceiveFoul"), M("FindFoulPosition#2")
+    net.t([fd], [receive], ["FoulSituation", "ShouldIReceiveFoul", "!GameIsStarted"], priority=2)
+    net.t([fd], [ffp], ["FoulSituation", "ShouldIFindFoulPosition"], priority=1)
     net.goal(True, ffp, [fd])
     net.goal(False, ffp, [stop])
+    net.goal(True, receive, [stop])
+    net.goal(False, receive, [stop])
     return net
 
 

@@ -228,7 +228,7 @@ predicate; the recording shows which way the token went.
 | situation | net, choice place | alternatives | rule (wisdom) |
 |---|---|---|---|
 | the Attacker may start a dynamic pass (after a dropped ball) | CommitmentEstablishmentDynamicPassAttacker, `ChoosePass` | the short pass (BehaviorSendShortPassRequest) or the long pass (BehaviorSendLongPassRequest) | `ShortPassMoreLikely`: the GSPN of Case 2 solved ahead of time for the taker's and the receiver's squares (docs/gspn.md, "The pass choice at run time"), or the robot's fixed policy |
-| our set piece starts (START, the receiver ready) | BehaviorFoulTaker, `ChooseFoulPlay` | the direct pass from the spot (CatchBall, Kick2Foul) or the pass after a dribble (CatchBall#2, Dribble2PassLane until the lane is clear, Kick2Foul) | `FoulPassLaneClear`: no opponent near the line from the ball to where the receiver catches it |
+| our set piece starts (START, the receiver ready) | BehaviorFoulTaker, `ChooseFoulPlay` | the direct pass from the spot (CatchBall, Kick2Foul); with two receivers, the pass to the second (PassToFallbackReceiver, CatchBall, Kick2Foul); or the pass after a dribble (CatchBall#2, Dribble2PassLane until the lane is clear, Kick2Foul) | `FoulPassLaneClear`: no opponent near the line from the ball to where the receiver catches it; `FallbackPassLaneClear`: the same for the second receiver, which raised Ready2Receive |
 
 Both alternatives of a choice end the way the single behaviour did (the same
 events, the same goals), so the nets above them did not change. A new

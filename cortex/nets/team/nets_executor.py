@@ -338,11 +338,18 @@ def foul_taker():
                "opponent. A lane that never clears leaves the taker holding the ball at "
                "the dribble's end until the set-piece timer breaks the commitment "
                "(StopFoulCommitment) and TakeFoul goes on alone.",
+               "Three robots (issue 16): when the taker committed with two receivers "
+               "(`static_pass_receivers: 2`, the commitment of N partners), a blocked lane to "
+               "the first with a clear lane to the second (`FallbackPassLaneClear`) makes "
+               "`PassToFallbackReceiver` turn the pass to the second before the direct pass; "
+               "the dribble comes only when both lanes are blocked. With one receiver "
+               "`FallbackPassLaneClear` is false and the net is the two-robot one.",
                "A ball lost while dribbling is caught again (`CatchBall#2`).",
                "The thesis' T6 (back to the initial marking, for running alone) is the "
                "transition out of `Stop#2` when the game is no longer started."])
     m, st, c, k = A("Move2TakeFoulPosition"), A("Stop"), A("CatchBall"), A("Kick2Foul")
     c2, dribble = A("CatchBall#2"), A("Dribble2PassLane")
+    fallback = A("PassToFallbackReceiver")
     send, done = A("SendFoulTaken"), A("Stop#2")
     choose = "ChooseFoulPlay"
     net.place(m, 1)
@@ -350,7 +357,10 @@ def foul_taker():
     net.t([st], [m], ["!IsAtTakeFoulPosition", "!GameIsStarted"])
     net.t([st], [choose], ["GameIsStarted", "Ready2ReceiveFoul"])
     net.t([choose], [c], ["FoulPassLaneClear"])
-    net.t([choose], [c2], ["!FoulPassLaneClear"])
+    net.t([choose], [fallback], ["!FoulPassLaneClear", "FallbackPassLaneClear"])
+    net.t([choose], [c2], ["!FoulPassLaneClear", "!FallbackPassLaneClear"])
+    net.event("FallbackReceiverChosen", [fallback], [c])
+    net.event("FallbackReceiverFailed", [fallback], [c2])
     net.t([c], [k], ["HasBall"])
     net.t([c2], [dribble], ["HasBall"])
     net.t([dribble], [k], ["HasBall", "FoulPassLaneClear"])
