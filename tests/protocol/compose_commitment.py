@@ -190,6 +190,8 @@ def act(robot, w, action):
         return True, w._replace(ready=True), []
     if action == "SendFoulTaken":
         return True, w, []  # the flag is K1 (R1) / not read by R1 (R2): see below
+    if action == "PassToFallbackReceiver":
+        return False, w, []  # Commitment::fallback(): no second receiver in a team of two
     raise ValueError(action)
 
 
@@ -199,9 +201,13 @@ MESSAGES = {1: ["REQUEST", "CONFIRM", "COMMITTED", "STOPPED"],
             2: ["ACCEPT", "COMMITTED", "STOPPED"]}
 TEAM_ACTIONS = {"SendStaticPassRequest", "SendStaticPassAccept", "SendConfirm",
                 "SendCommitted", "SendStopped", "AbandonCommitment", "SendReady2Receive",
-                "SendFoulTaken"}
+                "SendFoulTaken", "PassToFallbackReceiver"}
 ROBOT_ACTIONS = {1: TEAM_ACTIONS - {"SendStaticPassAccept", "SendReady2Receive"},
-                 2: TEAM_ACTIONS - {"SendStaticPassRequest", "SendConfirm"}}
+                 2: TEAM_ACTIONS - {"SendStaticPassRequest", "SendConfirm",
+                                    "PassToFallbackReceiver"}}
+# The event a primitive team action raises when it succeeds (the Send actions:
+# <A without Send>Sent; services/robot/src/team_actions.cpp).
+ACTION_EVENTS = {"PassToFallbackReceiver": "FallbackReceiverChosen"}
 # Steps that restart the protocol timer (Commitment::last_step_). SendStopped
 # and Abandon restart it too, but no predicate reads it once the attempt is over.
 # The phases whose predicates read the timer: RequestTimeExpired,
@@ -318,7 +324,7 @@ def fplace(field, value):
 
 # ---------------------------------------------------------------- predicates
 
-CONSTANT = {"OurPenalty": False, "PenaltyTaken": False,
+CONSTANT = {"OurPenalty": False, "PenaltyTaken": False, "FallbackPassLaneClear": False,
             "OnlyRobotRunning": False, "IsAtTakeFoulPosition": True,
             "IsAtReceiveFoulPosition": True}
 
@@ -697,8 +703,8 @@ def compose(mode, nets_dir, dropped, reorder=False, stop=True):
         for q, a in inst.actions.items():
             what = q.split(".", 1)[1].split("#")[0]
             c.events[(inst.net.name, q)] = (one_shot(nets_dir, what, cache, dropped)[1]
-                                            if what.startswith("Behavior") else a.replace(
-                                                "Send", "", 1) + "Sent")
+                                            if what.startswith("Behavior") else
+                                            ACTION_EVENTS.get(a, a.replace("Send", "", 1) + "Sent"))
     # Initial marking: each root's initial place and what it enters, every
     # component's initial value. TakeFoul's first step (T2: !OurPenalty) is a
     # net transition like any other.
