@@ -99,22 +99,97 @@ def read_pnml(path, name):
     return net
 
 
+# ---------------------------------------------------------------- the team
+
+
+class Team:
+    """Who is composed: R1, the taker, and its receivers, R2 (today's pass of
+    two robots) or R2 and R3 (the static pass with a fallback receiver, issue
+    16: R1 confirms both, the first it chooses is the pass target). R1 is the
+    hub: a receiver exchanges messages and WorldInfo with R1 only."""
+
+    def __init__(self, receivers):
+        assert receivers in (1, 2), receivers
+        self.n = receivers
+        self.receivers = list(range(2, 2 + receivers))
+        self.robots = [1] + self.receivers
+        self.w_comps = ["W%d" % r for r in self.robots]
+
+    def peers(self, robot):
+        return self.receivers if robot == 1 else [1]
+
+    def view(self, robot, of):
+        """The component: @p robot's view of @p of's WorldInfo."""
+        if robot != 1:
+            return "V%d" % robot
+        return "V1" if self.n == 1 else "V1%d" % of
+
+    def views(self, robot):
+        return [self.view(robot, j) for j in self.peers(robot)]
+
+    def channels(self):
+        """(sender, addressee, kinds in the order the sender sends them). R1
+        sends REJECT only to an acceptor that is no partner: none in a team of
+        two; with two receivers, to the one whose ACCEPT came after R1 chose."""
+        out = []
+        for j in self.receivers:
+            out.append((1, j, ["REQUEST", "CONFIRM"] + (["REJECT"] if self.n > 1 else []) +
+                        ["COMMITTED", "STOPPED"]))
+            out.append((j, 1, ["ACCEPT", "COMMITTED", "STOPPED"]))
+        return out
+
+
 # ---------------------------------------------------------------- wisdom, abstracted
 
 # One robot's Commitment (wisdom/src/commitment.cpp) for the single attempt of
-# this composition: R1 (the taker) requests, R2 (the receiver) accepts.
+# this composition: R1 (the taker) requests, each receiver accepts. A
+# receiver's state (W):
 W = collections.namedtuple("W", "role partner acceptor sent_committed partner_committed "
                                 "partner_stopped confirm reject pending ready")
 W0 = W("none", False, False, False, False, False, False, False, False, False)
+# R1's (T), with N partners: acc<j> (j's ACCEPT came while R1 was choosing),
+# partners (the receivers R1 confirmed, in the order it chose them: "", "2",
+# "3", "23", "32"), target (the index in partners of the pass target,
+# partner(): 0, or 1 after PassToFallbackReceiver), com<j> (j's COMMITTED came;
+# partner_committed() is all of them), sent_committed, partner_stopped.
+T = collections.namedtuple("T", "role acc2 acc3 partners target com2 com3 sent_committed "
+                                "partner_stopped")
+T0 = T("none", False, False, "", 0, False, False, False, False)
 
 
 def w_reset(w):
     """Commitment::Reset: the attempt is over (the pending map is kept)."""
-    return W0._replace(pending=w.pending)
+    return T0 if isinstance(w, T) else W0._replace(pending=w.pending)
 
 
 def active(w):
     return w.role != "none"
+
+
+def partners(t):
+    return [int(x) for x in t.partners]
+
+
+def acceptors(t):
+    return [j for j in (2, 3) if getattr(t, "acc%d" % j)]
+
+
+def target(t):
+    """Commitment::partner() of R1: the pass target, None before R1 chose."""
+    return partners(t)[t.target] if t.partners else None
+
+
+def fallback(t):
+    """Commitment::fallback(): the first partner that is not the target."""
+    others = [p for p in partners(t) if p != target(t)] if active(t) else []
+    return others[0] if others else None
+
+
+def partner_committed(w):
+    """Commitment::partner_committed(): R1, every partner's COMMITTED came."""
+    if isinstance(w, T):
+        return bool(w.partners) and all(getattr(w, "com%d" % j) for j in partners(w))
+    return w.partner_committed
 
 
 def phase(w):
@@ -124,87 +199,128 @@ def phase(w):
         return "PartnerStopped"
     if w.role == "acc" and w.reject:
         return "Rejected"
-    if w.sent_committed and w.partner_committed:
+    if w.sent_committed and partner_committed(w):
         return "Committed"
     if w.role == "req":
-        if not w.partner:
+        if not w.partners:
             return "Requesting"
-        return "MustCommit" if w.partner_committed else "AwaitingCommitted"
+        return "MustCommit" if partner_committed(w) else "AwaitingCommitted"
     if w.sent_committed:
         return "AwaitingCommitted"
     return "MustCommit" if w.confirm or w.partner_committed else "Accepted"
 
 
-def receive(robot, w, kind):
-    """Commitment::Receive of the partner's message @p kind."""
-    if robot == 1:  # R1, from R2 (an acceptor, then its partner)
+def receive(robot, w, kind, sender, relay=True):
+    """Commitment::Receive of @p sender's message @p kind: (w', messages sent
+    in it, as (addressee, kind))."""
+    if robot == 1:  # R1, from a receiver (an acceptor, then maybe its partner)
         if not active(w):
-            return w
+            return w, []
+        mine = sender in partners(w)
         if kind == "ACCEPT":
-            return w._replace(acceptor=True) if w.role == "req" and not w.partner else w
+            if w.role != "req":
+                return w, []
+            if not w.partners:
+                return w._replace(**{"acc%d" % sender: True}), []
+            return w, ([] if mine else [(sender, "REJECT")])  # too late: partners chosen
         if kind == "COMMITTED":
-            return w._replace(partner_committed=True) if w.partner else w
+            return (w._replace(**{"com%d" % sender: True}) if mine else w), []
         if kind == "STOPPED":
-            if w.partner:
-                return w._replace(partner_stopped=True)
-            return w._replace(acceptor=False) if w.role == "req" else w
+            if mine:  # Commitment::StopFrom: the others are told at once
+                if w.partner_stopped:
+                    return w, []
+                relayed = [(p, "STOPPED") for p in partners(w) if p != sender] if relay else []
+                return w._replace(partner_stopped=True), relayed
+            if w.role == "req" and not w.partners:
+                return w._replace(**{"acc%d" % sender: False}), []
+            return w, []
         raise ValueError(kind)
-    # R2, from R1 (its requester)
+    # A receiver, from R1 (its requester)
     if kind == "REQUEST":
-        return w if active(w) else w._replace(pending=True)
+        return (w if active(w) else w._replace(pending=True)), []
     if kind == "STOPPED":
         w = w._replace(pending=False)
-        return w._replace(partner_stopped=True) if active(w) else w
+        return (w._replace(partner_stopped=True) if active(w) else w), []
     if not (active(w) and w.role == "acc"):
-        return w
+        return w, []
     if kind == "CONFIRM":
-        return w._replace(confirm=True)
+        return w._replace(confirm=True), []
     if kind == "REJECT":
-        return w._replace(reject=True)
+        return w._replace(reject=True), []
     if kind == "COMMITTED":
-        return w._replace(partner_committed=True)
+        return w._replace(partner_committed=True), []
     raise ValueError(kind)
 
 
-def act(robot, w, action):
-    """A team action (services/robot/src/team_actions.cpp): (ok, w', messages)."""
-    if action == "SendStaticPassRequest":
-        return True, W0._replace(role="req", pending=w.pending), ["REQUEST"]
+def act(team, robot, w, action):
+    """A team action (services/robot/src/team_actions.cpp): the list of its
+    possible outcomes (ok, w', messages as (addressee, kind)); more than one
+    when R1 chooses among its acceptors (ChoosePartners: nearest the ball
+    first, any order here)."""
+    fail = [(False, w, [])]
+    if robot == 1:
+        if action == "SendStaticPassRequest":
+            return [(True, T0._replace(role="req"), [(j, "REQUEST") for j in team.receivers])]
+        if action == "SendConfirm":
+            if w.role != "req" or w.partners or not acceptors(w):
+                return fail
+            out = []
+            for order in itertools.permutations(acceptors(w)):
+                chosen = order[:team.n]
+                out.append((True, w._replace(partners="".join(map(str, chosen)), target=0),
+                            [(p, "CONFIRM") for p in chosen] +
+                            [(o, "REJECT") for o in acceptors(w) if o not in chosen]))
+            return out
+        if action == "PassToFallbackReceiver":
+            f = fallback(w)  # ChooseTarget(fallback()), nothing is sent
+            return fail if f is None else [(True, w._replace(target=partners(w).index(f)), [])]
+        if action == "SendCommitted":
+            # Always after CONFIRM in a static pass (R1 choosing its partner
+            # here is the dynamic pass).
+            if not active(w) or not w.partners:
+                return fail
+            return [(True, w._replace(sent_committed=True),
+                     [(p, "COMMITTED") for p in partners(w)])]
+        if action == "SendStopped":
+            if not active(w):
+                return [(True, w, [])]
+            return [(True, T0, [(p, "STOPPED") for p in (partners(w) or team.receivers)])]
+        if action == "AbandonCommitment":
+            return [(True, T0, [])]
+        if action == "SendFoulTaken":
+            return [(True, w, [])]  # the flag is K1
+        raise ValueError(action)
     if action == "SendStaticPassAccept":
         if not w.pending:
-            return False, w, []
-        return True, W0._replace(role="acc", partner=True), ["ACCEPT"]
-    if action == "SendConfirm":
-        if w.role != "req" or w.partner or not w.acceptor:
-            return False, w, []
-        return True, w._replace(partner=True), ["CONFIRM"]
+            return fail
+        return [(True, W0._replace(role="acc", partner=True), [(1, "ACCEPT")])]
     if action == "SendCommitted":
-        if not active(w) or (w.role == "req" and not w.partner):
-            return False, w, []
-        return True, w._replace(sent_committed=True), ["COMMITTED"]
+        if not active(w):
+            return fail
+        return [(True, w._replace(sent_committed=True), [(1, "COMMITTED")])]
     if action == "SendStopped":
-        return (True, w_reset(w), ["STOPPED"]) if active(w) else (True, w, [])
+        return [(True, w_reset(w), [(1, "STOPPED")])] if active(w) else [(True, w, [])]
     if action == "AbandonCommitment":
-        return True, (w_reset(w) if active(w) else w), []
+        return [(True, (w_reset(w) if active(w) else w), [])]
     if action == "SendReady2Receive":
-        return True, w._replace(ready=True), []
+        return [(True, w._replace(ready=True), [])]
     if action == "SendFoulTaken":
-        return True, w, []  # the flag is K1 (R1) / not read by R1 (R2): see below
-    if action == "PassToFallbackReceiver":
-        return False, w, []  # Commitment::fallback(): no second receiver in a team of two
+        return [(True, w, [])]  # not read by R1
     raise ValueError(action)
 
 
-# What each robot can send, in the order it sends them. R1 sends REJECT only
-# to acceptors other than its partner: none in a team of two.
-MESSAGES = {1: ["REQUEST", "CONFIRM", "COMMITTED", "STOPPED"],
-            2: ["ACCEPT", "COMMITTED", "STOPPED"]}
 TEAM_ACTIONS = {"SendStaticPassRequest", "SendStaticPassAccept", "SendConfirm",
                 "SendCommitted", "SendStopped", "AbandonCommitment", "SendReady2Receive",
                 "SendFoulTaken", "PassToFallbackReceiver"}
-ROBOT_ACTIONS = {1: TEAM_ACTIONS - {"SendStaticPassAccept", "SendReady2Receive"},
-                 2: TEAM_ACTIONS - {"SendStaticPassRequest", "SendConfirm",
-                                    "PassToFallbackReceiver"}}
+TAKER_ACTIONS = TEAM_ACTIONS - {"SendStaticPassAccept", "SendReady2Receive"}
+RECEIVER_ACTIONS = TEAM_ACTIONS - {"SendStaticPassRequest", "SendConfirm",
+                                   "PassToFallbackReceiver"}
+
+
+def robot_actions(robot):
+    return TAKER_ACTIONS if robot == 1 else RECEIVER_ACTIONS
+
+
 # The event a primitive team action raises when it succeeds (the Send actions:
 # <A without Send>Sent; services/robot/src/team_actions.cpp).
 ACTION_EVENTS = {"PassToFallbackReceiver": "FallbackReceiverChosen"}
@@ -217,34 +333,38 @@ TIMER_ACTIONS = {"SendStaticPassRequest", "SendStaticPassAccept", "SendConfirm",
                  "SendCommitted"}
 
 
-def w_states(robot):
-    """Every W the robot's operations reach from W0."""
-    ops = [lambda w, a=a: act(robot, w, a)[1] for a in sorted(ROBOT_ACTIONS[robot])]
-    kinds = MESSAGES[3 - robot]
-    ops += [lambda w, k=k: receive(robot, w, k) for k in kinds]
-    if robot == 2:
-        ops.append(lambda w: w._replace(pending=False))  # the request's lifetime
-        ops.append(note_partner_committed)
-    seen, todo = {W0}, [W0]
+def w_states(team, robot):
+    """Every W (T for R1) the robot's operations reach from W0 (T0)."""
+    ops = [lambda w, a=a: [o[1] for o in act(team, robot, w, a)]
+           for a in sorted(robot_actions(robot))]
+    for sender, to, kinds in team.channels():
+        if to == robot:
+            ops += [lambda w, k=k, s=sender: [receive(robot, w, k, s)[0]] for k in kinds]
+    if robot != 1:
+        ops.append(lambda w: [w._replace(pending=False)])  # the request's lifetime
+        ops.append(lambda w: [note_partner_committed(w)])
+    start = T0 if robot == 1 else W0
+    seen, todo = {start}, [start]
     while todo:
         w = todo.pop()
         for op in ops:
-            n = op(w)
-            if n not in seen:
-                seen.add(n)
-                todo.append(n)
+            for n in op(w):
+                if n not in seen:
+                    seen.add(n)
+                    todo.append(n)
     return sorted(seen, key=w_name)
 
 
 def note_partner_committed(w):
-    """Commitment::NotePartnerCommittedFlag (R2 sees R1's Committed flag)."""
+    """Commitment::NotePartnerCommittedFlag (a receiver sees R1's Committed flag)."""
     if w.role != "acc" or not w.sent_committed or w.partner_committed or w.partner_stopped:
         return w
     return w._replace(partner_committed=True)
 
 
 def w_name(w):
-    flags = [f for f in W._fields[1:] if getattr(w, f)]
+    flags = ["%s=%s" % (f, getattr(w, f)) if f in ("partners", "target") else f
+             for f in w._fields[1:] if getattr(w, f)]
     return w.role + ("+" + "+".join(flags) if flags else "")
 
 
@@ -256,32 +376,53 @@ def committed_flag(w):
 # ---------------------------------------------------------------- the world's components
 #
 # Every component holds one token in the place of its value. A robot's view
-# of its partner's WorldInfo: c = the partner's Committed flag in the latest
-# sample received since this robot is committed ("none": none yet, "absent":
-# the partner went stale), flag = Ready2Receive (R1's view of R2) or FoulTaken
-# (R2's view of R1, latched for the set piece), stale = the one outage used.
+# of a peer's WorldInfo: c = the peer's Committed flag in the latest sample
+# received since this robot is committed ("none": none yet, "absent": the peer
+# went stale), flag = Ready2Receive (R1's view of a receiver) or FoulTaken (a
+# receiver's view of R1, latched for the set piece), stale = the one outage used.
 
-def components(mode):
+# The lanes of BehaviorFoulTaker's choice. One receiver: FoulPassLaneClear's
+# lane. Two: "<target's lane>/<the other partner's lane>" (FoulPassLaneClear,
+# FallbackPassLaneClear), swapped when the pass turns to the fallback.
+LANES = {1: ["clear", "blocked"],
+         2: ["clear/clear", "clear/blocked", "blocked/clear", "blocked/blocked"]}
+
+
+def components(team, mode, opts):
     comps = collections.OrderedDict()
-    comps["W1"] = w_states(1)
-    comps["W2"] = w_states(2)
-    comps["S1"] = ["fresh", "expired"]
-    comps["S2"] = ["fresh", "expired"]
+    for r in team.robots:
+        comps["W%d" % r] = w_states(team, r)
+    for r in team.robots:
+        comps["S%d" % r] = ["fresh", "expired"]
     comps["REF"] = ["announced", "started", "expiring", "stopped"]
     views = [(c, f, s) for c in ("none", "0", "1", "absent") for f in (0, 1) for s in (0, 1)]
-    comps["V1"] = views
-    comps["V2"] = views
+    for r in team.robots:
+        for v in team.views(r):
+            comps[v] = views
     comps["K1"] = [0, 1]
     comps["BALL"] = ["spot", "held", "kicked"]
-    comps["LANE"] = ["clear", "blocked"]
+    comps["LANE"] = LANES[team.n]
     if mode == "lossy":
+        if opts.losses is not None:
+            for sender, to, _ in team.channels():
+                comps["LOST:R%d>R%d" % (sender, to)] = list(range(opts.losses + 1))
         comps["WORLD"] = ["live", "frozen"]
     return comps
 
 
-INITIAL = {"W1": W0, "W2": W0, "S1": "fresh", "S2": "fresh", "REF": "announced",
-           "V1": ("none", 0, 0), "V2": ("none", 0, 0), "K1": 0, "BALL": "spot",
-           "LANE": "clear", "WORLD": "live"}
+def initial(team, comp):
+    if comp == "W1":
+        return T0
+    if comp in team.w_comps:
+        return W0
+    if comp.startswith("V"):
+        return ("none", 0, 0)
+    if comp.startswith("S"):
+        return "fresh"
+    if comp.startswith("LOST:"):
+        return 0
+    return {"REF": "announced", "K1": 0, "BALL": "spot", "WORLD": "live",
+            "LANE": LANES[team.n][0]}[comp]
 
 
 class Fields:
@@ -290,19 +431,20 @@ class Fields:
     the robot reaches are left out), a view V into c, flag and stale; so a
     transition reads only the fields its outcome depends on."""
 
-    def __init__(self, comps):
+    def __init__(self, team, comps):
         self.comps = comps
         self.w_fields = {}
-        for comp in ("W1", "W2"):
-            self.w_fields[comp] = [f for f in W._fields
+        for comp in team.w_comps:
+            self.w_fields[comp] = [f for f in comps[comp][0]._fields
                                    if len({getattr(w, f) for w in comps[comp]}) > 1]
 
     def of(self, comp, v):
-        if comp in ("W1", "W2"):
+        if comp in self.w_fields:
             return [("%s.%s" % (comp, f), getattr(v, f)) for f in self.w_fields[comp]]
-        if comp in ("V1", "V2"):
-            return [(comp + ".c", v[0]), (comp + (".ready" if comp == "V1" else ".foultaken"),
-                                             v[1]), (comp + ".stale", v[2])]
+        if comp.startswith("V"):
+            return [(comp + ".c", v[0]),
+                    (comp + (".ready" if comp.startswith("V1") else ".foultaken"), v[1]),
+                    (comp + ".stale", v[2])]
         return [(comp, v)]
 
     def domains(self):
@@ -324,36 +466,45 @@ def fplace(field, value):
 
 # ---------------------------------------------------------------- predicates
 
-CONSTANT = {"OurPenalty": False, "PenaltyTaken": False, "FallbackPassLaneClear": False,
+CONSTANT = {"OurPenalty": False, "PenaltyTaken": False,
             "OnlyRobotRunning": False, "IsAtTakeFoulPosition": True,
             "IsAtReceiveFoulPosition": True}
 
 
-def pred_deps(robot, name):
-    w, s, v = "W%d" % robot, "S%d" % robot, "V%d" % robot
+def pred_deps(team, robot, name):
+    w, s = "W%d" % robot, "S%d" % robot
+    vs = set(team.views(robot))
     table = {
         "GameIsStarted": {"REF"}, "GameIsStopped": {"REF"}, "FoulTimeExpiring": {"REF"},
         "HasBall": {"BALL"}, "FoulPassLaneClear": {"LANE"},
-        "OurFoulTaken": {"K1", "REF"} if robot == 1 else {"V2", "REF"},
-        "Ready2ReceiveFoul": {w, v},
+        # Without a second partner there is no fallback: false.
+        "FallbackPassLaneClear": {w, "LANE"} | vs if team.n > 1 else set(),
+        "OurFoulTaken": {"K1", "REF"} if robot == 1 else {team.view(robot, 1), "REF"},
+        "Ready2ReceiveFoul": {w} | vs,
         "AcceptReceived": {w}, "RequestTimeExpired": {w, s, "REF"}, "CommittedReceived": {w},
         "CommittedTimeExpired": {w, s}, "ConfirmReceived": {w}, "RejectReceived": {w},
         "ConfirmTimeExpired": {w, s}, "StaticPassRequest": {w},
-        "PartnerStoppedCommitment": {w}, "NotCommittedPartner": {w, v},
-        "StopFoulCommitment": {w, v, "REF"}, "EndCommitmentMe": {w, v, "REF", "K1"}
-        if robot == 1 else {w, v, "REF"},
+        "PartnerStoppedCommitment": {w}, "NotCommittedPartner": {w} | vs,
+        "StopFoulCommitment": {w, "REF"} | vs,
+        "EndCommitmentMe": {w, "REF", "K1"} | vs if robot == 1 else {w, "REF"} | vs,
     }
     if name in CONSTANT:
         return set()
     return table[name]
 
 
-def pred(robot, name, env):
+def partner_views(team, robot, w):
+    """The views NotCommittedPartner reads: R1's of each partner."""
+    if robot != 1:
+        return [team.view(robot, 1)]
+    return [team.view(1, p) for p in partners(w)]
+
+
+def pred(team, robot, name, env):
     if name in CONSTANT:
         return CONSTANT[name]
     w = env.get("W%d" % robot)
     s = env.get("S%d" % robot)
-    v = env.get("V%d" % robot)
     if name == "GameIsStarted":
         return env["REF"] in ("started", "expiring")
     if name == "GameIsStopped":
@@ -362,21 +513,31 @@ def pred(robot, name, env):
         return env["REF"] == "expiring"
     if name == "HasBall":
         return env["BALL"] == "held"
-    if name == "FoulPassLaneClear":
-        return env["LANE"] == "clear"
+    if name == "FoulPassLaneClear":  # the lane to partner(), the target
+        return env["LANE"].split("/")[0] == "clear"
+    if name == "FallbackPassLaneClear":
+        # A second partner that raised Ready2Receive in this attempt, fresh
+        # (a stale view shows no flag), its lane clear.
+        f = fallback(w) if team.n > 1 else None
+        return (f is not None and env[team.view(1, f)][1] == 1 and
+                env["LANE"].split("/")[1] == "clear")
     if name == "OurFoulTaken":  # the set piece is over after a STOP
         if env["REF"] == "stopped":
             return False
-        return env["K1"] == 1 if robot == 1 else env["V2"][1] == 1
-    if name == "Ready2ReceiveFoul":
-        return active(w) and v[1] == 1
+        return env["K1"] == 1 if robot == 1 else env[team.view(robot, 1)][1] == 1
+    if name == "Ready2ReceiveFoul":  # PartnerFlag: partner() (R1: the target)
+        if not active(w):
+            return False
+        if robot == 1:
+            return target(w) is not None and env[team.view(1, target(w))][1] == 1
+        return env[team.view(robot, 1)][1] == 1
     if name == "AcceptReceived":
-        return phase(w) == "Requesting" and w.acceptor
+        return phase(w) == "Requesting" and bool(acceptors(w))
     if name == "RequestTimeExpired":
         return phase(w) == "Requesting" and (s == "expired" or
                                               env["REF"] in ("started", "expiring"))
     if name == "CommittedReceived":
-        return active(w) and w.partner_committed
+        return active(w) and partner_committed(w)
     if name == "CommittedTimeExpired":
         return phase(w) == "AwaitingCommitted" and s == "expired"
     if name == "ConfirmReceived":
@@ -392,21 +553,25 @@ def pred(robot, name, env):
     if name == "NotCommittedPartner":
         if not active(w):
             return False
-        return w.partner_stopped or (phase(w) == "Committed" and v[0] in ("0", "absent"))
+        return w.partner_stopped or (phase(w) == "Committed" and any(
+            env[v][0] in ("0", "absent") for v in partner_views(team, robot, w)))
     if name == "StopFoulCommitment":
         # GameIsStopped or FoulTimeExpiring; a STOP also begins a new episode
         # (RefereeChangedSinceAttempt).
-        return (env["REF"] in ("expiring", "stopped") or pred(robot, "NotCommittedPartner", env)
-                or pred(robot, "PartnerStoppedCommitment", env))
+        return (env["REF"] in ("expiring", "stopped") or
+                pred(team, robot, "NotCommittedPartner", env) or
+                pred(team, robot, "PartnerStoppedCommitment", env))
     if name == "EndCommitmentMe":
         if phase(w) != "Committed" and not w.partner_stopped:
             return False
-        return pred(robot, "OurFoulTaken", env) or pred(robot, "StopFoulCommitment", env)
+        return (pred(team, robot, "OurFoulTaken", env) or
+                pred(team, robot, "StopFoulCommitment", env))
     raise KeyError(name)
 
 
-def literal(robot, lit, env):
-    return not pred(robot, lit[1:], env) if lit.startswith("!") else pred(robot, lit, env)
+def literal(team, robot, lit, env):
+    return (not pred(team, robot, lit[1:], env) if lit.startswith("!")
+            else pred(team, robot, lit, env))
 
 
 # ---------------------------------------------------------------- the robots' nets, flattened

@@ -360,7 +360,7 @@ def foul_taker():
     net.t([choose], [fallback], ["!FoulPassLaneClear", "FallbackPassLaneClear"])
     net.t([choose], [c2], ["!FoulPassLaneClear", "!FallbackPassLaneClear"])
     net.event("FallbackReceiverChosen", [fallback], [c])
-    net.event("FallbackReceiverFailed", [fallback], [c2])
+    net.event("FallbackReceiverFailed", [fallback], [c2], priority=2)
     net.t([c], [k], ["HasBall"])
     net.t([c2], [dribble], ["HasBall"])
     net.t([dribble], [k], ["HasBall", "FoulPassLaneClear"])
