@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Composes the static-pass commitment nets two robots run, with a channel and
-the robots' wisdom state between them, into one plain P/T net, explores it
-with `pnet reach` and checks the protocol's properties (docs/protocol-model-check.md).
+"""Composes the static-pass commitment nets the robots of a set piece run
+(R1 the taker and R2 the receiver; with --receivers 2 also R3, the fallback
+receiver of the pass of three robots), with the channels and the robots'
+wisdom state between them, into one plain P/T net, explores it with `pnet
+reach` and checks the protocol's properties (docs/protocol-model-check.md).
 
 Read, not copied: the PNML files of cortex/nets/team/ (TakeFoul, ReceiveFoul,
 the two establishment macros, CommitmentBreakingBC, BehaviorFoulTaker,
@@ -10,16 +12,20 @@ BehaviorFoulReceiver and the one-shot Send behaviours). What the nets read
 after wisdom/src/commitment.cpp, predicates_commitment.cpp,
 predicates_set_pieces.cpp and world_model.cpp.
 
-Three compositions (one PNML each, written to --out):
+Two compositions (one PNML each, written to --out):
   lossy   every message may be delivered (in any order, after any delay) or
-          lost, WorldInfo may go stale, every timer may expire once started;
-          checks (a) no deadlock but the designed ends;
-  frozen  lossy, and the world (referee, ball) may stop doing anything at any
-          moment; checks (b) no one-sided relational behaviour once all timers
-          have fired;
+          lost, WorldInfo may go stale, every timer may expire once started,
+          and the world (referee, ball) may stop doing anything at any
+          moment; checks (a) no deadlock but the designed ends and (b) no
+          one-sided relational behaviour once all timers have fired;
   noloss  nothing is lost and timeouts do not fire (a message takes less than
           any timeout), the request window and the referee still act at any
-          moment; checks (a) again and (c) both ends agree on the outcome.
+          moment; checks (a) again and (c) the robots of the attempt agree on
+          the outcome.
+--reduce (the default with --receivers 2) composes with reductions that keep
+every verdict; --lossy-receivers, --stale, --timely, --fifo, --no-stop,
+--losses, --total-losses and --lossy-kinds bound the lossy composition (the
+JSON line's "bounds" says which were used).
 
 Prints one JSON line; exits 1 when a property fails, 2 on errors.
 Standard library only.
@@ -108,9 +114,13 @@ class Team:
     16: R1 confirms both, the first it chooses is the pass target). R1 is the
     hub: a receiver exchanges messages and WorldInfo with R1 only."""
 
-    def __init__(self, receivers):
+    def __init__(self, receivers, symmetric=False):
         assert receivers in (1, 2), receivers
         self.n = receivers
+        # R2 and R3 run the same nets and are treated alike: symmetric, R1
+        # makes R2 the target when both accepted (every run with R3 as the
+        # target is one of these with the receivers' names swapped).
+        self.symmetric = symmetric and receivers > 1
         self.receivers = list(range(2, 2 + receivers))
         self.robots = [1] + self.receivers
         self.w_comps = ["W%d" % r for r in self.robots]
@@ -159,7 +169,7 @@ T0 = T("none", False, False, "", 0, False, False, False, False)
 
 def w_reset(w):
     """Commitment::Reset: the attempt is over (the pending map is kept)."""
-    return T0 if isinstance(w, T) else W0._replace(pending=w.pending)
+    return T0 if is_taker(w) else W0._replace(pending=w.pending)
 
 
 def active(w):
@@ -187,7 +197,7 @@ def fallback(t):
 
 def partner_committed(w):
     """Commitment::partner_committed(): R1, every partner's COMMITTED came."""
-    if isinstance(w, T):
+    if is_taker(w):
         return bool(w.partners) and all(getattr(w, "com%d" % j) for j in partners(w))
     return w.partner_committed
 
@@ -265,7 +275,9 @@ def act(team, robot, w, action):
             if w.role != "req" or w.partners or not acceptors(w):
                 return fail
             out = []
-            for order in itertools.permutations(acceptors(w)):
+            orders = ([tuple(acceptors(w))] if team.symmetric else
+                      itertools.permutations(acceptors(w)))
+            for order in orders:
                 chosen = order[:team.n]
                 out.append((True, w._replace(partners="".join(map(str, chosen)), target=0),
                             [(p, "CONFIRM") for p in chosen] +
@@ -405,9 +417,18 @@ def components(team, mode, opts):
     if mode == "lossy":
         if opts.losses is not None:
             for sender, to, _ in team.channels():
-                comps["LOST:R%d>R%d" % (sender, to)] = list(range(opts.losses + 1))
+                if faulty(mode, opts, max(sender, to)):
+                    comps["LOST:R%d>R%d" % (sender, to)] = list(range(opts.losses + 1))
+        if opts.total_losses is not None:
+            comps["LOST:all"] = list(range(opts.total_losses + 1))
         comps["WORLD"] = ["live", "frozen"]
     return comps
+
+
+def faulty(mode, opts, j):
+    """Whether receiver @p j's pair (its channels with R1, its timers, its
+    WorldInfo) may fail: in the lossy composition, all or --lossy-receivers."""
+    return mode == "lossy" and (opts.lossy_receivers is None or j in opts.lossy_receivers)
 
 
 def initial(team, comp):
@@ -437,6 +458,8 @@ class Fields:
         for comp in team.w_comps:
             self.w_fields[comp] = [f for f in comps[comp][0]._fields
                                    if len({getattr(w, f) for w in comps[comp]}) > 1]
+        self.owner = {f: comp for comp, values in comps.items() for v in values
+                      for f, _ in self.of(comp, v)}
 
     def of(self, comp, v):
         if comp in self.w_fields:
@@ -447,6 +470,17 @@ class Fields:
                     (comp + ".stale", v[2])]
         return [(comp, v)]
 
+    def consistent(self, field, values):
+        """The values of @p field in the states of its component that agree
+        with the partial valuation @p values."""
+        comp = self.owner[field]
+        out = []
+        for v in self.comps[comp]:
+            fs = dict(self.of(comp, v))
+            if all(values.get(f, x) == x for f, x in fs.items()) and fs[field] not in out:
+                out.append(fs[field])
+        return out
+
     def domains(self):
         out = collections.OrderedDict()
         for comp, values in self.comps.items():
@@ -456,6 +490,83 @@ class Fields:
                     if x not in out[f]:
                         out[f].append(x)
         return out
+
+
+class Need(Exception):
+    """A partial valuation lacks the value of this field (see Composer.valuate)."""
+
+    def __init__(self, field):
+        Exception.__init__(self, field)
+        self.field = field
+
+
+class Valuation:
+    """A partial valuation of the components' fields, as an env: env[comp]
+    is the value of a simple component, or a Lazy one for a W or view. Reading
+    a field that has no value yet raises Need."""
+
+    def __init__(self, fields, groups, values):
+        self.fields, self.groups, self.values = fields, groups, values
+        self.env = Env(self)
+
+    def field(self, name):
+        if name not in self.values:
+            raise Need(name)
+        return self.values[name]
+
+    def component(self, comp):
+        assert comp in self.groups, ("reads a component it did not declare", comp)
+        if comp in self.fields.w_fields or comp.startswith("V"):
+            return Lazy(self, comp)
+        return self.field(comp)
+
+
+class Env(dict):
+    def __init__(self, valuation):
+        dict.__init__(self)
+        self.valuation = valuation
+
+    def __getitem__(self, comp):
+        return self.valuation.component(comp)
+
+    def get(self, comp, default=None):
+        return self.valuation.component(comp) if comp in self.valuation.groups else default
+
+
+class Lazy:
+    """The value of a robot's W (its fields as attributes, _replace) or of a
+    view (c, flag, stale by index) in a partial valuation; over: the fields
+    an operation set (the rest are read from the valuation)."""
+    __slots__ = ("_v", "_comp", "_over")
+
+    def __init__(self, valuation, comp, over=None):
+        self._v, self._comp, self._over = valuation, comp, dict(over or {})
+
+    def __getattr__(self, f):
+        if f in self._over:
+            return self._over[f]
+        fields = self._v.fields
+        if f in fields.w_fields[self._comp]:
+            return self._v.field("%s.%s" % (self._comp, f))
+        return getattr(fields.comps[self._comp][0], f)  # the same in every state
+
+    def __getitem__(self, i):
+        return self._v.field(self._v.fields.of(self._comp, ("", "", ""))[i][0])
+
+    def _replace(self, **over):
+        return Lazy(self._v, self._comp, dict(self._over, **over))
+
+    def changes(self):
+        """(field, new value) of what was set."""
+        if self._comp in self._v.fields.w_fields:
+            return [("%s.%s" % (self._comp, f), x) for f, x in self._over.items()
+                    if f in self._v.fields.w_fields[self._comp]]
+        assert not self._over
+        return []
+
+
+def is_taker(w):
+    return isinstance(w, T) or (isinstance(w, Lazy) and w._comp == "W1")
 
 
 def fplace(field, value):
@@ -503,8 +614,7 @@ def partner_views(team, robot, w):
 def pred(team, robot, name, env):
     if name in CONSTANT:
         return CONSTANT[name]
-    w = env.get("W%d" % robot)
-    s = env.get("S%d" % robot)
+    w = env.get("W%d" % robot)  # lazily read (Valuation): only the fields used
     if name == "GameIsStarted":
         return env["REF"] in ("started", "expiring")
     if name == "GameIsStopped":
@@ -534,18 +644,18 @@ def pred(team, robot, name, env):
     if name == "AcceptReceived":
         return phase(w) == "Requesting" and bool(acceptors(w))
     if name == "RequestTimeExpired":
-        return phase(w) == "Requesting" and (s == "expired" or
+        return phase(w) == "Requesting" and (env["S%d" % robot] == "expired" or
                                               env["REF"] in ("started", "expiring"))
     if name == "CommittedReceived":
         return active(w) and partner_committed(w)
     if name == "CommittedTimeExpired":
-        return phase(w) == "AwaitingCommitted" and s == "expired"
+        return phase(w) == "AwaitingCommitted" and env["S%d" % robot] == "expired"
     if name == "ConfirmReceived":
         return w.role == "acc" and w.confirm
     if name == "RejectReceived":
         return w.role == "acc" and w.reject
     if name == "ConfirmTimeExpired":
-        return phase(w) == "Accepted" and s == "expired"
+        return phase(w) == "Accepted" and env["S%d" % robot] == "expired"
     if name == "StaticPassRequest":
         return not active(w) and w.pending
     if name == "PartnerStoppedCommitment":
@@ -587,8 +697,12 @@ def natural_key(label):
 class Instance:
     """One running net of a robot: its places are `robot/path:label`."""
 
-    def __init__(self, robot, path, net):
+    def __init__(self, robot, path, net, parent=None, link=None):
         self.robot, self.path, self.net = robot, path, net
+        self.parent, self.link = parent, link  # the parent's place that runs this net
+        # Only its own transitions move the token (no ancestor takes it: every
+        # link up to the root is a macro, left only by its GOAL_* places).
+        self.pinned = parent is None or (parent.pinned and link.startswith("macro."))
         self.children = {}  # place label -> Instance
         self.actions = {}  # place label -> team action run there
 
@@ -616,20 +730,20 @@ def one_shot(nets_dir, behaviour, cache, dropped):
     return src[len("action."):], t["label"][len("event."):]
 
 
-def instantiate(robot, path, name, nets_dir, cache, dropped):
+def instantiate(robot, path, name, nets_dir, cache, dropped, parent=None, link=None):
     net = load(nets_dir, name, cache, dropped)
-    inst = Instance(robot, path, net)
+    inst = Instance(robot, path, net, parent, link)
     for label in net.places:
         if label.startswith("macro."):
             child = label[len("macro."):].split("#")[0]
             inst.children[label] = instantiate(robot, path + "/" + label[len("macro."):], child,
-                                               nets_dir, cache, dropped)
+                                               nets_dir, cache, dropped, inst, label)
         elif label.startswith(("behavior.", "action.")):  # a behaviour net, a primitive action
             run = label.split(".", 1)[1]
             what = run.split("(")[0].split("#")[0]
             if what in RELATIONAL:
                 inst.children[label] = instantiate(robot, path + "/" + run,
-                                                   what, nets_dir, cache, dropped)
+                                                   what, nets_dir, cache, dropped, inst, label)
             elif what.startswith("BehaviorSend") or what == "BehaviorAbandonCommitment":
                 inst.actions[label] = one_shot(nets_dir, what, cache, dropped)[0]
             elif what in TEAM_ACTIONS:
@@ -665,10 +779,12 @@ def leaving(inst, label):
 
 
 class Composer:
-    def __init__(self, mode, comps):
+    def __init__(self, team, mode, comps, opts):
+        self.team = team
         self.mode = mode
         self.comps = comps
-        self.fields = Fields(comps)
+        self.opts = opts
+        self.fields = Fields(team, comps)
         self.inhibitors = {}  # transition index -> places
         self.places = collections.OrderedDict()  # name -> initial tokens
         self.transitions = []  # (name, inputs, outputs) with read arcs as both
@@ -688,64 +804,74 @@ class Composer:
         if inhibitors:
             self.inhibitors[len(self.transitions) - 1] = list(inhibitors)
 
-    def emit(self, name, groups, fn, ins=(), outs=()):
+    def emit(self, name, groups, fn, ins=(), outs=(), inhibitors=()):
         """Adds the copies of one transition: fn(env) gives, for a valuation of the
-        components @p groups, None (disabled) or (changes, extra outputs). Fields
-        the outcome does not depend on are not read (don't care); the others
-        are read (input and output arc) or changed. Returns the number of copies."""
-        groups = sorted(set(groups), key=list(self.comps).index)
-        results = []
-        for values in itertools.product(*[self.comps[g] for g in groups]):
-            env = dict(zip(groups, values))
-            fe = collections.OrderedDict()
-            for g in groups:
-                fe.update(self.fields.of(g, env[g]))
-            r = fn(env)
-            if r is None:
-                results.append((fe, None))
+        components @p groups, None (disabled), (changes, extra outputs), or a
+        list of these (alternative outcomes: one copy each). Fields the outcome
+        does not depend on are not read (don't care); the others are read
+        (input and output arc) or changed. Returns the number of valuations
+        with a copy."""
+        return self.copies(name, self.valuate(groups, fn), ins, outs, inhibitors)
+
+    def valuate(self, groups, fn):
+        """emit's outcomes of fn, by the fields it reads: fn runs on a partial
+        valuation (none at first); when it reads a field without a value, it
+        runs again for each value of that field consistent with some state of
+        its component. Returns [(the fields read and their values, None or
+        the outcomes: (changes, extra outputs) each)]."""
+        groups = set(groups)
+        leaves, todo = [], [collections.OrderedDict()]
+        while todo:
+            values = todo.pop()
+            val = Valuation(self.fields, groups, values)
+            try:
+                r = fn(val.env)
+                out = None if r is None else tuple(self.outcome(val, *o) for o in (
+                    r if isinstance(r, list) else [r]))
+            except Need as e:
+                for x in reversed(self.fields.consistent(e.field, values)):
+                    todo.append(collections.OrderedDict(values))
+                    todo[-1][e.field] = x
                 continue
-            changes, extra = r
-            for g in ("W1", "W2"):
-                if g in changes and phase(env[g]) != "Committed" and \
-                        phase(changes[g]) == "Committed":
-                    extra = list(extra) + ["EVER:R%s:committed" % g[1]]
-            fnew = {}
-            for g, v in changes.items():
-                fnew.update(self.fields.of(g, v))
-            delta = tuple((f, x) for f, x in fnew.items() if fe[f] != x)
-            results.append((fe, (delta, tuple(extra))))
-        fields = list(results[0][0]) if results else []
-        changed = {f for _, o in results if o for f, _ in o[0]}
-        keep = list(fields)
-        for f in fields:
-            if f in changed:
-                continue
-            cand = [k for k in keep if k != f]
-            seen, ok = {}, True
-            for fe, o in results:
-                key = tuple(fe[k] for k in cand)
-                if seen.setdefault(key, o) != o:
-                    ok = False
-                    break
-            if ok:
-                keep = cand
-        emitted = set()
-        for fe, o in results:
+            leaves.append((values, out))
+        return leaves
+
+    def outcome(self, val, changes, extra, extra_in=()):
+        """The fields @p changes sets to a new value (they are read too), the
+        extra outputs (with the observers of a commitment that became
+        Committed), the extra inputs."""
+        env = val.env
+        for g in self.team.w_comps:
+            if g in changes and phase(env[g]) != "Committed" and phase(changes[g]) == "Committed":
+                extra = list(extra) + ["EVER:R%s:committed" % g[1:]]
+        delta = []
+        for g, v in changes.items():
+            if isinstance(v, Lazy):
+                assert v._comp == g, (g, v._comp)
+                new = v.changes()
+            else:
+                new = self.fields.of(g, v)
+            delta += [(f, x) for f, x in new if val.field(f) != x]
+        return tuple(delta), tuple(extra), tuple(extra_in)
+
+    def copies(self, name, leaves, ins=(), outs=(), inhibitors=()):
+        emitted = 0
+        for values, o in leaves:
             if o is None:
                 continue
-            key = tuple(fe[k] for k in keep)
-            if key in emitted:
-                continue
-            emitted.add(key)
-            delta = dict(o[0])
-            tin = list(ins) + [fplace(k, fe[k]) for k in keep]
-            tout = list(outs) + [fplace(k, delta.get(k, fe[k])) for k in keep] + list(o[1])
-            self.add("%s#%d" % (name, len(emitted)), tin, tout)
-        return len(emitted)
+            emitted += 1
+            for k, (delta, extra, extra_in) in enumerate(o):
+                delta = dict(delta)
+                tin = list(ins) + list(extra_in) + [fplace(f, x) for f, x in values.items()]
+                tout = (list(outs) + [fplace(f, delta.get(f, x)) for f, x in values.items()] +
+                        list(extra))
+                self.add("%s#%d%s" % (name, emitted, ".%d" % (k + 1) if len(o) > 1 else ""),
+                         tin, tout, inhibitors)
+        return emitted
 
     # -- one net transition, copied per valuation of what it reads and changes
     def net_transition(self, inst, t, competitors):
-        robot = inst.robot
+        team, robot = self.team, inst.robot
         label = t["label"]
         src, dst = t["inputs"][0], t["outputs"][0]
         guard = list(t["reads"])
@@ -769,44 +895,104 @@ class Composer:
         into = entered(inst, dst)
         effects = [(i, q, i.actions[q]) for i, q in into if q in i.actions]
         for i, q, a in effects:
-            assert a in ROBOT_ACTIONS[robot], (robot, a)
+            assert a in robot_actions(robot), (robot, a)
         deps = set()
         for lit in guard:
-            deps |= pred_deps(robot, lit.lstrip("!"))
+            deps |= pred_deps(team, robot, lit.lstrip("!"))
         for c in competitors:
             for lit in c["reads"]:
-                deps |= pred_deps(robot, lit.lstrip("!"))
+                deps |= pred_deps(team, robot, lit.lstrip("!"))
+        wr, sr = "W%d" % robot, "S%d" % robot
         if effects:
-            deps |= {"W%d" % robot, "S%d" % robot}
+            deps |= {wr, sr}
             if robot == 1 and any(a == "SendFoulTaken" for _, _, a in effects):
                 deps.add("K1")
+            if any(a == "PassToFallbackReceiver" for _, _, a in effects):
+                deps.add("LANE")
 
         def fn(env):
-            if not all(literal(robot, lit, env) for lit in guard):
+            if not all(literal(team, robot, lit, env) for lit in guard):
                 return None
             if self.blocked(inst, t, competitors, env):
                 return None
-            changes, extra = {}, []
+            alts = [({}, [i.p(q) for i, q in into], [])]
             for i, q, a in effects:
-                w = changes.get("W%d" % robot, env["W%d" % robot])
-                ok, w2, msgs = act(robot, w, a)
-                changes["W%d" % robot] = w2
-                if ok and a in TIMER_ACTIONS:
-                    changes["S%d" % robot] = "fresh"
-                if ok and a == "SendFoulTaken" and robot == 1:
-                    changes["K1"] = 1
-                extra.append(i.p(q + ("~ok" if ok else "~failed")))
-                extra += ["CH:R%d>R%d:%s" % (robot, 3 - robot, m) for m in msgs]
-            return changes, extra + self.observers(inst, src, label)
+                nxt = []
+                for changes, extra, extra_in in alts:
+                    w = changes.get(wr, env[wr])
+                    for ok, w2, msgs in act(team, robot, w, a):
+                        ch, ex = dict(changes), list(extra)
+                        ch[wr] = w2
+                        if ok and a in TIMER_ACTIONS:
+                            ch[sr] = "fresh"
+                        if ok and a == "SendFoulTaken" and robot == 1:
+                            ch["K1"] = 1
+                        if ok and a == "SendConfirm" and team.n > 1:
+                            # Observers: whom R1 confirmed (the committed group;
+                            # with one receiver, both robots: see group()).
+                            ex += ["CHOSEN:R%d" % p for p in partners(w2)]
+                        if ok and a == "PassToFallbackReceiver":
+                            # The lanes are the target's and the other's: swapped.
+                            ch["LANE"] = "/".join(reversed(env["LANE"].split("/")))
+                            ex.append("EVER:R1:fallback_target")
+                        folded = self.forced(i, q, ok)
+                        if folded is None:
+                            ex.append(i.p(q + ("~ok" if ok else "~failed")))
+                            ei = extra_in
+                        else:
+                            ex.remove(i.p(q))
+                            ex, ei = ex + folded[0], list(extra_in) + folded[1]
+                        ex += ["CH:R%d>R%d:%s" % (robot, to, m) for to, m in msgs]
+                        nxt.append((ch, ex, ei))
+                alts = nxt
+            obs = self.observers(inst, src, label)
+            alts = [(ch, ex + obs, ei) for ch, ex, ei in alts]
+            return alts if len(alts) > 1 else alts[0]
 
         fired = 0
+        valuated = self.valuate(deps, fn)
         for way in ways:
             ins = [inst.p(src)] + [i.p(q) for i, q in way]
-            outs = [i.p(q) for i, q in into]
-            fired += self.emit("%s[%s]" % (inst.p(label), "|".join(q for _, q in way)),
-                               deps, fn, ins, outs)
+            fired += self.copies("%s[%s]" % (inst.p(label), "|".join(q for _, q in way)),
+                                 valuated, ins)
         if not fired:
             self.unfired.append("R%d/%s:%s" % (robot, inst.path, label))
+
+    def forced(self, inst, q, ok):
+        """With --reduce, the steps that follow a one-shot action at once: the
+        token on @p q (a Send behaviour of a net no ancestor can leave) has
+        one way on, the event of the action's outcome, which reads nothing
+        and touches no other place; so is the parent's GOAL_* step when that
+        event ends the macro. Such a step is enabled until it fires and
+        independent of every other transition: firing it with the action
+        drops only the markings in between, none of them a deadlock, and
+        keeps every deadlock. Returns (places marked instead of @p q and its
+        marker, places consumed besides, ...) or None."""
+        if not (self.opts.reduce and inst.pinned):
+            return None
+        leave = [t for t in inst.net.transitions.values() if t["inputs"][0] == q]
+        if not leave or not all(t["label"].startswith("event.") and not t["reads"]
+                                for t in leave):
+            return None
+        ok_event = self.events[(inst.net.name, q)]
+        step = [t for t in leave if (t["label"].split("#")[0][len("event."):] == ok_event) == ok]
+        if len(step) != 1:
+            return None
+        d = step[0]["outputs"][0]
+        marked = entered(inst, d)
+        if any(x in i.actions for i, x in marked):
+            return None  # another action: left to its own transition
+        consumed, obs = [], []
+        parent, m = inst.parent, inst.link
+        if d.startswith("GOAL_") and parent is not None and parent.pinned:
+            hop = [t for t in parent.net.transitions.values()
+                   if t["inputs"][0] == m and t["label"].split("#")[0] == d]
+            if len(hop) == 1 and not hop[0]["reads"]:
+                after = entered(parent, hop[0]["outputs"][0])
+                if not any(x in i.actions for i, x in after):
+                    marked, consumed = after, [parent.p(m)]
+                    obs = self.observers(parent, m, hop[0]["label"])
+        return [i.p(x) for i, x in marked] + obs, consumed
 
     def blocked(self, inst, t, competitors, env):
         """The executor fires the enabled transition of highest priority (ties: natural
@@ -821,7 +1007,7 @@ class Composer:
                 continue
             if c["label"].startswith("GOAL_") or t["label"].startswith("GOAL_"):
                 continue  # kept apart by the macro's goal place
-            if all(literal(inst.robot, lit, env) for lit in c["reads"]):
+            if all(literal(self.team, inst.robot, lit, env) for lit in c["reads"]):
                 return True
         return False
 
@@ -855,98 +1041,210 @@ def all_instances(inst):
         yield from all_instances(c)
 
 
-def compose(mode, nets_dir, dropped, reorder=False, stop=True):
-    comps = components(mode)
+def compose(team, mode, nets_dir, dropped, opts):
+    """The composed net of @p team (Composer) and each robot's root instance."""
+    comps = components(team, mode, opts)
     cache = {}
-    r1 = instantiate(1, "TakeFoul", "TakeFoul", nets_dir, cache, dropped)
-    r2 = instantiate(2, "ReceiveFoul", "ReceiveFoul", nets_dir, cache, dropped)
-    c = Composer(mode, comps)
-    c.reorder = reorder
-    c.stop = stop
+    roots = collections.OrderedDict()
+    for r in team.robots:
+        root = "TakeFoul" if r == 1 else "ReceiveFoul"
+        roots[r] = instantiate(r, root, root, nets_dir, cache, dropped)
+    c = Composer(team, mode, comps, opts)
     c.events = {}
-    for inst in list(all_instances(r1)) + list(all_instances(r2)):
-        for q, a in inst.actions.items():
-            what = q.split(".", 1)[1].split("#")[0]
-            c.events[(inst.net.name, q)] = (one_shot(nets_dir, what, cache, dropped)[1]
-                                            if what.startswith("Behavior") else
-                                            ACTION_EVENTS.get(a, a.replace("Send", "", 1) + "Sent"))
+    for root in roots.values():
+        for inst in all_instances(root):
+            for q, a in inst.actions.items():
+                what = q.split(".", 1)[1].split("#")[0]
+                c.events[(inst.net.name, q)] = (
+                    one_shot(nets_dir, what, cache, dropped)[1] if what.startswith("Behavior")
+                    else ACTION_EVENTS.get(a, a.replace("Send", "", 1) + "Sent"))
     # Initial marking: each root's initial place and what it enters, every
     # component's initial value. TakeFoul's first step (T2: !OurPenalty) is a
     # net transition like any other.
-    for root in (r1, r2):
+    for root in roots.values():
         for i, q in entered(root, root.net.initial):
             c.place(i.p(q), 1)
             assert q not in i.actions, "no action runs before the first transition"
-    initial = dict(f for comp in comps for f in c.fields.of(comp, INITIAL[comp]))
+    init = dict(f for comp in comps for f in c.fields.of(comp, initial(team, comp)))
     for field, values in c.fields.domains().items():
         for v in values:
-            c.place(fplace(field, v), 1 if v == initial[field] else 0)
-    c.robot(r1)
-    c.robot(r2)
-    world(c, r1, r2)
-    return c, r1, r2
+            c.place(fplace(field, v), 1 if v == init[field] else 0)
+    for root in roots.values():
+        c.robot(root)
+    world(c, roots)
+    prune(c)
+    return c, roots
+
+
+def prune(c):
+    """Drops the transitions that need a place nothing marks (the steps
+    --reduce folds into the action before them, say) and then the places no
+    transition touches: they would only widen every marking."""
+    transitions = list(enumerate(c.transitions))
+    while True:
+        marked = {p for p, k in c.places.items() if k}
+        marked |= {p for _, (_, _, outs) in transitions for p in outs}
+        keep = [(i, t) for i, t in transitions if all(p in marked for p in t[1])]
+        if len(keep) == len(transitions):
+            break
+        transitions = keep
+    c.inhibitors = {new: c.inhibitors[i] for new, (i, _) in enumerate(transitions)
+                    if i in c.inhibitors}
+    c.transitions = [t for _, t in transitions]
+    used = {p for _, ins, outs in c.transitions for p in ins + outs}
+    used |= {p for ps in c.inhibitors.values() for p in ps}
+    c.places = collections.OrderedDict((p, k) for p, k in c.places.items() if k or p in used)
 
 
 # ---------------------------------------------------------------- channel, timers, world
 
-def world(c, r1, r2):
-    mode = c.mode
+def timely_timer(c, robot):
+    """--timely: the lossless composition's timing (a message that is not
+    lost, and the answer to it, come before any timeout), with loss: a
+    timeout fires only when what it waits for will not come, because a
+    message was lost or its sender will never send it. R1's request window
+    (3 s, whatever comes) fires at any moment in Requesting. A pending
+    request is answered before its lifetime ends."""
+    team = c.team
+    s, w = "S%d" % robot, "W%d" % robot
+
+    def ch(sender, to, *kinds):
+        return ["CH:R%d>R%d:%s" % (sender, to, k) for k in kinds]
+
+    if robot == 1:
+        c.emit("TIMER:R1:request_window", ["S1", "W1"], lambda env: (
+            {"S1": "expired"}, []) if env["S1"] == "fresh" and phase(env["W1"]) ==
+            "Requesting" else None)
+        # CommittedTimeExpired: a partner's COMMITTED will not come: nothing
+        # from or to it is on the way, and it does not hold a CONFIRM it has
+        # yet to answer (it answers with COMMITTED or STOPPED).
+        on_way = [p for j in team.receivers
+                  for p in ch(1, j, "CONFIRM") + ch(j, 1, "COMMITTED", "STOPPED")]
+
+        def committed_wait(env):
+            w1 = env["W1"]
+            if env["S1"] != "fresh" or phase(w1) != "AwaitingCommitted":
+                return None
+            for j in partners(w1):
+                wj = env["W%d" % j]
+                if not getattr(w1, "com%d" % j) and active(wj) and wj.confirm and \
+                        not wj.sent_committed and not wj.partner_stopped:
+                    return None  # j answers the CONFIRM it has
+            return {"S1": "expired"}, []
+
+        c.emit("TIMER:R1:committed_wait", ["S1"] + team.w_comps, committed_wait,
+               inhibitors=on_way)
+        return
+
+    # ConfirmTimeExpired: R1 has decided (not Requesting), nothing is on the
+    # way between R1 and this robot that R1 answers or that answers it.
+    def confirm_deadline(env):
+        if env[s] != "fresh" or phase(env[w]) != "Accepted" or phase(env["W1"]) == "Requesting":
+            return None
+        return {s: "expired"}, []
+
+    c.emit("TIMER:R%d:confirm_deadline" % robot, [s, w, "W1"], confirm_deadline,
+           inhibitors=ch(1, robot, "CONFIRM", "REJECT", "STOPPED") + ch(robot, 1, "ACCEPT"))
+
+    # CommittedTimeExpired: R1's COMMITTED or STOPPED will not come: nothing
+    # on the way, and R1 is not still waiting for COMMITTED (it answers then).
+    def committed_wait(env):
+        if env[s] != "fresh" or phase(env[w]) != "AwaitingCommitted" or \
+                phase(env["W1"]) in ("AwaitingCommitted", "MustCommit"):
+            return None
+        return {s: "expired"}, []
+
+    c.emit("TIMER:R%d:committed_wait" % robot, [s, w, "W1"], committed_wait,
+           inhibitors=ch(robot, 1, "COMMITTED") + ch(1, robot, "COMMITTED", "STOPPED"))
+
+
+def world(c, roots):
+    team, mode, opts = c.team, c.mode, c.opts
     live = ["WORLD=live"] if mode == "lossy" else []
     lossy = mode == "lossy"
-    # Messages: delivered in any order after any delay, or (lossy) lost.
-    for sender, kinds in MESSAGES.items():
-        to = 3 - sender
+    # Messages: delivered in any order after any delay, or (lossy) lost. A
+    # pair left reliable (--lossy-receivers) is the lossless composition's.
+    for sender, to, kinds in team.channels():
+        pair_lossy = faulty(mode, opts, max(sender, to))
         for kind in kinds:
+            may_lose = pair_lossy and (opts.lossy_kinds is None or kind in opts.lossy_kinds)
             msg = c.place("CH:R%d>R%d:%s" % (sender, to, kind))
             wt = "W%d" % to
             # Without loss the channel is FIFO (one DDS writer per robot): a
-            # message waits for those sent before it.
-            earlier = [] if lossy or c.reorder else ["CH:R%d>R%d:%s" % (sender, to, k)
-                                        for k in kinds[:kinds.index(kind)]]
-            n = len(c.transitions)
-            c.emit("DELIVER:" + msg[3:], [wt],
-                   lambda env, to=to, wt=wt, kind=kind: ({wt: receive(to, env[wt], kind)}, []),
-                   [msg])
-            for i in range(n, len(c.transitions)):
-                if earlier:
-                    c.inhibitors[i] = earlier
-            if lossy:
+            # message waits for those sent before it. With loss it may also
+            # reorder, unless --fifo.
+            fifo = opts.fifo if pair_lossy else not opts.reorder_without_loss
+            earlier = ["CH:R%d>R%d:%s" % (sender, to, k) for k in kinds[:kinds.index(kind)]
+                       ] if fifo else []
+
+            def deliver(env, to=to, wt=wt, kind=kind, sender=sender):
+                w, msgs = receive(to, env[wt], kind, sender, not opts.no_relay)
+                return {wt: w}, ["CH:R%d>R%d:%s" % (to, a, k) for a, k in msgs]
+
+            c.emit("DELIVER:" + msg[3:], [wt], deliver, [msg], inhibitors=earlier)
+            if may_lose and opts.total_losses is not None:
+                # At most opts.total_losses messages lost in all.
+                c.emit("LOSE:%s" % msg[3:], ["LOST:all"], lambda env: (
+                    {"LOST:all": env["LOST:all"] + 1}, []) if env["LOST:all"] < opts.total_losses
+                    else None, [msg])
+            elif may_lose and opts.losses is None:
                 c.add("LOSE:%s" % msg[3:], [msg], [])
+            elif may_lose:
+                # At most opts.losses messages lost on this channel.
+                lost = "LOST:R%d>R%d" % (sender, to)
+                c.emit("LOSE:%s" % msg[3:], [lost], lambda env, lost=lost: (
+                    {lost: env[lost] + 1}, []) if env[lost] < opts.losses else None, [msg])
 
-    # WorldInfo samples: the partner's flags as they are now (samples travel in
-    # order and faster than committed_wait); R2 notes R1's Committed flag.
-    def sample_r2_r1(env):
-        w1, w2, v1 = env["W1"], env["W2"], env["V1"]
-        c_now = ("1" if committed_flag(w2) else "0") if phase(w1) == "Committed" else "none"
-        new = (c_now, int(active(w2) and w2.ready), v1[2])
-        return ({"V1": new}, []) if new != v1 else None
+    # WorldInfo samples: a peer's flags as they are now (samples travel in
+    # order and faster than committed_wait); a receiver notes R1's Committed flag.
+    for j in team.receivers:
+        wj, v1j, vj = "W%d" % j, team.view(1, j), team.view(j, 1)
 
-    def sample_r1_r2(env):
-        w1, w2, v2, k1 = env["W1"], env["W2"], env["V2"], env["K1"]
-        c_now = ("1" if committed_flag(w1) else "0") if phase(w2) == "Committed" else "none"
-        new = (c_now, max(v2[1], k1), v2[2])
-        w2n = note_partner_committed(w2) if committed_flag(w1) else w2
-        return ({"V2": new, "W2": w2n}, []) if (new, w2n) != (v2, w2) else None
+        def sample_to_r1(env, j=j, wj=wj, v1j=v1j):
+            w1, w, v = env["W1"], env[wj], env[v1j]
+            if w1.partners and j not in partners(w1):
+                return None  # the view of a robot R1 did not confirm is not read
+            if opts.reduce and not active(w1):
+                return None  # nor any view of R1's once its attempt is over
+            c_now = ("1" if committed_flag(w) else "0") if phase(w1) == "Committed" else (
+                v[0] if opts.reduce else "none")  # c is read only while R1 is Committed
+            new = (c_now, int(active(w) and w.ready), v[2])
+            return ({v1j: new}, []) if new != (v[0], v[1], v[2]) else None
 
-    c.emit("SAMPLE:R2>R1", ["W1", "W2", "V1"], sample_r2_r1)
-    c.emit("SAMPLE:R1>R2", ["W1", "W2", "V2", "K1"], sample_r1_r2)
-    if lossy:
-        # teammate_timeout: no sample for 1 s (once per direction): the partner
-        # is unknown (NotCommittedPartner), its flags unseen until the next sample.
-        # Only while the robot is committed: before, the view is not read
-        # (NotCommittedPartner needs Committed, Ready2ReceiveFoul is read in
-        # BehaviorFoulTaker only) and the next sample would restore it.
-        c.emit("STALE:R2>R1", ["V1", "W1"], lambda env: None if env["V1"][2] or phase(
-            env["W1"]) != "Committed" else ({"V1": ("absent", 0, 1)}, []))
-        c.emit("STALE:R1>R2", ["V2", "W2"], lambda env: None if env["V2"][2] or phase(
-            env["W2"]) != "Committed" else ({"V2": ("absent", env["V2"][1], 1)}, []))
+        def sample_from_r1(env, wj=wj, vj=vj):
+            w1, w, v, k1 = env["W1"], env[wj], env[vj], env["K1"]
+            c_now = ("1" if committed_flag(w1) else "0") if phase(w) == "Committed" else (
+                v[0] if opts.reduce else "none")  # c is read only while j is Committed
+            new = (c_now, max(v[1], k1), v[2])
+            wn = note_partner_committed(w) if committed_flag(w1) else w
+            return ({vj: new, wj: wn}, []) if new != (v[0], v[1], v[2]) or wn is not w else None
+
+        c.emit("SAMPLE:R%d>R1" % j, ["W1", wj, v1j], sample_to_r1)
+        c.emit("SAMPLE:R1>R%d" % j, ["W1", wj, vj, "K1"], sample_from_r1)
+        if faulty(mode, opts, j):
+            # teammate_timeout: no sample for 1 s (once per direction): the peer
+            # is unknown (NotCommittedPartner), its flags unseen until the next
+            # sample. Only while the robot is committed: before, the view is
+            # not read (NotCommittedPartner needs Committed, Ready2ReceiveFoul
+            # and FallbackPassLaneClear are read in BehaviorFoulTaker only) and
+            # the next sample would restore it.
+            if opts.stale is None or "R%d>R1" % j in opts.stale:
+                c.emit("STALE:R%d>R1" % j, [v1j, "W1"], lambda env, v1j=v1j: None if env[v1j][
+                    2] or phase(env["W1"]) != "Committed" else ({v1j: ("absent", 0, 1)}, []))
+            if opts.stale is None or "R1>R%d" % j in opts.stale:
+                c.emit("STALE:R1>R%d" % j, [vj, wj], lambda env, vj=vj, wj=wj: None if env[vj][
+                    2] or phase(env[wj]) != "Committed" else ({vj: ("absent", env[vj][1], 1)},
+                                                              []))
     # Protocol timers: "since the last step" expires once started.
-    for robot in (1, 2):
-        s = "S%d" % robot
-        if lossy:
+    for robot in team.robots:
+        s, w = "S%d" % robot, "W%d" % robot
+        if opts.timely and (robot != 1 or any(faulty(mode, opts, j) for j in team.receivers)) \
+                and (robot == 1 or faulty(mode, opts, robot)):
+            timely_timer(c, robot)
+        elif any(faulty(mode, opts, j) for j in team.receivers) if robot == 1 else \
+                faulty(mode, opts, robot):
             # Only in the phases whose predicates read it: every step into
             # them restarts it, so an expiry elsewhere is never seen.
-            w = "W%d" % robot
             c.emit("TIMER:R%d:last_step" % robot, [s, w], lambda env, s=s, w=w: (
                 {s: "expired"}, []) if env[s] == "fresh" and phase(env[w]) in TIMED_PHASES
                 else None)
@@ -956,52 +1254,88 @@ def world(c, r1, r2):
             c.emit("TIMER:R1:request_window", ["S1", "W1"], lambda env: (
                 {"S1": "expired"}, []) if env["S1"] == "fresh" and phase(env["W1"]) ==
                 "Requesting" else None)
-    if lossy:
-        c.emit("TIMER:R2:request_lifetime", ["W2"], lambda env: (
-            {"W2": env["W2"]._replace(pending=False)}, []) if env["W2"].pending else None)
+        else:
+            # ... but for an acceptor R1 will never answer: its ACCEPT reached
+            # R1 after R1 ended the attempt (it chose its partners without it
+            # and the attempt is over), nothing is on the way to it from R1.
+            # Its confirm deadline ends the wait (ConfirmTimeExpired).
+            kinds = [ks for s_, to, ks in team.channels() if (s_, to) == (1, robot)][0]
+            pending = ["CH:R1>R%d:%s" % (robot, k) for k in kinds]
+            c.emit("TIMER:R%d:confirm_deadline" % robot, [s, w, "W1"],
+                   lambda env, s=s, w=w: ({s: "expired"}, []) if env[s] == "fresh" and phase(
+                       env[w]) == "Accepted" and not active(env["W1"]) else None,
+                   inhibitors=pending)
+    for j in team.receivers:
+        if faulty(mode, opts, j) and not opts.timely:
+            wj = "W%d" % j
+            c.emit("TIMER:R%d:request_lifetime" % j, [wj], lambda env, wj=wj: (
+                {wj: env[wj]._replace(pending=False)}, []) if env[wj].pending else None)
     # The referee and the ball.
     c.add("WORLD:START", ["REF=announced"] + live, ["REF=started"] + live)
     c.add("WORLD:FoulTimeExpiring", ["REF=started"] + live, ["REF=expiring"] + live)
-    if c.stop:
+    if not opts.no_stop:
         for ref in ("announced", "started", "expiring"):
             c.add("WORLD:STOP@" + ref, ["REF=" + ref] + live, ["REF=stopped"] + live)
-    taker = [i for i in all_instances(r1) if i.net.name == "BehaviorFoulTaker"][0]
+    taker = [i for i in all_instances(roots[1]) if i.net.name == "BehaviorFoulTaker"][0]
     for k, catch in enumerate(("action.CatchBall", "action.CatchBall#2")):
         c.add("WORLD:ball_caught" + ("#%d" % (k + 1) if k else ""),
               [taker.p(catch), "BALL=spot"] + live, [taker.p(catch), "BALL=held"] + live)
-    # The lane to the receiver (FoulPassLaneClear, BehaviorFoulTaker's choice):
-    # an opponent may block it when the taker chooses, and the dribble may open it.
+    # The lanes (FoulPassLaneClear, FallbackPassLaneClear: BehaviorFoulTaker's
+    # choice): an opponent may block either when the taker chooses, and the
+    # dribble may open the target's.
     choose = taker.p("ChooseFoulPlay")
-    c.add("WORLD:lane_blocked", [choose, "LANE=clear"] + live, [choose, "LANE=blocked"] + live)
     dribble = taker.p("action.Dribble2PassLane")
-    c.add("WORLD:lane_opens", [dribble, "LANE=blocked"] + live, [dribble, "LANE=clear"] + live)
+    for v in LANES[team.n]:
+        lanes = v.split("/")
+        for k, lane in enumerate(lanes):
+            if lane == "clear":
+                n = "/".join(lanes[:k] + ["blocked"] + lanes[k + 1:])
+                c.add("WORLD:lane_blocked" + ("" if team.n == 1 else "#%s>%s" % (v, n)),
+                      [choose, "LANE=" + v] + live, [choose, "LANE=" + n] + live)
+        if lanes[0] == "blocked":
+            n = "/".join(["clear"] + lanes[1:])
+            c.add("WORLD:lane_opens" + ("" if team.n == 1 else "#%s>%s" % (v, n)),
+                  [dribble, "LANE=" + v] + live, [dribble, "LANE=" + n] + live)
     c.add("WORLD:ball_kicked", [taker.p("action.Kick2Foul"), "BALL=held"] + live,
           [taker.p("action.Kick2Foul"), "BALL=kicked"] + live)
     # BehaviorFoulTakerAlone, abstracted: after START the taker kicks alone
     # and raises FoulTaken, before the set-piece timer expires (TakeFoul, which
     # ticks before it, leaves it in the tick the timer expires: T9).
-    alone = r1.p("behavior.BehaviorFoulTakerAlone")
+    alone = roots[1].p("behavior.BehaviorFoulTakerAlone")
     c.add("WORLD:kick_alone", [alone, "REF=started", "K1=0"] + live,
           [alone, "REF=started", "K1=1"] + live)
-    if mode == "lossy":
+    if mode == "lossy" and not opts.reduce:
         c.add("WORLD:freeze", ["WORLD=live"], ["WORLD=frozen"])
+    elif mode == "lossy":
+        # With --reduce only while the referee waits (before START, or after
+        # it before the set-piece timer): once it expires or the referee
+        # stops, StopFoulCommitment holds for every robot, so a robot in its
+        # relational behaviour can always leave it and no frozen end has one.
+        for ref in ("announced", "started"):
+            c.add("WORLD:freeze@" + ref, ["WORLD=live", "REF=" + ref],
+                  ["WORLD=frozen", "REF=" + ref])
 
 
 # ---------------------------------------------------------------- overview figure
+
+def in_robot(name):
+    """A place or transition of a robot's net instance (`R<i>/...`)."""
+    return re.match(r"R\d+/", name) is not None
+
 
 def group_of(place):
     """The node of the overview a place belongs to."""
     if place.startswith("CH:"):
         return place
-    if place.startswith(("R1/", "R2/")):
+    if in_robot(place):
         return place.split(":")[0]
-    if place.startswith(("OUTCOME:", "EVER:")):
+    if place.startswith(("OUTCOME:", "EVER:", "CHOSEN:", "LOST:")):
         return None
     return place.split("=")[0].split(".")[0]
 
 
 def owner_of(name):
-    if name.startswith(("R1/", "R2/")):
+    if in_robot(name):
         return name.split(":")[0]
     kind = name.split(":")[0]
     return {"DELIVER": "channel", "LOSE": "channel"}.get(kind, kind)
@@ -1032,7 +1366,7 @@ def overview_dot(c):
             g = group_of(p)
             if g is None or g == owner:
                 continue
-            if g.startswith(("R1/", "R2/")):
+            if in_robot(g):
                 if g.startswith(owner + "/") and p in outs:
                     nested.add((owner, g))
                 continue
@@ -1054,17 +1388,19 @@ def overview_dot(c):
            'sends; dashed: is read by (predicates, flags). W: wisdom commitment state, S: '
            'protocol timer, V: view of the partner\'s WorldInfo, K1: FoulTaken, REF: referee";',
            "  node [fontname=Helvetica fontsize=10]; edge [fontname=Helvetica fontsize=9];"]
-    for robot, label in (("R1", "R1: the taker (TakeFoul)"),
-                         ("R2", "R2: the receiver (ReceiveFoul)")):
+    team = c.team
+    for r in team.robots:
+        robot = "R%d" % r
+        label = ("R1: the taker (TakeFoul)" if r == 1 else "%s: %s (ReceiveFoul)" % (
+            robot, "the receiver" if team.n == 1 else "a receiver"))
         out.append('  subgraph cluster_%s { label="%s"; labelloc=t; style=rounded;'
                    % (robot, label))
         for n in sorted(nodes):
             if n.startswith(robot + "/"):
                 out.append('    "%s" [shape=box label="%s"];' % (n, n.split("/")[-1]))
-        for comp in ("W", "S", "V"):
-            if comp + robot[1] in nodes:
-                out.append('    "%s%s" [shape=ellipse style=filled fillcolor="#e8f0ff"];'
-                           % (comp, robot[1]))
+        for comp in ["W%d" % r, "S%d" % r] + team.views(r):
+            if comp in nodes:
+                out.append('    "%s" [shape=ellipse style=filled fillcolor="#e8f0ff"];' % comp)
         out.append("  }")
     out.append('  subgraph cluster_channel { label="channel (deliver, delay, lose)"; labelloc=t; '
                'style=dashed;')
@@ -1127,62 +1463,87 @@ def world_moves(c):
             if name.startswith("WORLD:") and not name.startswith("WORLD:freeze")]
 
 
-def classify(c, r1, r2, result):
+def group(team, m):
+    """The committed group of an end: R1 and the receivers it confirmed. With
+    one receiver, both robots (R1 in BehaviorFoulTaker has always confirmed it)."""
+    if team.n == 1:
+        return set(team.robots)
+    return {1} | {j for j in team.receivers if at(m, "CHOSEN:R%d" % j)}
+
+
+def classify(c, roots, result):
     """The properties over every deadlock marking. With the freezable world
     (lossy) every deadlock has WORLD=frozen; it is also a deadlock of the live
     world when no world move would be enabled in it (and every deadlock of the
     live world is one of these: from it only the freeze can fire)."""
-    end1 = [r1.p("GOAL_REACHED"), r1.p("GOAL_NOT_REACHED")]
-    end2 = [r2.p("GOAL_REACHED"), r2.p("GOAL_NOT_REACHED")]
-    rel1, rel2 = r1.p("behavior.BehaviorFoulTaker"), r2.p("behavior.BehaviorFoulReceiver")
+    team = c.team
+    ends = {r: [roots[r].p("GOAL_REACHED"), roots[r].p("GOAL_NOT_REACHED")] for r in team.robots}
+    rel = {r: roots[r].p("behavior.BehaviorFoulTaker" if r == 1 else
+                         "behavior.BehaviorFoulReceiver") for r in team.robots}
     moves = world_moves(c)
     k = collections.defaultdict(list)
     outcomes, nets_outcomes = collections.Counter(), collections.Counter()
-    episodes = collections.Counter()
+    episodes, groups = collections.Counter(), collections.Counter()
+
+    def label(m, r, g, yes, no):
+        if at(m, yes):
+            return "committed" if yes.startswith("EVER:") else "reached"
+        return no if r in g or team.n == 1 else "out"
+
     for m in result["deadlocks"]["examples"]:
         live = not any(all(at(m, p) for p in ins) for ins in moves)
         if not live:
             k["frozen_only"].append(m)
-        designed = (any(at(m, p) for p in end1) and any(at(m, p) for p in end2)
-                    and at(m, "W1.role=none") and at(m, "W2.role=none"))
+        designed = all(any(at(m, p) for p in ends[r]) and at(m, "W%d.role=none" % r)
+                       for r in team.robots)
         if live:
             k["live"].append(m)
             (k["designed"] if designed else k["bad_ends"]).append(m)
-        if at(m, rel1) != at(m, rel2):
+        g = group(team, m)
+        # (b): never one-sided: whoever is in its relational behaviour, the
+        # whole committed group is (and R1 is never there alone).
+        inside = {r for r in team.robots if at(m, rel[r])}
+        if inside and (inside != g or inside == {1}):
             k["one_sided"].append(m)
-        elif at(m, rel1) and not live:
-            k["both_waiting"].append(m)  # both in the relational behaviour, for the world
+        elif inside and not live:
+            k["both_waiting"].append(m)  # all in the relational behaviour, for the world
+        if at(m, "EVER:R1:fallback_target"):
+            k["fallback"].append(m)
         if not live:
             continue
-        # (c): the protocol's outcome, both committed (2.5.1) or not.
-        o1, o2 = at(m, "EVER:R1:committed"), at(m, "EVER:R2:committed")
-        outcomes["%s/%s" % ("committed" if o1 else "not", "committed" if o2 else "not")] += 1
-        if o1 != o2:
+        # (c): the protocol's outcome, the whole group committed (2.5.1) or none;
+        # a receiver R1 did not confirm (REJECT, or too late) is out of it.
+        committed = {r for r in team.robots if at(m, "EVER:R%d:committed" % r)}
+        outcomes["/".join(label(m, r, g, "EVER:R%d:committed" % r, "not")
+                          for r in team.robots)] += 1
+        if committed and committed != g:
             k["disagree"].append(m)
+        if team.n > 1:
+            groups["R1+" + "+".join("R%d" % j for j in sorted(g - {1})) if len(g) > 1
+                   else "R1"] += 1
         # What the establishment macros returned (GOAL_REACHED / NOT).
-        n1 = "reached" if at(m, "OUTCOME:R1:established") else "not"
-        n2 = "reached" if at(m, "OUTCOME:R2:established") else "not"
-        nets_outcomes["%s/%s" % (n1, n2)] += 1
-        if n1 != n2:
+        nets = [label(m, r, g, "OUTCOME:R%d:established" % r, "not") for r in team.robots]
+        nets_outcomes["/".join(nets)] += 1
+        if len({nets[r - 1] for r in g}) > 1:
             k["nets_disagree"].append(m)
         # What the roots (TakeFoul, ReceiveFoul) returned: the set piece's outcome.
-        e1 = "reached" if at(m, r1.p("GOAL_REACHED")) else "not"
-        e2 = "reached" if at(m, r2.p("GOAL_REACHED")) else "not"
-        episodes["%s/%s" % (e1, e2)] += 1
-        if e1 != e2 and o1 and o2:
+        eps = ["reached" if at(m, roots[r].p("GOAL_REACHED")) else "not" for r in team.robots]
+        episodes["/".join(eps)] += 1
+        if len({eps[r - 1] for r in g}) > 1 and committed == g:
             k["episode_disagree"].append(m)
     k["outcomes"] = dict(sorted(outcomes.items()))
     k["nets_outcomes"] = dict(sorted(nets_outcomes.items()))
     k["episodes"] = dict(sorted(episodes.items()))
+    k["groups"] = dict(sorted(groups.items()))
     return k
 
 
 def short(m):
     """A deadlock marking without the fields at their initial, idle values."""
-    boring = {"W1.role=none", "W2.role=none", "V1.stale=0", "V2.stale=0", "BALL=spot",
-              "LANE=clear"}
     return {p: n for p, n in sorted(m.items())
-            if n and p not in boring and not p.endswith("=0") and not p.endswith("~ok")}
+            if n and not re.match(r"W\d+\.role=none$", p) and not p.endswith("=0") and
+            not p.endswith("~ok") and not re.match(r"V\d+\.stale=0$", p) and
+            p not in ("BALL=spot", "LANE=clear", "LANE=clear/clear")}
 
 
 def run(args):
@@ -1192,21 +1553,38 @@ def run(args):
     for d in args.drop:
         net, label = d.split(":", 1)
         dropped[net].append(label)
+    if args.stale is not None:
+        args.stale = set(x for x in args.stale.split(",") if x)
+    if args.lossy_kinds is not None:
+        args.lossy_kinds = set(x for x in args.lossy_kinds.split(",") if x)
+    if args.lossy_receivers is not None:
+        args.lossy_receivers = set(int(x) for x in args.lossy_receivers.split(",") if x)
     if not os.access(args.pnet, os.X_OK):
         sys.stderr.write("model check: no pnet at %s (build the target pnet)\n" % args.pnet)
         return 2
+    if args.reduce is None:
+        args.reduce = args.receivers > 1
+    if args.max_states is None:
+        args.max_states = 5000000 if args.receivers == 1 else 46000000
+    team = Team(args.receivers, args.reduce)
     os.makedirs(args.out, exist_ok=True)
     report = collections.OrderedDict()
     figures = collections.OrderedDict()
     failures = []
     start = time.time()
     total_states, bad, designed = 0, 0, 0
+    never_marked = None
+    fallback_ends = 0
     for mode in args.compositions.split(","):
         t0 = time.time()
-        c, r1, r2 = compose(mode, nets_dir, dropped, args.reorder_without_loss,
-                            not args.no_stop)
-        path = os.path.join(args.out, "static_pass_%s.pnml" % mode)
-        write_pnml(c, path, "StaticPass_" + mode)
+        # The receivers are alike unless only some of them may fail.
+        alike = mode != "lossy" or args.lossy_receivers is None or \
+            set(team.receivers) <= args.lossy_receivers
+        c, roots = compose(Team(args.receivers, args.reduce and alike), mode, nets_dir, dropped,
+                           args)
+        suffix = "" if team.n == 1 else "_%dreceivers" % team.n
+        path = os.path.join(args.out, "static_pass_%s%s.pnml" % (mode, suffix))
+        write_pnml(c, path, "StaticPass_" + mode + suffix)
         if args.figure and mode == "lossy":
             with open(args.figure, "w") as f:
                 f.write(overview_dot(c))
@@ -1223,19 +1601,27 @@ def run(args):
         t2 = time.time()
         if not result["complete"]:
             failures.append("%s: incomplete (more than %d states)" % (mode, args.max_states))
-        k = classify(c, r1, r2, result)
+        k = classify(c, roots, result)
         total_states += result["states"]
         bad += len(k["bad_ends"])
         designed += len(k["designed"])
+        unmarked = set(result.get("never_marked_places", []))
+        never_marked = unmarked if never_marked is None else never_marked & unmarked
         f = collections.OrderedDict([
             ("places", len(c.places)), ("transitions", len(c.transitions)),
             ("states", result["states"]), ("deadlocks", result["deadlocks"]["count"]),
             ("designed_ends", len(k["designed"])), ("undesigned_deadlocks", len(k["bad_ends"]))])
+        if not result.get("safe", True):
+            f["max_tokens_in_place"] = result.get("max_tokens_in_place")
         if mode == "lossy":
             f["frozen_world_deadlocks"] = len(k["frozen_only"])
             f["one_sided_deadlocks"] = len(k["one_sided"])
             f["both_relational_frozen"] = len(k["both_waiting"])
         f["outcomes"] = k["outcomes"]
+        if team.n > 1:
+            f["groups"] = k["groups"]
+            f["fallback_target_ends"] = len(k["fallback"])
+            fallback_ends += len(k["fallback"])
         f["establishment_outcomes"] = k["nets_outcomes"]
         f["set_piece_outcomes"] = k["episodes"]
         f["committed_set_piece_disagree"] = len(k["episode_disagree"])
@@ -1257,21 +1643,39 @@ def run(args):
             # committed, yet TakeFoul and ReceiveFoul return different ends.
             report["set_pieces_agree_without_loss"] = not k["episode_disagree"]
             if k["disagree"]:
-                failures.append("(c) %s: %d ends where only one robot committed, e.g. %s" % (
-                    mode, len(k["disagree"]), json.dumps(short(k["disagree"][0]))))
+                failures.append("(c) %s: %d ends where only part of the group committed, "
+                                "e.g. %s" % (mode, len(k["disagree"]),
+                                             json.dumps(short(k["disagree"][0]))))
         if args.verbose:
             for name in ("bad_ends", "one_sided", "disagree", "nets_disagree",
                          "episode_disagree"):
                 for m in k[name][:args.verbose]:
                     sys.stderr.write("%s %s: %s\n" % (mode, name, json.dumps(short(m))))
-    out = collections.OrderedDict([("states", total_states), ("deadlocks", bad),
-                                   ("designed_ends", designed)])
+    out = collections.OrderedDict([("receivers", team.n), ("states", total_states),
+                                   ("deadlocks", bad), ("designed_ends", designed)])
     out.update(report)
+    if team.n > 1:
+        # Not vacuous: the pass can turn to the fallback receiver.
+        fallback = [p for p in c.places if p.endswith(":action.PassToFallbackReceiver")]
+        out["fallback_pass_reachable"] = bool(fallback) and not set(fallback) <= never_marked
+        if not out["fallback_pass_reachable"]:
+            failures.append("the pass never turns to the fallback receiver "
+                            "(PassToFallbackReceiver is never marked)")
     out["compositions"] = figures
     out["never_enabled"] = sorted(set(c.unfired))
-    out["variant"] = {"dropped_transitions": args.drop,
-                      "reorder_without_loss": args.reorder_without_loss,
-                      "stop": not args.no_stop}
+    out["variant"] = collections.OrderedDict([
+        ("dropped_transitions", args.drop),
+        ("reorder_without_loss", args.reorder_without_loss), ("stop", not args.no_stop),
+        ("relay", not args.no_relay), ("reduce", args.reduce)])
+    # What the lossy composition leaves out, if anything (docs/protocol-model-check.md).
+    out["bounds"] = collections.OrderedDict([
+        ("lossy_receivers", sorted(args.lossy_receivers) if args.lossy_receivers is not None
+         else "all"),
+        ("lost_kinds", sorted(args.lossy_kinds) if args.lossy_kinds is not None else "all"),
+        ("losses_per_channel", args.losses), ("losses_in_all", args.total_losses),
+        ("lossy_channels_fifo", args.fifo),
+        ("timely", args.timely),
+        ("stale_directions", sorted(args.stale) if args.stale is not None else "all")])
     out["seconds"] = round(time.time() - start, 2)
     out["ok"] = not failures
     print(json.dumps(out, separators=(",", ":")))
@@ -1285,6 +1689,9 @@ def main():
     ap.add_argument("--pnet", required=True, help="the pnet binary")
     ap.add_argument("--out", required=True, help="directory for the composed PNML files")
     ap.add_argument("--nets", help="the team's nets (default: cortex/nets/team)")
+    ap.add_argument("--receivers", type=int, default=1, choices=(1, 2),
+                    help="1: the pass of two robots; 2: R1 with a primary and a fallback "
+                    "receiver (three robots)")
     ap.add_argument("--drop", action="append", default=[], metavar="NET:TRANSITION",
                     help="compose without this transition (a deliberately broken variant)")
     ap.add_argument("--reorder-without-loss", action="store_true",
@@ -1295,7 +1702,36 @@ def main():
                     help="which to check, of lossy (a, b) and noloss (a, c)")
     ap.add_argument("--no-stop", action="store_true",
                     help="the referee never sends STOP during the set piece")
-    ap.add_argument("--max-states", type=int, default=5000000)
+    ap.add_argument("--no-relay", action="store_true",
+                    help="R1 does not pass a partner's STOPPED on to the other partners "
+                    "(a deliberately broken wisdom)")
+    ap.add_argument("--losses", type=int, metavar="N",
+                    help="lossy: at most N messages lost per channel direction "
+                    "(default: any number)")
+    ap.add_argument("--timely", action="store_true",
+                    help="lossy: a message that is not lost comes before any timeout (a "
+                    "timeout fires only while no message is on the way)")
+    ap.add_argument("--fifo", action="store_true",
+                    help="lossy: a channel keeps its order (a lost message is dropped, the "
+                    "others come in the order sent), as DDS reliable does")
+    ap.add_argument("--lossy-receivers", metavar="3,...",
+                    help="lossy: only these receivers' pairs with R1 may fail (loss, "
+                    "reorder, timeouts before a message, staleness, the request's "
+                    "lifetime); the others' are the lossless composition's (default: all)")
+    ap.add_argument("--lossy-kinds", metavar="COMMITTED,STOPPED",
+                    help="lossy: only messages of these kinds may be lost (default: all)")
+    ap.add_argument("--total-losses", type=int, metavar="N",
+                    help="lossy: at most N messages lost in all")
+    ap.add_argument("--stale", metavar="R2>R1,R1>R2,...",
+                    help="lossy: only these WorldInfo directions may go stale "
+                    "(default: all, once each)")
+    ap.add_argument("--reduce", action="store_const", const=True, default=None,
+                    help="compose with the reductions that keep every deadlock's verdict "
+                    "(docs/protocol-model-check.md; the default with --receivers 2)")
+    ap.add_argument("--no-reduce", action="store_const", const=False, dest="reduce")
+    ap.add_argument("--max-states", type=int,
+                    help="stop exploring beyond this many states (default: 5,000,000 with "
+                    "one receiver, 46,000,000 with two, about 5 GB for pnet)")
     ap.add_argument("--verbose", type=int, default=0, metavar="N",
                     help="print N example markings of each kind on stderr")
     sys.exit(run(ap.parse_args()))
