@@ -17,7 +17,9 @@
 # - protocol_model_check_three_catches_no_relay: without R1 passing a partner's
 #   STOPPED on to the other partner (a deliberately broken wisdom) the lossless
 #   composition of three robots must fail on (a); the first million states
-#   (breadth first) already hold both deadlocks it has, so the search stops there.
+#   (breadth first) already hold both deadlocks it has, so the search stops there;
+# - protocol_model_check_reductions: the reductions the three-robot compositions
+#   need (--reduce) leave the two-robot compositions' ends as they are.
 cmake_language(DEFER CALL petrel_scale_test_timeouts)  # longer under a sanitizer
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(model_check ${CMAKE_CURRENT_SOURCE_DIR}/model-check.sh)
@@ -54,3 +56,8 @@ set_tests_properties(protocol_model_check_three_catches_no_relay PROPERTIES LABE
                      TIMEOUT 300 ENVIRONMENT "${model_check_env}"
                      PASS_REGULAR_EXPRESSION "model check: \\(a\\) noloss.*exit status 1"
                      FAIL_REGULAR_EXPRESSION "exit status [02]")
+
+add_test(NAME protocol_model_check_reductions
+         COMMAND ${model_check} ${PROJECT_BINARY_DIR}/reductions --check-reduce)
+set_tests_properties(protocol_model_check_reductions PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT "${model_check_env}")

@@ -789,6 +789,7 @@ class Composer:
         self.places = collections.OrderedDict()  # name -> initial tokens
         self.transitions = []  # (name, inputs, outputs) with read arcs as both
         self.unfired = []  # net transitions no valuation enables (abstracted away)
+        self.copy_of = {}  # composed transition -> the net transition it copies
 
     def place(self, name, tokens=0):
         if name not in self.places:
@@ -951,12 +952,17 @@ class Composer:
 
         fired = 0
         valuated = self.valuate(deps, fn)
+        first = len(self.transitions)
         for way in ways:
             ins = [inst.p(src)] + [i.p(q) for i, q in way]
             fired += self.copies("%s[%s]" % (inst.p(label), "|".join(q for _, q in way)),
                                  valuated, ins)
+        base = "R%d/%s:%s" % (robot, inst.path, label)
+        self.copy_of[base] = base  # listed even without a copy
+        for name, _, _ in self.transitions[first:]:
+            self.copy_of[name] = base
         if not fired:
-            self.unfired.append("R%d/%s:%s" % (robot, inst.path, label))
+            self.unfired.append(base)
 
     def forced(self, inst, q, ok):
         """With --reduce, the steps that follow a one-shot action at once: the
@@ -1546,6 +1552,51 @@ def short(m):
             p not in ("BALL=spot", "LANE=clear", "LANE=clear/clear")}
 
 
+def reach(args, path):
+    proc = subprocess.run([args.pnet, "reach", path, "--json", "--no-liveness",
+                           "--deadlock-examples", "0", "--max-states", str(args.max_states)],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          universal_newlines=True)
+    if proc.returncode != 0:
+        sys.stderr.write(proc.stderr)
+        sys.exit(2)
+    return json.loads(proc.stdout)
+
+
+ENDS = ("designed", "bad_ends", "one_sided", "both_waiting", "disagree", "episode_disagree")
+
+
+def check_reduce(args, nets_dir, dropped):
+    """--check-reduce: each composition of the team of two robots with and
+    without --reduce must end alike: the same ends of every kind the checks
+    count, as markings without the views (frozen while unread) and WORLD
+    (frozen only while the referee waits)."""
+    out, same = collections.OrderedDict(), True
+    for mode in args.compositions.split(","):
+        ends, states = [], []
+        for reduce in (False, True):
+            args.reduce = reduce
+            c, roots = compose(Team(1, reduce), mode, nets_dir, dropped, args)
+            path = os.path.join(args.out, "static_pass_%s%s.pnml" % (
+                mode, "_reduced" if reduce else ""))
+            write_pnml(c, path, "StaticPass_" + mode)
+            result = reach(args, path)
+            k = classify(c, roots, result)
+            states.append(result["states"])
+            ends.append({kind: {frozenset(p for p, n in m.items() if n and not p.startswith(
+                ("V", "WORLD"))) for m in k[kind]} for kind in ENDS})
+        alike = ends[0] == ends[1]
+        same = same and alike
+        out[mode] = collections.OrderedDict([
+            ("states", states[0]), ("reduced_states", states[1]), ("same_ends", alike),
+            ("ends", {kind: len(ends[0][kind]) for kind in ENDS})])
+    print(json.dumps(collections.OrderedDict([("check_reduce", out), ("ok", same)]),
+                     separators=(",", ":")))
+    if not same:
+        sys.stderr.write("model check: --reduce changes the ends\n")
+    return 0 if same else 1
+
+
 def run(args):
     here = os.path.dirname(os.path.abspath(__file__))
     nets_dir = args.nets or os.path.join(here, "..", "..", "cortex", "nets", "team")
@@ -1562,6 +1613,14 @@ def run(args):
     if not os.access(args.pnet, os.X_OK):
         sys.stderr.write("model check: no pnet at %s (build the target pnet)\n" % args.pnet)
         return 2
+    if args.check_reduce:
+        if args.receivers != 1:
+            sys.stderr.write("model check: --check-reduce is for the team of two robots\n")
+            return 2
+        if args.max_states is None:
+            args.max_states = 5000000
+        os.makedirs(args.out, exist_ok=True)
+        return check_reduce(args, nets_dir, dropped)
     if args.reduce is None:
         args.reduce = args.receivers > 1
     if args.max_states is None:
@@ -1589,15 +1648,7 @@ def run(args):
             with open(args.figure, "w") as f:
                 f.write(overview_dot(c))
         t1 = time.time()
-        proc = subprocess.run([args.pnet, "reach", path, "--json", "--no-liveness",
-                               "--deadlock-examples", "0", "--max-states",
-                               str(args.max_states)],
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              universal_newlines=True)
-        if proc.returncode != 0:
-            sys.stderr.write(proc.stderr)
-            sys.exit(2)
-        result = json.loads(proc.stdout)
+        result = reach(args, path)
         t2 = time.time()
         if not result["complete"]:
             failures.append("%s: incomplete (more than %d states)" % (mode, args.max_states))
@@ -1626,6 +1677,10 @@ def run(args):
         f["set_piece_outcomes"] = k["episodes"]
         f["committed_set_piece_disagree"] = len(k["episode_disagree"])
         f["never_enabled"] = len(c.unfired)
+        # Net transitions none of whose copies fired (pruned copies included).
+        fired = {n for n, _, _ in c.transitions} - set(result.get("dead_transitions", []))
+        fired_bases = {c.copy_of[n] for n in fired if n in c.copy_of}
+        f["never_fired"] = sorted(set(c.copy_of.values()) - fired_bases - set(c.unfired))
         f["compose_seconds"] = round(t1 - t0, 2)
         f["reach_seconds"] = round(t2 - t1, 2)
         figures[mode] = f
@@ -1729,6 +1784,9 @@ def main():
                     help="compose with the reductions that keep every deadlock's verdict "
                     "(docs/protocol-model-check.md; the default with --receivers 2)")
     ap.add_argument("--no-reduce", action="store_const", const=False, dest="reduce")
+    ap.add_argument("--check-reduce", action="store_true",
+                    help="compose the team of two robots with and without --reduce and "
+                    "require the same ends (a check of the reductions)")
     ap.add_argument("--max-states", type=int,
                     help="stop exploring beyond this many states (default: 5,000,000 with "
                     "one receiver, 46,000,000 with two, about 5 GB for pnet)")
