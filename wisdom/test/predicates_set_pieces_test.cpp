@@ -396,15 +396,20 @@ TEST(SetPiecesTeamTest, StopFoulCommitmentWhenTheTimeRunsOutOrTheSituationChange
   EXPECT_TRUE(taker.Eval("StopFoulCommitment"));
 }
 
-// Issue 16, a static pass of three robots: with static_pass_receivers 2 the
-// defender that does not guard the goal receives too, at its own position.
-TEST(SetPiecesTeamTest, TheFallbackReceiverIsTheDefenderAwayFromOurGoal) {
+// Robots 1..n whose static pass has a fallback receiver (static_pass_receivers 2).
+std::vector<WorldModelConfig> WithTwoReceivers(int n) {
   std::vector<WorldModelConfig> configs;
-  for (int i = 1; i <= 5; ++i) {
+  for (int i = 1; i <= n; ++i) {
     configs.push_back(TestConfig(i));
     configs.back().static_pass_receivers = 2;
   }
-  TestTeam team(configs);
+  return configs;
+}
+
+// Issue 16, a static pass of three robots: with static_pass_receivers 2 the
+// defender that does not guard the goal receives too, at its own position.
+TEST(SetPiecesTeamTest, TheFallbackReceiverIsTheDefenderAwayFromOurGoal) {
+  TestTeam team(WithTwoReceivers(5));
   const Vec2 ball{2.0, 3.0};
   team.robot(2).Place({1.0, 3.0, 0.0});   // the taker
   team.robot(3).Place({4.0, 1.0, 0.0});   // the receiver
@@ -454,12 +459,7 @@ TEST(SetPiecesTeamTest, TheFallbackReceiverIsTheDefenderAwayFromOurGoal) {
 // rank), not its role: a ball found meanwhile re-ranks the roles, and two
 // receivers must not go to one place (thesis Test01, seed 4).
 TEST(SetPiecesTeamTest, AConfirmedReceiverTakesThePlaceItsConfirmGave) {
-  std::vector<WorldModelConfig> configs;
-  for (int i = 1; i <= 4; ++i) {
-    configs.push_back(TestConfig(i));
-    configs.back().static_pass_receivers = 2;
-  }
-  TestTeam team(configs);
+  TestTeam team(WithTwoReceivers(4));
   const Vec2 ball{2.0, -3.0};
   team.robot(2).Place({2.4, -3.0, 3.14});
   team.robot(3).Place({0.0, -1.0, 0.0});
