@@ -285,6 +285,14 @@ TEST(SetPiecesTeamTest, SearchOnlyInSearchedSituationsAndNotByTheLastDefender) {
   EXPECT_FALSE(team.robot(2).Eval("ShouldIFindFoulPosition"));
 }
 
+// An obstacle this robot sees well at @p p.
+Obstacle ObstacleAt(Vec2 p) {
+  Obstacle o;
+  o.position = p;
+  o.confidence = 1.0;
+  return o;
+}
+
 // The static-pass protocol between @p taker and @p receiver, every
 // message delivered at once: both end committed, their WorldInfo shared.
 void CommitStaticPass(TestTeam* team, Robot* taker, Robot* receiver) {
@@ -353,22 +361,16 @@ TEST(SetPiecesTeamTest, FoulPassLaneClearReadsTheOpponentsOnTheLineToThePartner)
   CommitStaticPass(&team, &taker, &receiver);
   ASSERT_TRUE(taker.world.commitment().committed());
 
-  auto obstacle = [](Vec2 p) {
-    Obstacle o;
-    o.position = p;
-    o.confidence = 1.0;
-    return o;
-  };
-  taker.world.mutable_own()->obstacles = {obstacle({0.0, -1.0})};  // the receiver
+  taker.world.mutable_own()->obstacles = {ObstacleAt({0.0, -1.0})};  // the receiver
   EXPECT_TRUE(taker.Eval("FoulPassLaneClear"));
   // An opponent 0.5 m off the middle of the lane (radius 0.25 + 0.35 clearance) blocks it.
-  taker.world.mutable_own()->obstacles.push_back(obstacle({1.35, -1.65}));
+  taker.world.mutable_own()->obstacles.push_back(ObstacleAt({1.35, -1.65}));
   EXPECT_FALSE(taker.Eval("FoulPassLaneClear"));
   // 0.8 m off it does not.
-  taker.world.mutable_own()->obstacles.back() = obstacle({1.57, -1.43});
+  taker.world.mutable_own()->obstacles.back() = ObstacleAt({1.57, -1.43});
   EXPECT_TRUE(taker.Eval("FoulPassLaneClear"));
   // Nor one 0.6 m behind the receiver: the ball is caught in front of it.
-  taker.world.mutable_own()->obstacles.back() = obstacle({-0.42, -0.58});
+  taker.world.mutable_own()->obstacles.back() = ObstacleAt({-0.42, -0.58});
   EXPECT_TRUE(taker.Eval("FoulPassLaneClear"));
 }
 
@@ -521,15 +523,9 @@ TEST(SetPiecesTeamTest, FallbackPassLaneClearNeedsASecondReadyReceiverWithAClear
   ASSERT_TRUE(taker.world.commitment().committed());
   ASSERT_TRUE(second.world.commitment().committed());
 
-  auto obstacle = [](Vec2 p) {
-    Obstacle o;
-    o.position = p;
-    o.confidence = 1.0;
-    return o;
-  };
   // An opponent on the lane to the first receiver; the second's is clear but
   // it is not ready yet.
-  taker.world.mutable_own()->obstacles = {obstacle({1.0, -2.0})};
+  taker.world.mutable_own()->obstacles = {ObstacleAt({1.0, -2.0})};
   EXPECT_FALSE(taker.Eval("FoulPassLaneClear"));
   EXPECT_FALSE(taker.Eval("FallbackPassLaneClear"));
   team.Advance(0.2);
@@ -537,7 +533,7 @@ TEST(SetPiecesTeamTest, FallbackPassLaneClearNeedsASecondReadyReceiverWithAClear
   team.ShareWorldInfo();
   EXPECT_TRUE(taker.Eval("FallbackPassLaneClear"));
   // An opponent on its lane too.
-  taker.world.mutable_own()->obstacles.push_back(obstacle({1.0, -3.0}));
+  taker.world.mutable_own()->obstacles.push_back(ObstacleAt({1.0, -3.0}));
   EXPECT_FALSE(taker.Eval("FallbackPassLaneClear"));
   taker.world.mutable_own()->obstacles.pop_back();
 
