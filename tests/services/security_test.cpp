@@ -159,18 +159,19 @@ TEST_F(SecurityTest, ARobotIdentityCannotPublishARefereeCommand) {
 // (simulator, robot-TEAM-N, referee): the referee's script reaches the end and
 // every robot stops because the game is over, having heard the referee's
 // commands (5 of the 6 at least: a keep-last-1 writer may replace one) and its
-// teammate. Transport "loopback" (UDP + shared memory): with shared memory
-// alone Fast DDS 2.9.1 left some pair unauthenticated for good in 2 of 6 such
-// matches (docs/security.md, Limits).
+// teammate. Transport "udp-loopback" (UDP on 127.0.0.1, no shared memory):
+// with shared memory alone Fast DDS 2.9.1 left some pair unauthenticated for
+// good in 2 of 6 such matches, and with UDP plus shared memory ("loopback") in
+// one CI run of a loaded 2-core machine (docs/security.md, Limits).
 TEST_F(SecurityTest, ASecuredSimulatedMatchPlaysToTheEnd) {
   const std::string d = std::to_string(domains::kSecurityMatch);
   const std::string script = OutDir() + "/game.txt";
   std::ofstream(script) << "0.0 WELCOME\n0.3 STOP\n0.6 KICKOFF cyan\n1.0 START\n"
                            "6.0 STOP\n6.5 END_GAME\n";
-  const std::map<std::string, std::string> env{{"PETREL_TRANSPORT", "loopback"},
+  const std::map<std::string, std::string> env{{"PETREL_TRANSPORT", "udp-loopback"},
                                                {"PETREL_SECURITY", SecurityTest::pki_}};
   Subprocess world({BinPath("simworld"), "--per-team", "2", "--camera", "synthetic", "--rtf", "1",
-                    "--transport", "loopback", "--seconds", "120", "--domain", d},
+                    "--transport", "udp-loopback", "--seconds", "120", "--domain", d},
                    env);
   std::vector<std::unique_ptr<Subprocess>> robots;
   for (const char* team : {"cyan", "magenta"}) {
