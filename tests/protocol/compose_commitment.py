@@ -139,12 +139,12 @@ class Team:
 
     def channels(self):
         """(sender, addressee, kinds in the order the sender sends them). R1
-        sends REJECT only to an acceptor that is no partner: none in a team of
-        two; with two receivers, to the one whose ACCEPT came after R1 chose."""
+        sends REJECT to an acceptor that is no partner: with two receivers, to
+        the one whose ACCEPT came after R1 chose; and to any whose ACCEPT came
+        after R1's attempt was over."""
         out = []
         for j in self.receivers:
-            out.append((1, j, ["REQUEST", "CONFIRM"] + (["REJECT"] if self.n > 1 else []) +
-                        ["COMMITTED", "STOPPED"]))
+            out.append((1, j, ["REQUEST", "CONFIRM", "REJECT", "COMMITTED", "STOPPED"]))
             out.append((j, 1, ["ACCEPT", "COMMITTED", "STOPPED"]))
         return out
 
@@ -225,7 +225,9 @@ def receive(robot, w, kind, sender, relay=True):
     in it, as (addressee, kind))."""
     if robot == 1:  # R1, from a receiver (an acceptor, then maybe its partner)
         if not active(w):
-            return w, []
+            # An ACCEPT of the attempt that is over (the composition's only
+            # one): told no at once.
+            return w, ([(sender, "REJECT")] if kind == "ACCEPT" else [])
         mine = sender in partners(w)
         if kind == "ACCEPT":
             if w.role != "req":
@@ -1260,17 +1262,10 @@ def world(c, roots):
             c.emit("TIMER:R1:request_window", ["S1", "W1"], lambda env: (
                 {"S1": "expired"}, []) if env["S1"] == "fresh" and phase(env["W1"]) ==
                 "Requesting" else None)
-        else:
-            # ... but for an acceptor R1 will never answer: its ACCEPT reached
-            # R1 after R1 ended the attempt (it chose its partners without it
-            # and the attempt is over), nothing is on the way to it from R1.
-            # Its confirm deadline ends the wait (ConfirmTimeExpired).
-            kinds = [ks for s_, to, ks in team.channels() if (s_, to) == (1, robot)][0]
-            pending = ["CH:R1>R%d:%s" % (robot, k) for k in kinds]
-            c.emit("TIMER:R%d:confirm_deadline" % robot, [s, w, "W1"],
-                   lambda env, s=s, w=w: ({s: "expired"}, []) if env[s] == "fresh" and phase(
-                       env[w]) == "Accepted" and not active(env["W1"]) else None,
-                   inhibitors=pending)
+        # A receiver's timers never fire without loss either: an ACCEPT that
+        # reaches R1 after its attempt is over is answered with REJECT
+        # (Commitment::Receive), so no acceptor is left waiting for its
+        # confirm deadline (finding 3 of the three robots, fixed).
     for j in team.receivers:
         if faulty(mode, opts, j) and not opts.timely:
             wj = "W%d" % j

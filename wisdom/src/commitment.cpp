@@ -154,6 +154,20 @@ void Commitment::Receive(const CommitmentMessage& message, Time now) {
       return;
     }
     case CommitmentKind::kAccept:
+      if (!this_attempt && message.requester == robot_ && message.attempt < next_attempt_) {
+        // An answer to an attempt of ours that is over (it ended, or R1 chose
+        // its partners and finished, before the ACCEPT came): say no, or the
+        // acceptor waits for its confirm deadline.
+        CommitmentMessage no = message;
+        no.sender = robot_;
+        no.addressee = message.sender;
+        no.kind = CommitmentKind::kReject;
+        no.partner_rank = 0;
+        no.sequence = next_sequence_++;
+        no.stamp = now;
+        outbox_.push_back(std::move(no));
+        return;
+      }
       if (!this_attempt || role_ != CommitmentRole::kRequester) return;
       if (partner_ < 0) {
         if (acceptors_.empty()) first_accept_ = now;

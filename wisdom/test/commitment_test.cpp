@@ -120,6 +120,47 @@ TEST(CommitmentTest, LateAcceptIsRejectedAtOnce) {
   EXPECT_EQ(dut.acceptors(), (std::vector<int>{3}));
 }
 
+// R1 chose its partner and ended the attempt before a third robot's ACCEPT
+// came: that robot is told no at once, instead of waiting for its confirm
+// deadline (docs/protocol-model-check.md, three robots).
+TEST(CommitmentTest, AnAcceptForAnAttemptThatIsOverIsRejected) {
+  Commitment dut(kTeam, 2);
+  Commitment r2(kTeam, 3);
+  Commitment late(kTeam, 5);
+  dut.SendRequest(RelationalBehavior::kStaticPass, Seconds(1));
+  const std::uint32_t attempt = dut.attempt();
+  Deliver(&dut, {&r2, &late}, Seconds(1));
+  r2.SendAccept(Seconds(1));
+  Deliver(&r2, {&dut}, Seconds(1));
+  dut.SendConfirm(3, Seconds(2));
+  Deliver(&dut, {&r2}, Seconds(2));
+  dut.SendStopped(Seconds(3));
+  Deliver(&dut, {&r2}, Seconds(3));
+  EXPECT_FALSE(dut.active());
+
+  late.SendAccept(Seconds(3.5));
+  EXPECT_EQ(late.phase(), CommitmentPhase::kAccepted);
+  Deliver(&late, {&dut}, Seconds(3.5));
+  const auto out = dut.outgoing();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].kind, CommitmentKind::kReject);
+  EXPECT_EQ(out[0].addressee, 5);
+  EXPECT_EQ(out[0].requester, 2);
+  EXPECT_EQ(out[0].attempt, attempt);
+  EXPECT_FALSE(dut.active());  // answering does not reopen the attempt
+  Deliver(&dut, {&late}, Seconds(3.5));
+  EXPECT_EQ(late.phase(), CommitmentPhase::kRejected);
+
+  // An ACCEPT of an attempt R1 never made (a robot's restart) gets no answer.
+  CommitmentMessage unknown = out[0];
+  unknown.sender = 4;
+  unknown.addressee = 2;
+  unknown.kind = CommitmentKind::kAccept;
+  unknown.attempt = attempt + 1;
+  dut.Receive(unknown, Seconds(3.6));
+  EXPECT_TRUE(dut.outgoing().empty());
+}
+
 TEST(CommitmentTest, MessagesOfOtherAttemptsAndRobotsAreIgnored) {
   Commitment dut(kTeam, 2);
   dut.SendRequest(RelationalBehavior::kStaticPass, Seconds(1));
@@ -133,9 +174,14 @@ TEST(CommitmentTest, MessagesOfOtherAttemptsAndRobotsAreIgnored) {
   accept.addressee = 2;
   accept.kind = CommitmentKind::kAccept;
   accept.requester = 2;
-  accept.attempt = first;  // an older attempt
+  accept.attempt = first;  // an older attempt: told no
+  dut.TakeOutgoing();
   dut.Receive(accept, Seconds(2.1));
   EXPECT_TRUE(dut.acceptors().empty());
+  const auto no = dut.TakeOutgoing();
+  ASSERT_EQ(no.size(), 1u);
+  EXPECT_EQ(no[0].kind, CommitmentKind::kReject);
+  EXPECT_EQ(no[0].attempt, first);
 
   accept.attempt = dut.attempt();
   accept.addressee = 4;  // for someone else
