@@ -27,6 +27,11 @@ logs = args.logs
 per_team = args.per_team
 
 
+# The referee's commands that set up a restart (the START after one puts the
+# ball in play).
+RESTARTS = {"KICKOFF", "FREEKICK", "GOALKICK", "THROWIN", "CORNER", "PENALTY", "DROP_BALL"}
+
+
 def lines(path):
     out = []
     for raw in path.read_text().splitlines():
@@ -52,14 +57,38 @@ if refereed:
         ref_ok = r["finished"]
         if not str(r.get("refereed", "")).startswith("script "):
             numbers["score"] = r["score"]
+        # The restarts (a set piece and the START that put the ball in play), and
+        # for each goal the restart it followed: where a team's goals come from.
+        restarts = []
+        set_piece = None
+        for e in calls:
+            if e.get("event") != "call":
+                continue
+            if e["command"] in RESTARTS:
+                set_piece = (e["command"], e.get("target") or "both")
+            elif e["command"] == "START" and set_piece:
+                restarts.append({"command": set_piece[0], "team": set_piece[1],
+                                 "t_s": e["t_s"]})
+        goals = []
+        for g in r["goals"]:
+            before = [x for x in restarts if x["t_s"] <= g["t_s"]]
+            last = before[-1] if before else None
+            goals.append({"team": g["team"], "t_s": g["t_s"], "given": g["given"],
+                          "restart": last["command"] if last else None,
+                          "restart_team": last["team"] if last else None,
+                          "after_s": round(g["t_s"] - last["t_s"], 2) if last else None})
+        numbers["restarts"] = [{"command": x["command"], "team": x["team"]} for x in restarts]
+        numbers["goals"] = goals
         if str(r.get("refereed", "")).startswith("script "):
             print(f"match: refereed by petrel-referee playing the {r['refereed']}: no score "
                   "kept, set pieces as the script gives them")
         else:
             print("match: score " + ", ".join(f"{t} {n}" for t, n in r["score"].items()) +
                   "".join(f"\n  goal {g['team']} at {g['t_s']:.1f} s" +
+                          (f", {g['after_s']:.1f} s after {g['restart_team']}'s "
+                           f"{g['restart']}" if g["restart"] else "") +
                           ("" if g["given"] else " (not given: no pass after a dropped ball)")
-                          for g in r["goals"]))
+                          for g in goals))
             pieces = ", ".join(f"{p['command']} {p['team'] or 'both'} x{p['count']}"
                                for p in r["set_pieces"])
             print(f"match: refereed by petrel-referee: {pieces}; the ball left the field "

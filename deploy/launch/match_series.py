@@ -5,7 +5,9 @@ baseline, docs/baseline.md). Match k runs simworld with --seed SEED+k (every
 noise source) and the kick-off alternates (cyan first in even matches).
 Reports per match and in total, for cyan: wins, draws, losses, goals for and
 against, passes tried (commitments made) and completed (the receiver got the
-ball), as a table and then one JSON line. Each match keeps its logs in
+ball), as a table; then each team's goals by the restart they followed (the
+kick-offs, goal kicks, ... of either team: where the goals come from); then one
+JSON line. Each match keeps its logs in
 LOGS/match-K (its sim-match.sh output in sim-match.out).
 
     deploy/launch/match_series.py --matches 10 --half-s 150 --opponent baseline
@@ -61,6 +63,9 @@ def progress(done):
           flush=True)
 
 
+# (set piece, its team) -> restarts and each team's goals after them (before
+# the next restart).
+by_restart = {}
 for k in range(args.matches):
     seed = args.seed + k
     first = "cyan" if k % 2 == 0 else "magenta"
@@ -97,6 +102,13 @@ for k in range(args.matches):
            "ball_s": ours["has_ball_s"], "opp_ball_s": theirs["has_ball_s"],
            "wall_s": round(wall_s, 1)}
     rows.append(row)
+    for x in numbers.get("restarts", []):
+        by_restart.setdefault((x["command"], x["team"]), {"restarts": 0, "cyan": 0,
+                                                          "magenta": 0})["restarts"] += 1
+    for g in numbers.get("goals", []):
+        if g["given"] and g["restart"]:
+            by_restart.setdefault((g["restart"], g["restart_team"]),
+                                  {"restarts": 0, "cyan": 0, "magenta": 0})[g["team"]] += 1
     print(f"match {k} (seed {seed}, {first} kicks off): cyan {gf} - {ga} magenta "
           f"({row['result']}), passes {row['passes_tried']} tried / "
           f"{row['passes_completed']} completed, {wall_s:.0f} s", flush=True)
@@ -131,8 +143,17 @@ print(f"| total | | | {totals['goals_for']}-{totals['goals_against']} | "
       f"{totals['wins']} W {totals['draws']} D {totals['losses']} L | "
       f"{totals['passes_tried']} | {totals['passes_completed']} | {totals['opp_passes_tried']} | "
       f"{totals['opp_passes_completed']} | {totals['kicks']} | {totals['opp_kicks']} | |")
+print()
+print("Goals by the restart before them (the set piece and its START; each goal counts for "
+      "the last restart before it):")
+print("| restart | by | restarts | cyan's goals | magenta's goals |")
+print("|---|---|---|---|---|")
+for (command, team), n in sorted(by_restart.items()):
+    print(f"| {command} | {team} | {n['restarts']} | {n['cyan']} | {n['magenta']} |")
 print(json.dumps({"opponent": args.opponent, "matches": args.matches, "half_s": args.half_s,
                   "seed": args.seed, "cyan_robot_args": args.cyan_robot_args,
                   "played": len(rows), **totals, "failed": failed,
+                  "goals_by_restart": [{"restart": c, "team": t, **n}
+                                       for (c, t), n in sorted(by_restart.items())],
                   "per_match": rows, "logs": str(logs)}))
 sys.exit(1 if failed else 0)
